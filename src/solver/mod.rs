@@ -25,6 +25,13 @@
 //! * Each call is split into equal sub-steps (up to 1.1 h each), which keeps `gamma h`, hence
 //!   the LU, identical across calls of equal length; the unclipped step size is remembered.
 //!
+//! * Quadratures (`OdeSystem::quadratures`): integrals `q' = g(t, y)` of the states, such as
+//!   energy counters, are summed with the method's weights over g at the stage values, and kept
+//!   out of the Newton iteration and the error test, as CVODES does with its quadratures when
+//!   their error control is off: they do not change the states' steps. g comes with f from the
+//!   same evaluation at the last Newton iterate, carried to the stage value through the last
+//!   correction with `dg/dy` (taken with the Jacobian), so quadratures cost no extra evaluation.
+//!
 //! # Limits
 //! f may have kinks (max/ramp functions, end stops); a *jump* in f (e.g. `signum` friction) has
 //! no solution for the stage equations: the integrator still terminates, but chatters at the
@@ -62,6 +69,16 @@ pub trait OdeSystem {
     /// Writes f(t, y) into dydt (len dim). May produce non-finite values where the model is
     /// undefined; the solver then rejects/shrinks the step and never accepts a non-finite state.
     fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]);
+    /// Number of quadratures: integrals `dq/dt = g(t, y)` that ride along with the states (energy
+    /// counters, say) without entering the Newton iteration or the error test.
+    fn quadratures(&self) -> usize {
+        0
+    }
+    /// f(t, y) into dydt and g(t, y) into dq (len `quadratures()`): one evaluation for both.
+    fn rhs_with_quadratures(&self, t: f64, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
+        debug_assert!(dq.is_empty());
+        self.rhs(t, y, dydt)
+    }
 }
 
 /// Error tolerance: component `i` is accurate enough when its local error is below
@@ -221,6 +238,9 @@ pub struct Integrator {
     h_next: f64,
     /// Finite-difference Jacobian, column-major `dim x dim`; empty = none yet.
     jac: Vec<f64>,
+    /// The quadratures' Jacobian `dg/dy`, column-major `nq x dim`, taken with `jac`.
+    #[serde(default)]
+    jac_q: Vec<f64>,
     /// `jac` was evaluated at the state of the current step attempt (no step accepted since):
     /// a Newton failure then calls for a smaller step, not for a new Jacobian.
     jac_fresh: bool,
@@ -248,6 +268,11 @@ struct Work {
     n: usize,
     /// Stage derivatives, stage `j` at `k[j*n..(j+1)*n]`.
     k: Vec<f64>,
+    /// Number of quadratures, their integrands at the stages (`g[j*nq..(j+1)*nq]`) and at the
+    /// current Newton iterate.
+    nq: usize,
+    g: Vec<f64>,
+    gz: Vec<f64>,
     z: Vec<f64>,
     psi: Vec<f64>,
     fz: Vec<f64>,
@@ -272,10 +297,13 @@ struct Work {
 }
 
 impl Work {
-    fn new(n: usize) -> Self {
+    fn new(n: usize, nq: usize) -> Self {
         Work {
             n,
             k: vec![0.0; MAX_STAGES * n],
+            nq,
+            g: vec![0.0; MAX_STAGES * nq],
+            gz: vec![0.0; nq],
             z: vec![0.0; n],
             psi: vec![0.0; n],
             fz: vec![0.0; n],
@@ -355,6 +383,7 @@ impl Integrator {
             max_steps: 500_000,
             h_next: 0.0,
             jac: Vec::new(),
+            jac_q: Vec::new(),
             jac_fresh: false,
             jac_refresh: true,
             lu_gh: 0.0,
@@ -363,7 +392,7 @@ impl Integrator {
             h_acc: 0.0,
             err_acc: 0.0,
             stats: Stats::default(),
-            work: Some(Box::new(Work::new(dim))),
+            work: Some(Box::new(Work::new(dim, 0))),
         }
     }
 
@@ -372,6 +401,7 @@ impl Integrator {
     pub fn reset(&mut self) {
         self.h_next = 0.0;
         self.jac.clear();
+        self.jac_q.clear();
         self.jac_fresh = false;
         self.jac_refresh = true;
         self.lu_gh = 0.0;
@@ -420,7 +450,27 @@ impl Integrator {
         y: &mut [f64],
         tol: &Tolerance,
     ) -> Result<(), SolverError> {
-        if let Err(why) = self.check_args(sys, t0, t1, y, tol) {
+        self.advance_with_quadratures(sys, t0, t1, y, &mut [], tol)
+    }
+
+    /// [`Integrator::advance`] with the system's quadratures `q` (len `sys.quadratures()`)
+    /// integrated alongside; on failure q, like y, holds its value at the last accepted step.
+    pub fn advance_with_quadratures<S: OdeSystem>(
+        &mut self,
+        sys: &S,
+        t0: f64,
+        t1: f64,
+        y: &mut [f64],
+        q: &mut [f64],
+        tol: &Tolerance,
+    ) -> Result<(), SolverError> {
+        if let Err(why) = self.check_args(sys, t0, t1, y, tol).and_then(|()| {
+            if q.len() == sys.quadratures() {
+                Ok(())
+            } else {
+                Err("quadrature length differs from the system's")
+            }
+        }) {
             return Err(SolverError {
                 t: t0,
                 h: 0.0,
@@ -431,8 +481,8 @@ impl Integrator {
         if t1 == t0 || self.dim == 0 {
             return Ok(());
         }
-        let mut work = self.take_work();
-        let result = self.run(&mut work, sys, t0, t1, y, tol);
+        let mut work = self.take_work(q.len());
+        let result = self.run(&mut work, sys, t0, t1, y, q, tol);
         self.work = Some(work);
         if result.is_err() {
             self.h_next = 0.0;
@@ -474,10 +524,10 @@ impl Integrator {
     }
 
     /// The work cache, rebuilt if missing (after deserialization) or of the wrong size.
-    fn take_work(&mut self) -> Box<Work> {
+    fn take_work(&mut self, nq: usize) -> Box<Work> {
         match self.work.take() {
-            Some(w) if w.n == self.dim => w,
-            _ => Box::new(Work::new(self.dim)),
+            Some(w) if w.n == self.dim && w.nq == nq => w,
+            _ => Box::new(Work::new(self.dim, nq)),
         }
     }
 
@@ -485,6 +535,7 @@ impl Integrator {
         SolverError { t, h, kind, y: y.to_vec() }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn run<S: OdeSystem>(
         &mut self,
         w: &mut Work,
@@ -492,16 +543,18 @@ impl Integrator {
         t0: f64,
         t1: f64,
         y: &mut [f64],
+        q: &mut [f64],
         tol: &Tolerance,
     ) -> Result<(), SolverError> {
         let n = self.dim;
+        let nq = q.len();
         let tab = self.method.tableau();
         let s = tab.s;
         if !all_finite(y) {
             return Err(self.fail(SolverFailure::NonFiniteState, t0, 0.0, y));
         }
         // f at the start is always evaluated: the caller may have changed held inputs.
-        sys.rhs(t0, y, &mut w.k[..n]);
+        sys.rhs_with_quadratures(t0, y, &mut w.k[..n], &mut w.g[..nq]);
         self.stats.rhs_evals += 1;
         if !all_finite(&w.k[..n]) {
             return Err(self.fail(SolverFailure::NonFiniteState, t0, 0.0, y));
@@ -541,9 +594,9 @@ impl Integrator {
             let nsub = (rem / h - stretch).ceil().max(1.0);
             let (h_step, last) = if nsub <= 1.0 { (rem, true) } else { (rem / nsub, false) };
 
-            if self.jac.len() != n * n || self.jac_refresh {
+            if self.jac.len() != n * n || self.jac_q.len() != nq * n || self.jac_refresh {
                 if !k1_exact {
-                    sys.rhs(t, y, &mut w.k[..n]);
+                    sys.rhs_with_quadratures(t, y, &mut w.k[..n], &mut w.g[..nq]);
                     self.stats.rhs_evals += 1;
                     if !all_finite(&w.k[..n]) {
                         return Err(self.fail(SolverFailure::NonFiniteState, t, h, y));
@@ -560,6 +613,15 @@ impl Integrator {
                 Ok(out) if out.err <= 1.0 => {
                     // Accept: y_{n+1} is the last stage value (stiffly accurate).
                     y.copy_from_slice(&w.z);
+                    // Quadratures with the same weights (stiffly accurate: b = last row of A).
+                    for (c, qc) in q.iter_mut().enumerate() {
+                        let mut acc = 0.0;
+                        for j in 0..s {
+                            acc += tab.a[s - 1][j] * w.g[j * nq + c];
+                        }
+                        *qc += h_step * acc;
+                    }
+                    w.g.copy_within((s - 1) * nq..s * nq, 0);
                     t = if last { t1 } else { t + h_step };
                     self.stats.steps += 1;
                     // FSAL: the last stage derivative is f(t_{n+1}, y_{n+1}) up to the Newton
@@ -682,8 +744,10 @@ impl Integrator {
         tol: &Tolerance,
     ) -> bool {
         let n = self.dim;
+        let nq = w.nq;
         let sqrt_eps = f64::EPSILON.sqrt();
         self.jac.resize(n * n, 0.0);
+        self.jac_q.resize(nq * n, 0.0);
         w.ytmp.copy_from_slice(y);
         for j in 0..n {
             let yj = y[j];
@@ -698,7 +762,7 @@ impl Integrator {
             for sign in [1.0, -1.0] {
                 w.ytmp[j] = yj + sign * del;
                 let d = w.ytmp[j] - yj; // the increment actually representable
-                sys.rhs(t, &w.ytmp, &mut w.ftmp);
+                sys.rhs_with_quadratures(t, &w.ytmp, &mut w.ftmp, &mut w.gz);
                 self.stats.rhs_evals += 1;
                 if d != 0.0 && all_finite(&w.ftmp) {
                     let col = &mut self.jac[j * n..(j + 1) * n];
@@ -706,6 +770,11 @@ impl Integrator {
                         col[i] = (w.ftmp[i] - w.k[i]) / d;
                     }
                     ok = all_finite(col);
+                    let col_q = &mut self.jac_q[j * nq..(j + 1) * nq];
+                    for i in 0..nq {
+                        col_q[i] = (w.gz[i] - w.g[i]) / d;
+                    }
+                    ok &= all_finite(col_q);
                     if ok {
                         break;
                     }
@@ -811,7 +880,8 @@ impl Integrator {
         if !w.minv_ok {
             return Err(StepFail::Newton);
         }
-        let Work { k, z, psi, fz, dz, wt, ytmp: r, minv, .. } = w;
+        let Work { k, z, psi, fz, dz, wt, ytmp: r, minv, nq, g, gz, .. } = w;
+        let nq = *nq;
         for i in 0..n {
             wt[i] = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs());
         }
@@ -842,7 +912,7 @@ impl Integrator {
             let mut nrm_old = 0.0;
             let mut converged = false;
             for it in 0..NEWTON_MAX_ITER {
-                sys.rhs(ti, z, fz);
+                sys.rhs_with_quadratures(ti, z, fz, gz);
                 self.stats.rhs_evals += 1;
                 let mut finite = true;
                 for c in 0..n {
@@ -888,6 +958,16 @@ impl Integrator {
                 result = Err(StepFail::Newton);
                 break 'stages;
             }
+            // The quadratures' integrand at the stage value: g at the last iterate, carried
+            // through the last Newton correction linearly (often the only iterate is the
+            // predictor, too far from the stage value for g there to be accurate).
+            for c in 0..nq {
+                let mut acc = gz[c];
+                for j in 0..n {
+                    acc += self.jac_q[j * nq + c] * dz[j];
+                }
+                g[i * nq + c] = acc;
+            }
             // Stage derivative from the stage equation (no extra f evaluation).
             let ki = &mut k[i * n..(i + 1) * n];
             for c in 0..n {
@@ -932,7 +1012,7 @@ impl Integrator {
     ) {
         let n = self.dim;
         let tab = self.method.tableau();
-        let mut w = self.take_work();
+        let mut w = self.take_work(0);
         let h = (t1 - t0) / nsteps as f64;
         for i in 0..nsteps {
             let t = t0 + i as f64 * h;

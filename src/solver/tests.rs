@@ -722,6 +722,95 @@ fn work_cache_is_reused_across_calls() {
     assert_eq!(p1, p2);
 }
 
+/// `Smooth` with two quadratures: q0' = y0, q1' = y1^2 (= cos^2 t).
+struct SmoothWithIntegrals;
+impl OdeSystem for SmoothWithIntegrals {
+    fn dim(&self) -> usize {
+        3
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        Smooth.rhs(t, y, d)
+    }
+    fn quadratures(&self) -> usize {
+        2
+    }
+    fn rhs_with_quadratures(&self, t: f64, y: &[f64], d: &mut [f64], dq: &mut [f64]) {
+        self.rhs(t, y, d);
+        dq[0] = y[0];
+        dq[1] = y[1] * y[1];
+    }
+}
+
+#[test]
+fn quadratures_integrate_the_states_without_changing_them() {
+    let tol = Tolerance::uniform(1e-8, 1e-10, 3);
+    let (mut plain, mut with_q) = (Integrator::new(3), Integrator::new(3));
+    let (mut y_plain, mut y) = ([1.0, 1.0, 0.0], [1.0, 1.0, 0.0]);
+    let mut q = [0.0, 0.0];
+    for i in 0..10_000 {
+        let (t0, t1) = (i as f64 * 1e-3, (i + 1) as f64 * 1e-3);
+        plain.advance(&Smooth, t0, t1, &mut y_plain, &tol).unwrap();
+        with_q.advance_with_quadratures(&SmoothWithIntegrals, t0, t1, &mut y, &mut q, &tol).unwrap();
+    }
+    // The quadratures stay out of the Newton iteration and the error test: same states, same work.
+    assert_eq!(y_plain.map(f64::to_bits), y.map(f64::to_bits));
+    assert_eq!(plain.stats(), with_q.stats());
+    // Exact integrals of smooth_exact over [0, 10].
+    let t: f64 = 10.0;
+    let q0 = 1.5 * (1.0 - (-t).exp()) + 0.5 * (1.0 - t.cos() - t.sin());
+    let q1 = t / 2.0 + (2.0 * t).sin() / 4.0;
+    // A linear integrand is carried to the stage values exactly: as accurate as the states
+    // (measured 7e-12 absolute; the states' errors are 2e-10).
+    assert!((q[0] - q0).abs() < 1e-10 * q0.abs(), "{} vs {q0}", q[0]);
+    // A nonlinear one keeps the second-order remainder of the last Newton correction,
+    // g''/2 dz^2 per stage (dz ~ 1e-6 from the predictor of a one-iteration stage): measured
+    // 4.3e-7 of the integral, far inside the 0.5 % an energy balance is held to.
+    assert!((q[1] - q1).abs() < 1e-6 * q1.abs(), "{} vs {q1}", q[1]);
+}
+
+/// `StiffLin` with q' = (y0, y1): the integral of a fast transient.
+struct StiffLinWithIntegrals;
+impl OdeSystem for StiffLinWithIntegrals {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        StiffLin { u: 0.0 }.rhs(t, y, d)
+    }
+    fn quadratures(&self) -> usize {
+        2
+    }
+    fn rhs_with_quadratures(&self, t: f64, y: &[f64], d: &mut [f64], dq: &mut [f64]) {
+        self.rhs(t, y, d);
+        dq.copy_from_slice(y);
+    }
+}
+
+#[test]
+fn quadrature_of_a_stiff_transient() {
+    // y1 = e^(-1e6 t) decays within microseconds: its integral 1e-6 is taken on the steps that
+    // resolve the transient; y0's integral is 1 - e^-t + 1e-6 (1 - e^(-1e6 t)).
+    let tol = Tolerance::uniform(1e-6, 1e-10, 2);
+    let mut it = Integrator::new(2);
+    let (mut y, mut q) = ([2.0, 1.0], [0.0, 0.0]);
+    for i in 0..1000 {
+        let (t0, t1) = (i as f64 * 1e-3, (i + 1) as f64 * 1e-3);
+        it.advance_with_quadratures(&StiffLinWithIntegrals, t0, t1, &mut y, &mut q, &tol).unwrap();
+    }
+    let exact = [1.0 - (-1.0f64).exp() + 1e-6, 1e-6];
+    assert!((q[0] - exact[0]).abs() < 1e-6 * exact[0], "{q:?}");
+    assert!((q[1] - exact[1]).abs() < 1e-2 * exact[1], "{q:?}");
+}
+
+#[test]
+fn quadrature_length_is_checked() {
+    let tol = Tolerance::uniform(1e-6, 1e-8, 3);
+    let mut it = Integrator::new(3);
+    let mut y = [1.0, 1.0, 0.0];
+    let err = it.advance_with_quadratures(&SmoothWithIntegrals, 0.0, 1e-3, &mut y, &mut [0.0], &tol);
+    assert!(matches!(err, Err(SolverError { kind: SolverFailure::InvalidArgument(_), .. })), "{err:?}");
+}
+
 // ---------------------------------------------------------------- benchmarks (ignored)
 
 /// A held input as a function of the call index.
