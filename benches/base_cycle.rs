@@ -3,6 +3,8 @@
 //! error against the reference trace (as a fraction of each channel's range), and, run side by
 //! side as the baseline, the same cycle on the plant simulation without the FMI layer.
 //!
+//! A third run per repetition switches on the energy counters (`energy.enabled`) to price them.
+//!
 //! Run: `cargo bench --bench base_cycle`
 
 use std::ffi::CString;
@@ -27,8 +29,9 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// One run through the exported FMI functions; returns the wall time and the outputs per row.
-fn run_fmi(t: &Table) -> (f64, Vec<[f64; 6]>) {
+/// One run through the exported FMI functions, with or without the energy counters; returns the
+/// wall time and the outputs per row.
+fn run_fmi(t: &Table, energy: bool) -> (f64, Vec<[f64; 6]>) {
     let vars = EhaFmu::variables(&0);
     let vr = |n: &str| vars.iter().position(|v| v.name == n).unwrap() as u32;
     let inputs = [vr("motor_speed"), vr("load_force")];
@@ -58,6 +61,8 @@ fn run_fmi(t: &Table) -> (f64, Vec<[f64; 6]>) {
         assert!(!c.is_null());
         let ok = sys::fmi2Status_fmi2OK;
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), ok);
+        let on = [vr("energy.enabled")];
+        assert_eq!(fmi2SetBoolean(c, on.as_ptr(), 1, [energy as i32].as_ptr()), ok);
         assert_eq!(fmi2EnterInitializationMode(c), ok);
         let u0 = [t.rows[0][cs], t.rows[0][cl]];
         assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 2, u0.as_ptr()), ok);
@@ -94,7 +99,8 @@ fn run_direct(t: &Table) -> f64 {
         Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][cl]);
         sim.step(t.rows[k][0] - t.rows[k - 1][0]).unwrap();
         let e = sim.evaluation();
-        sink += signals.iter().map(|s| s.value(&sim.state, &e)).sum::<f64>();
+        let f = sim.power_flows(&e);
+        sink += signals.iter().map(|s| s.value(&sim.state, &e, &f)).sum::<f64>();
     }
     std::hint::black_box(sink);
     start.elapsed().as_secs_f64()
@@ -107,12 +113,16 @@ fn main() {
 
     let mut fmi_times = Vec::new();
     let mut direct_times = Vec::new();
+    let mut energy_times = Vec::new();
     let mut last = Vec::new();
     for _ in 0..REPEATS {
-        let (dt, rows) = run_fmi(&t);
+        let (dt, rows) = run_fmi(&t, false);
         fmi_times.push(dt);
         last = rows;
         direct_times.push(run_direct(&t));
+        let (dt, rows) = run_fmi(&t, true);
+        energy_times.push(dt);
+        assert!(rows == last, "the energy counters changed the outputs");
     }
     let mut errors = Vec::new();
     for (j, name) in OUTPUTS.iter().enumerate() {
@@ -122,7 +132,7 @@ fn main() {
         let worst = r.iter().zip(&last).map(|(a, y)| (a - y[j]).abs() / range).fold(0.0, f64::max);
         errors.push(format!("{name} {worst:.2e}"));
     }
-    let (fmi, direct) = (median(fmi_times), median(direct_times));
+    let (fmi, direct, energy) = (median(fmi_times), median(direct_times), median(energy_times));
     println!("base cycle: {horizon} s simulated at 1 ms steps, rtol 1e-6, median of {REPEATS} runs");
     println!("  through the FMI API: {:.1} ms  -> real-time factor {:.0}x", fmi * 1e3, horizon / fmi);
     println!(
@@ -130,6 +140,12 @@ fn main() {
         direct * 1e3,
         horizon / direct,
         fmi / direct
+    );
+    println!(
+        "  through the FMI API with energy.enabled: {:.1} ms  -> {:.0}x; energy on/off = {:.3}",
+        energy * 1e3,
+        horizon / energy,
+        energy / fmi
     );
     println!("  max error vs reference (fraction of range): {}", errors.join(", "));
 }

@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{d6f2a91a-8cfd-096b-9f8d-5c231ae9d1ee}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{665cbf93-bad9-4cb6-818a-02c57e78b27b}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
@@ -184,232 +187,304 @@
     <ScalarVariable name="P_loss" valueReference="20" description="power dissipated in the oil: leakage and valve flows through their pressure drops, rod and shaft friction" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="d_piston" valueReference="21" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="P_shaft" valueReference="21" description="mechanical power the motor gives the shaft, torque times speed (negative: regenerating)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_hydraulic" valueReference="22" description="hydraulic power of the pumps, their net flows times their pressure rises (negative: they motor)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_cylinder" valueReference="23" description="power of the chamber pressures on the piston (counted from the atmosphere), pressure force times rod velocity" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_load" valueReference="24" description="power the rod gives the external load, load_force v (negative: the load drives the rod)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.P_loss" valueReference="25" description="power lost in pump A: its leakage flow through its pressure rise" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.P_loss" valueReference="26" description="power lost in pump B: its leakage flow through its pressure rise" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft.P_loss" valueReference="27" description="power lost to the pumps&apos; friction torques on the shaft (viscous and effects)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_valve_A.P_loss" valueReference="28" description="power lost throttling in check valve A" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_valve_B.P_loss" valueReference="29" description="power lost throttling in check valve B" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_valve_A.P_loss" valueReference="30" description="power lost throttling in relief valve A" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_valve_B.P_loss" valueReference="31" description="power lost throttling in relief valve B" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.P_loss" valueReference="32" description="power lost in the cylinder: rod friction (viscous and effects), leakage across the piston and past the rod seal" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_stops.P_loss" valueReference="33" description="power the end stops&apos; damping dissipates (in the stops, not in the oil)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.enabled" valueReference="34" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 8 % of the run time; the powers and losses are outputs either way" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_supplied" valueReference="35" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_delivered" valueReference="36" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_loss" valueReference="37" description="power dissipated in all components" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_stored" valueReference="38" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.eta_cycle" valueReference="39" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_supplied" valueReference="40" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_regenerated" valueReference="41" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_delivered" valueReference="42" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_assisted" valueReference="43" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_loss" valueReference="44" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_piston" valueReference="45" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_rod" valueReference="22" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="d_rod" valueReference="46" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke" valueReference="23" description="cylinder stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="stroke" valueReference="47" description="cylinder stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_A0" valueReference="24" description="dead volume of chamber A with its hose" causality="parameter" variability="fixed">
+    <ScalarVariable name="V_A0" valueReference="48" description="dead volume of chamber A with its hose" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_B0" valueReference="25" description="dead volume of chamber B with its hose" causality="parameter" variability="fixed">
+    <ScalarVariable name="V_B0" valueReference="49" description="dead volume of chamber B with its hose" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="26" description="moving mass of rod, piston and load" causality="parameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="50" description="moving mass of rod, piston and load" causality="parameter" variability="fixed">
       <Real unit="kg" start="100.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_visc" valueReference="27" description="viscous friction coefficient of the cylinder" causality="parameter" variability="fixed">
+    <ScalarVariable name="b_visc" valueReference="51" description="viscous friction coefficient of the cylinder" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="3000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_end" valueReference="28" description="end-stop stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_end" valueReference="52" description="end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="b_end" valueReference="29" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="b_end" valueReference="53" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="20000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="30" description="initial rod position (0 = fully retracted)" causality="parameter" variability="fixed">
+    <ScalarVariable name="x0" valueReference="54" description="initial rod position (0 = fully retracted)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_A_rev" valueReference="31" description="displacement of pump A per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="D_A_rev" valueReference="55" description="displacement of pump A per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.303e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_B_rev" valueReference="32" description="displacement of pump B per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="D_B_rev" valueReference="56" description="displacement of pump B per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="9.35e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_leak_A" valueReference="33" description="laminar leakage coefficient of pump A" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_leak_A" valueReference="57" description="laminar leakage coefficient of pump A" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_leak_B" valueReference="34" description="laminar leakage coefficient of pump B" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_leak_B" valueReference="58" description="laminar leakage coefficient of pump B" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_pump" valueReference="35" description="viscous torque coefficient of the pump shaft" causality="parameter" variability="fixed">
+    <ScalarVariable name="B_pump" valueReference="59" description="viscous torque coefficient of the pump shaft" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="36" description="effective bulk modulus of the oil" causality="parameter" variability="fixed">
+    <ScalarVariable name="beta" valueReference="60" description="effective bulk modulus of the oil" causality="parameter" variability="fixed">
       <Real unit="Pa" start="800000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_acc" valueReference="37" description="accumulator gas volume at precharge" causality="parameter" variability="fixed">
+    <ScalarVariable name="V_acc" valueReference="61" description="accumulator gas volume at precharge" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_pre" valueReference="38" description="accumulator precharge pressure (absolute)" causality="parameter" variability="fixed">
+    <ScalarVariable name="p_pre" valueReference="62" description="accumulator precharge pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="400000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_poly" valueReference="39" description="polytropic exponent of the accumulator gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="n_poly" valueReference="63" description="polytropic exponent of the accumulator gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_R0" valueReference="40" description="initial accumulator pressure (absolute)" causality="parameter" variability="fixed">
+    <ScalarVariable name="p_R0" valueReference="64" description="initial accumulator pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cv_crack" valueReference="41" description="cracking pressure of the check valves" causality="parameter" variability="fixed">
+    <ScalarVariable name="cv_crack" valueReference="65" description="cracking pressure of the check valves" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_cv" valueReference="42" description="flow gain of the check valves above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_cv" valueReference="66" description="flow gain of the check valves above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rv_set" valueReference="43" description="relief valve setting above the accumulator pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="rv_set" valueReference="67" description="relief valve setting above the accumulator pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_rv" valueReference="44" description="flow gain of the relief valves above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="K_rv" valueReference="68" description="flow gain of the relief valves above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_coulomb.enabled" valueReference="45" description="switches on the effect: Coulomb friction of the cylinder seals" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_coulomb.enabled" valueReference="69" description="switches on the effect: Coulomb friction of the cylinder seals" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_coulomb.F_c" valueReference="46" description="Coulomb friction force of the cylinder" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_coulomb.F_c" valueReference="70" description="Coulomb friction force of the cylinder" causality="parameter" variability="tunable">
       <Real unit="N" start="300.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_coulomb.v_c" valueReference="47" description="velocity that smooths the sign of the Coulomb force" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_coulomb.v_c" valueReference="71" description="velocity that smooths the sign of the Coulomb force" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_coulomb.F" valueReference="48" description="Coulomb friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder_coulomb.F" valueReference="72" description="Coulomb friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_stribeck.enabled" valueReference="49" description="switches on the effect: Stribeck (breakaway) friction of the cylinder" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_stribeck.enabled" valueReference="73" description="switches on the effect: Stribeck (breakaway) friction of the cylinder" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_stribeck.F_s" valueReference="50" description="Stribeck (breakaway) excess force of the cylinder" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_stribeck.F_s" valueReference="74" description="Stribeck (breakaway) excess force of the cylinder" causality="parameter" variability="tunable">
       <Real unit="N" start="200.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_stribeck.v_s" valueReference="51" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_stribeck.v_s" valueReference="75" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.005" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_stribeck.v_c" valueReference="52" description="velocity that smooths the sign of the Stribeck force" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_stribeck.v_c" valueReference="76" description="velocity that smooths the sign of the Stribeck force" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_stribeck.F" valueReference="53" description="Stribeck friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder_stribeck.F" valueReference="77" description="Stribeck friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_pressure_friction.enabled" valueReference="54" description="switches on the effect: seal friction proportional to the chamber pressures" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_pressure_friction.enabled" valueReference="78" description="switches on the effect: seal friction proportional to the chamber pressures" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_pressure_friction.k_pf" valueReference="55" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_pressure_friction.k_pf" valueReference="79" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
       <Real unit="N/Pa" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_pressure_friction.v_c" valueReference="56" description="velocity that smooths the sign of the force" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder_pressure_friction.v_c" valueReference="80" description="velocity that smooths the sign of the force" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_pressure_friction.F" valueReference="57" description="pressure-dependent seal friction on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder_pressure_friction.F" valueReference="81" description="pressure-dependent seal friction on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_piston_leakage.enabled" valueReference="58" description="switches on the effect: internal leakage across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="cross_piston_leakage.enabled" valueReference="82" description="switches on the effect: internal leakage across the piston" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_piston_leakage.K_i" valueReference="59" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="cross_piston_leakage.K_i" valueReference="83" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="2e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_piston_leakage.q" valueReference="60" description="leakage flow across the piston, A to B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cross_piston_leakage.q" valueReference="84" description="leakage flow across the piston, A to B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod_seal_leakage.enabled" valueReference="61" description="switches on the effect: external leakage past the rod seal" causality="parameter" variability="tunable">
+    <ScalarVariable name="rod_seal_leakage.enabled" valueReference="85" description="switches on the effect: external leakage past the rod seal" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="rod_seal_leakage.K_e" valueReference="62" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+    <ScalarVariable name="rod_seal_leakage.K_e" valueReference="86" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rod_seal_leakage.q" valueReference="63" description="oil lost past the rod seal from chamber B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="rod_seal_leakage.q" valueReference="87" description="oil lost past the rod seal from chamber B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_coulomb_torque.enabled" valueReference="64" description="switches on the effect: Coulomb friction torque of the pumps" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_coulomb_torque.enabled" valueReference="88" description="switches on the effect: Coulomb friction torque of the pumps" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_coulomb_torque.T_c" valueReference="65" description="Coulomb friction torque of the pump shaft" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_coulomb_torque.T_c" valueReference="89" description="Coulomb friction torque of the pump shaft" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.3" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_coulomb_torque.w_c" valueReference="66" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_coulomb_torque.w_c" valueReference="90" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_coulomb_torque.T" valueReference="67" description="Coulomb friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_coulomb_torque.T" valueReference="91" description="Coulomb friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_pressure_torque.enabled" valueReference="68" description="switches on the effect: pump friction torque proportional to the pressure load" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_pressure_torque.enabled" valueReference="92" description="switches on the effect: pump friction torque proportional to the pressure load" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_pressure_torque.c_p" valueReference="69" description="friction torque as a fraction of the ideal pump torques" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_pressure_torque.c_p" valueReference="93" description="friction torque as a fraction of the ideal pump torques" causality="parameter" variability="tunable">
       <Real unit="1" start="0.05" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_pressure_torque.w_c" valueReference="70" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_pressure_torque.w_c" valueReference="94" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_pressure_torque.T" valueReference="71" description="pressure-dependent friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_pressure_torque.T" valueReference="95" description="pressure-dependent friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="entrained_air.enabled" valueReference="72" description="switches on the effect: entrained air in the oil (Nykanen bulk modulus)" causality="parameter" variability="tunable">
+    <ScalarVariable name="entrained_air.enabled" valueReference="96" description="switches on the effect: entrained air in the oil (Nykanen bulk modulus)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="entrained_air.X0" valueReference="73" description="volume fraction of free air at atmospheric pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="entrained_air.X0" valueReference="97" description="volume fraction of free air at atmospheric pressure" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.99"/>
     </ScalarVariable>
-    <ScalarVariable name="entrained_air.beta_A" valueReference="74" description="effective bulk modulus in chamber A (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="entrained_air.beta_A" valueReference="98" description="effective bulk modulus in chamber A (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="entrained_air.beta_B" valueReference="75" description="effective bulk modulus in chamber B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="entrained_air.beta_B" valueReference="99" description="effective bulk modulus in chamber B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulent_pump_leakage.enabled" valueReference="76" description="switches on the effect: turbulent (square-root) leakage of the pumps" causality="parameter" variability="tunable">
+    <ScalarVariable name="turbulent_pump_leakage.enabled" valueReference="100" description="switches on the effect: turbulent (square-root) leakage of the pumps" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulent_pump_leakage.K_t" valueReference="77" description="turbulent leakage coefficient of each pump" causality="parameter" variability="tunable">
+    <ScalarVariable name="turbulent_pump_leakage.K_t" valueReference="101" description="turbulent leakage coefficient of each pump" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="1.5e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulent_pump_leakage.q_A" valueReference="78" description="turbulent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="turbulent_pump_leakage.q_A" valueReference="102" description="turbulent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulent_pump_leakage.q_B" valueReference="79" description="turbulent leakage of pump B to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="turbulent_pump_leakage.q_B" valueReference="103" description="turbulent leakage of pump B to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_dependent_leakage.enabled" valueReference="80" description="switches on the effect: pump leakage growing with shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="speed_dependent_leakage.enabled" valueReference="104" description="switches on the effect: pump leakage growing with shaft speed" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_dependent_leakage.C2" valueReference="81" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="speed_dependent_leakage.C2" valueReference="105" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_dependent_leakage.q_A" valueReference="82" description="speed-dependent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="speed_dependent_leakage.q_A" valueReference="106" description="speed-dependent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_dependent_leakage.q_B" valueReference="83" description="speed-dependent leakage of pump B to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="speed_dependent_leakage.q_B" valueReference="107" description="speed-dependent leakage of pump B to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.enabled" valueReference="84" description="switches on the effect: oil heated by the losses thins (ASTM D341): more leakage, less viscous friction" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.enabled" valueReference="108" description="switches on the effect: oil heated by the losses thins (ASTM D341): more leakage, less viscous friction" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.inv_C" valueReference="85" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.inv_C" valueReference="109" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.R_th" valueReference="86" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.R_th" valueReference="110" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.T_sur" valueReference="87" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.T_sur" valueReference="111" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.T0" valueReference="88" description="initial oil temperature, at which the plant&apos;s leakage and viscous friction coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.T0" valueReference="112" description="initial oil temperature, at which the plant&apos;s leakage and viscous friction coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.nu_40" valueReference="89" description="kinematic viscosity of the oil at 40 degC (datasheet)" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.nu_40" valueReference="113" description="kinematic viscosity of the oil at 40 degC (datasheet)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.nu_100" valueReference="90" description="kinematic viscosity of the oil at 100 degC (datasheet)" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermal_viscosity.nu_100" valueReference="114" description="kinematic viscosity of the oil at 100 degC (datasheet)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.q_A" valueReference="91" description="change of the laminar leakage of pump A with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal_viscosity.q_A" valueReference="115" description="change of the laminar leakage of pump A with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.q_B" valueReference="92" description="change of the laminar leakage of pump B with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal_viscosity.q_B" valueReference="116" description="change of the laminar leakage of pump B with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.F" valueReference="93" description="change of the cylinder&apos;s viscous friction with the oil&apos;s viscosity, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal_viscosity.F" valueReference="117" description="change of the cylinder&apos;s viscous friction with the oil&apos;s viscosity, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.T_visc" valueReference="94" description="change of the shaft&apos;s viscous torque with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal_viscosity.T_visc" valueReference="118" description="change of the shaft&apos;s viscous torque with the oil&apos;s viscosity (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal_viscosity.T_oil" valueReference="95" description="oil temperature (the effect&apos;s state; its initial value when the effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal_viscosity.T_oil" valueReference="119" description="oil temperature (the effect&apos;s state; its initial value when the effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="96" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="120" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -434,24 +509,47 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
-      <Unknown index="49"/>
-      <Unknown index="54"/>
-      <Unknown index="58"/>
-      <Unknown index="61"/>
-      <Unknown index="64"/>
-      <Unknown index="68"/>
-      <Unknown index="72"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="73"/>
+      <Unknown index="78"/>
+      <Unknown index="82"/>
+      <Unknown index="85"/>
+      <Unknown index="88"/>
       <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -473,24 +571,47 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
-      <Unknown index="49"/>
-      <Unknown index="54"/>
-      <Unknown index="58"/>
-      <Unknown index="61"/>
-      <Unknown index="64"/>
-      <Unknown index="68"/>
-      <Unknown index="72"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="73"/>
+      <Unknown index="78"/>
+      <Unknown index="82"/>
+      <Unknown index="85"/>
+      <Unknown index="88"/>
       <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,10 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::components::params::{Bound, Fit, ParamSpec};
 use crate::effects::LIBRARY;
+use crate::energy::EnergyOutput;
 use crate::fmi::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
 use crate::plant::signals::{Input, Signal, INPUTS, SIGNALS};
 use crate::plant::simulation::{Simulation, DEFAULT_RTOL};
-use crate::plant::{Drive, Evaluation, PlantParams};
+use crate::plant::{Drive, Evaluation, PlantParams, PowerFlows};
 
 /// The built-in variants (modelIdentifier, modelName, description); a variant is its index here.
 const VARIANTS: &[(&str, &str, &str)] = &[
@@ -37,6 +38,8 @@ fn drive_of(variant: usize) -> Drive {
 enum Binding {
     Input(Input),
     Signal(Signal),
+    Energy(EnergyOutput),
+    EnergyEnabled,
     PlantParam(usize),
     EffectEnabled(usize),
     EffectParam(usize, usize),
@@ -54,6 +57,8 @@ fn bindings(drive: Drive) -> Vec<Binding> {
     let mut b: Vec<Binding> =
         INPUTS.iter().filter(|i| i.exists_for(drive)).map(|i| Binding::Input(i.input)).collect();
     b.extend(SIGNALS.iter().filter(|s| s.exists_for(drive)).map(|s| Binding::Signal(s.signal)));
+    b.push(Binding::EnergyEnabled);
+    b.extend(EnergyOutput::all().map(Binding::Energy));
     b.extend(
         PlantParams::SPECS
             .iter()
@@ -110,6 +115,27 @@ fn describe(binding: Binding) -> Variable {
             let s = SIGNALS.iter().find(|s| s.signal == sig).expect("every signal is declared");
             real(s.name.into(), Output, Continuous, s.unit, s.description.into(), None)
         }
+        Binding::Energy(o) => {
+            let (name, unit, description) = o.describe();
+            let description = match o {
+                EnergyOutput::Integral(_) | EnergyOutput::Stored | EnergyOutput::CycleEfficiency => {
+                    format!("{description} (0 unless energy.enabled)")
+                }
+                _ => description.into(),
+            };
+            real(name, Output, Continuous, unit, description, None)
+        }
+        Binding::EnergyEnabled => Variable {
+            name: "energy.enabled".into(),
+            var_type: VarType::Boolean,
+            causality: Parameter,
+            variability: Fixed,
+            unit: None,
+            description: "integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 8 % of the run time; the powers and losses are outputs either way".into(),
+            start: Some(0.0),
+            min: None,
+            max: None,
+        },
         Binding::PlantParam(i) => {
             let s = &PlantParams::SPECS[i];
             param(s.name.into(), Fixed, s)
@@ -174,21 +200,24 @@ pub struct EhaFmu {
     rtol: f64,
     /// The plant evaluated at the current state and inputs, for outputs; cleared on any change.
     #[serde(skip)]
-    evaluation: std::cell::Cell<Option<Evaluation>>,
+    evaluation: std::cell::OnceCell<Evaluation>,
+    #[serde(skip)]
+    power_flows: std::cell::OnceCell<PowerFlows>,
 }
 
 impl EhaFmu {
     fn changed(&mut self) {
-        self.evaluation.set(None);
+        self.evaluation.take();
+        self.power_flows.take();
     }
 
-    fn evaluation(&self) -> Evaluation {
-        if let Some(e) = self.evaluation.get() {
-            return e;
-        }
-        let e = self.sim.evaluation();
-        self.evaluation.set(Some(e));
-        e
+    /// Lent, not copied: outputs are read one by one, many per step.
+    fn evaluation(&self) -> &Evaluation {
+        self.evaluation.get_or_init(|| self.sim.evaluation())
+    }
+
+    fn power_flows(&self) -> &PowerFlows {
+        self.power_flows.get_or_init(|| self.sim.power_flows(self.evaluation()))
     }
 
     pub fn simulation(&self) -> &Simulation {
@@ -217,6 +246,7 @@ impl FmuModel for EhaFmu {
             sim: Simulation::new(drive),
             rtol: DEFAULT_RTOL,
             evaluation: Default::default(),
+            power_flows: Default::default(),
         }
     }
 
@@ -258,13 +288,14 @@ impl FmuModel for EhaFmu {
         let plant = &self.sim.plant;
         match self.bindings[index] {
             Binding::Input(i) => i.get(&self.sim.inputs),
-            Binding::Signal(s) => s.value(&self.sim.state, &self.evaluation()),
+            Binding::Signal(s) => s.value(&self.sim.state, self.evaluation(), self.power_flows()),
+            Binding::Energy(o) => o.value(&self.sim.energy, self.power_flows().totals()),
             Binding::PlantParam(i) => plant.params.get(i),
             Binding::EffectParam(e, k) => plant.effects[e].values[k],
             Binding::EffectOutput(e, k) => self.sim.effect_output(e, k),
             Binding::EffectState(e, k) => self.sim.effect_state(e, k),
             Binding::Rtol => self.rtol,
-            Binding::EffectEnabled(_) => f64::NAN,
+            Binding::EffectEnabled(_) | Binding::EnergyEnabled => f64::NAN,
         }
     }
 
@@ -282,8 +313,10 @@ impl FmuModel for EhaFmu {
             Binding::Rtol if value > 0.0 && value < 1.0 => Ok(()),
             Binding::Rtol => Err(format!("solver.rtol = {value} must lie in (0, 1)")),
             Binding::Signal(_)
+            | Binding::Energy(_)
             | Binding::EffectOutput(..)
             | Binding::EffectState(..)
+            | Binding::EnergyEnabled
             | Binding::EffectEnabled(_) => Err(format!("{} cannot be set", name())),
         }
     }
@@ -296,8 +329,10 @@ impl FmuModel for EhaFmu {
             Binding::EffectParam(e, k) => self.sim.plant.effects[e].values[k] = value,
             Binding::Rtol => self.rtol = value,
             Binding::Signal(_)
+            | Binding::Energy(_)
             | Binding::EffectOutput(..)
             | Binding::EffectState(..)
+            | Binding::EnergyEnabled
             | Binding::EffectEnabled(_) => {}
         }
         self.changed();
@@ -306,7 +341,7 @@ impl FmuModel for EhaFmu {
 
     fn check_boolean(&self, index: usize, _value: bool) -> Result<(), String> {
         match self.bindings[index] {
-            Binding::EffectEnabled(_) => Ok(()),
+            Binding::EffectEnabled(_) | Binding::EnergyEnabled => Ok(()),
             b => Err(format!("{} is not a Boolean", describe(b).name)),
         }
     }
@@ -314,6 +349,7 @@ impl FmuModel for EhaFmu {
     fn get_boolean(&self, index: usize) -> bool {
         match self.bindings[index] {
             Binding::EffectEnabled(e) => self.sim.plant.effects[e].enabled,
+            Binding::EnergyEnabled => self.sim.energy_enabled,
             _ => false,
         }
     }
@@ -321,6 +357,7 @@ impl FmuModel for EhaFmu {
     fn set_boolean(&mut self, index: usize, value: bool) -> Result<(), String> {
         match self.bindings[index] {
             Binding::EffectEnabled(e) => self.sim.set_effect_enabled(e, value),
+            Binding::EnergyEnabled => self.sim.energy_enabled = value,
             b => return Err(format!("{} is not a Boolean", describe(b).name)),
         }
         self.changed();

@@ -5,6 +5,7 @@
 //! - [`effects`]: the switchable effect library, one file per effect;
 //! - [`plant`]: the reference plant that connects them, and its simulation in time;
 //! - [`solver`]: the embedded stiff integrator, generic;
+//! - [`energy`]: the energy accounting every plant reports, named once;
 //! - [`fmi`]: the FMI 2.0 Co-Simulation layer, generic over [`fmi::FmuModel`];
 //! - [`network`]: plants described in a file: the component library, the network, the format;
 //! - [`eha_fmu`], [`network_fmu`]: the bridges that present either as an FMU (variants,
@@ -13,6 +14,7 @@
 pub mod components;
 pub mod effects;
 pub mod eha_fmu;
+pub mod energy;
 pub mod fmi;
 pub mod model;
 pub mod network;

@@ -8,7 +8,7 @@ use crate::components::params::{Bound, Fit, ParamSpec};
 use crate::fmi::{Annotation, Causality, VarType, Variability, Variable};
 use crate::network::library::{TermKind, TYPES};
 use crate::network::simulation::Simulation;
-use crate::network::system::{energy, EnergyOutput, Evaluation, Layout, ENERGIES, FLUID, THERMAL};
+use crate::network::system::{energy, EnergyOutput, Evaluation, Layout, FLUID, THERMAL};
 use crate::network::Network;
 
 /// What a value reference stands for.
@@ -32,14 +32,6 @@ pub enum Binding {
     Rtol,
 }
 
-const ENERGY_OUTPUTS: &[(EnergyOutput, &str, &str, &str)] = &[
-    (EnergyOutput::PowerSupplied, "P_supplied", "W", "power the drives supply (negative: regenerating)"),
-    (EnergyOutput::PowerDelivered, "P_delivered", "W", "power delivered to external loads (negative: the loads drive)"),
-    (EnergyOutput::PowerLoss, "P_loss", "W", "power dissipated in all components"),
-    (EnergyOutput::Stored, "E_stored", "J", "energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss"),
-    (EnergyOutput::CycleEfficiency, "eta_cycle", "1", "cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases"),
-];
-
 pub fn bindings(net: &Network) -> Vec<Binding> {
     let mut b = Vec::new();
     for (ci, c) in net.components.iter().enumerate() {
@@ -53,8 +45,7 @@ pub fn bindings(net: &Network) -> Vec<Binding> {
         b.extend((0..TYPES[c.ty].outputs.len()).map(|k| Binding::Output(ci, k)));
         b.push(Binding::Loss(ci));
     }
-    b.extend(ENERGY_OUTPUTS.iter().map(|e| Binding::Energy(e.0)));
-    b.extend((0..ENERGIES.len()).map(|k| Binding::Energy(EnergyOutput::Integral(k))));
+    b.extend(EnergyOutput::all().map(Binding::Energy));
     for (ci, c) in net.components.iter().enumerate() {
         b.extend((0..TYPES[c.ty].params.len()).map(|i| Binding::Param(ci, i)));
         for (t, setting) in c.terms.iter().enumerate() {
@@ -183,12 +174,9 @@ pub fn describe(net: &Network, b: Binding) -> Variable {
             format!("power dissipated in {}", net.components[ci].name),
             None,
         ),
-        Binding::Energy(EnergyOutput::Integral(k)) => {
-            real(format!("energy.{}", ENERGIES[k].0), Causality::Output, "J", ENERGIES[k].1.into(), None)
-        }
         Binding::Energy(o) => {
-            let (_, name, unit, description) = ENERGY_OUTPUTS.iter().find(|e| e.0 == o).expect("declared");
-            real(format!("energy.{name}"), Causality::Output, unit, (*description).into(), None)
+            let (name, unit, description) = o.describe();
+            real(name, Causality::Output, unit, description.into(), None)
         }
         Binding::Fluid(i) => param_var(format!("fluid.{}", FLUID[i].name), Variability::Fixed, &FLUID[i], net.fluid[i]),
         Binding::Thermal(i) => {

@@ -59,6 +59,15 @@ impl EndStops {
             0.0
         }
     }
+
+    /// Power the stops' damping dissipates, W (b v^2 in contact, else zero).
+    pub fn damping_power(&self, x: f64, v: f64) -> f64 {
+        if x < 0.0 || x > self.stroke {
+            self.damping * v * v
+        } else {
+            0.0
+        }
+    }
 }
 
 #[cfg(test)]

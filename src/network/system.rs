@@ -53,41 +53,12 @@ pub const FLUID: &[ParamSpec] = &[
 /// returns to a tank at atmospheric pressure carries no power away.
 pub const P_ATM: f64 = 1e5;
 
-/// The energy integrals every network carries (states after the components'), J: what drives
-/// supplied and got back, what external loads took and gave, and what the components lost.
-pub const ENERGIES: &[(&str, &str)] = &[
-    ("E_supplied", "energy the drives supplied while motoring"),
-    ("E_regenerated", "energy the drives took back while regenerating"),
-    ("E_delivered", "energy delivered to external loads (resistive phases)"),
-    ("E_assisted", "energy external loads gave to the plant (assistive phases)"),
-    ("E_loss", "energy dissipated in the components"),
-];
-
-/// The plant's energy accounting.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum EnergyOutput {
-    PowerSupplied,
-    PowerDelivered,
-    PowerLoss,
-    /// One of `system::ENERGIES`.
-    Integral(usize),
-    Stored,
-    CycleEfficiency,
-}
+pub use crate::energy::{EnergyOutput, ENERGIES};
 
 /// An energy output from the energy integrals `E` (in the order of `ENERGIES`) and the evaluation.
 pub fn energy(o: EnergyOutput, e_int: &[f64], e: &Evaluation) -> f64 {
     let (supplied, delivered, loss) = e.totals();
-    let [sup, regen, del, assist, lost] = [e_int[0], e_int[1], e_int[2], e_int[3], e_int[4]];
-    match o {
-        EnergyOutput::PowerSupplied => supplied,
-        EnergyOutput::PowerDelivered => delivered,
-        EnergyOutput::PowerLoss => loss,
-        EnergyOutput::Integral(k) => e_int[k],
-        EnergyOutput::Stored => sup - regen - del + assist - lost,
-        EnergyOutput::CycleEfficiency if sup + assist > 0.0 => (del + regen) / (sup + assist),
-        EnergyOutput::CycleEfficiency => 0.0,
-    }
+    o.value(e_int, crate::energy::Powers { supplied, delivered, loss })
 }
 
 /// The optional lumped thermal model (`[thermal]`): the oil and the steel share one temperature,

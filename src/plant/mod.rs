@@ -34,6 +34,20 @@ pub mod state {
     pub const W: usize = 5;
 }
 
+/// Indices into `PowerFlows::losses`: where the plant dissipates power.
+pub mod loss {
+    pub const PUMP_A: usize = 0;
+    pub const PUMP_B: usize = 1;
+    pub const SHAFT: usize = 2;
+    pub const CHECK_VALVE_A: usize = 3;
+    pub const CHECK_VALVE_B: usize = 4;
+    pub const RELIEF_VALVE_A: usize = 5;
+    pub const RELIEF_VALVE_B: usize = 6;
+    pub const CYLINDER: usize = 7;
+    pub const END_STOPS: usize = 8;
+    pub const COUNT: usize = 9;
+}
+
 /// What drives the pump shaft.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Drive {
@@ -105,11 +119,37 @@ pub struct Evaluation {
     pub f_end: f64,
     /// Torque the pumps take from the shaft (SPEC's motor_torque, T_shaft).
     pub t_shaft: f64,
+    /// The part of `t_shaft` that is friction (viscous and effects), N m.
+    pub t_friction: f64,
     /// Power dissipated in the oil: throttling in leaks and valves, friction of rod and shaft, W.
     pub p_loss: f64,
     /// dx/dt for SPEC's states (the last entry only for the torque drive); the effects' states
     /// have theirs from `Plant::derivatives`.
     pub derivative: [f64; 6],
+}
+
+/// Where the power goes at one instant, W: computed from an evaluation only where it is asked
+/// for (outputs, energy counters), so the plain rhs does not pay for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PowerFlows {
+    /// The motor gives the shaft, T w (negative: the shaft drives the motor).
+    pub shaft: f64,
+    /// The pumps' hydraulic power: their net flows times their pressure rises.
+    pub hydraulic: f64,
+    /// The chamber pressures on the piston, counted from the atmosphere, F_p v.
+    pub cylinder: f64,
+    /// The rod gives the external load, load_force v (negative: the load drives).
+    pub load: f64,
+    /// Each part's dissipated power (indices in `loss`): the oil's `p_loss` split by where it
+    /// arises, and the end stops' damping, which heats the stops rather than the oil.
+    pub losses: [f64; loss::COUNT],
+}
+
+impl PowerFlows {
+    /// The powers of the energy accounting: the motor supplies, the load takes, the parts lose.
+    pub fn totals(&self) -> crate::energy::Powers {
+        crate::energy::Powers { supplied: self.shaft, delivered: self.load, loss: self.losses.iter().sum() }
+    }
 }
 
 impl Plant {
@@ -220,8 +260,10 @@ impl Plant {
         let t_shaft = c.pump_a.ideal_torque(p_a - p_r) - c.pump_b.ideal_torque(p_b - p_r)
             + motor::viscous_torque(p.B_pump, w)
             + terms.pump_torque;
+        let t_friction = motor::viscous_torque(p.B_pump, w) + terms.pump_torque;
         // Every term is a flow times the pressure it falls through, or a friction times its speed
-        // (the end stops' damping is left out: it heats the stops, not the oil).
+        // (the end stops' damping is left out: it heats the stops, not the oil). The same terms,
+        // apart, are `PowerFlows::losses`.
         let p_loss = q_leak_a * (p_a - p_r)
             + q_leak_b * (p_b - p_r)
             + q_check_a * (p_r - p_a)
@@ -269,14 +311,50 @@ impl Plant {
             f_friction,
             f_end,
             t_shaft,
+            t_friction,
             p_loss,
             derivative: d,
         }
     }
 
-    /// dy/dt at state `y` with inputs `u`: SPEC's states, then those of the enabled effects.
+    /// Where the power goes at state `y` with inputs `u`, from the evaluation `e` there.
+    pub fn power_flows(&self, c: &Circuit, y: &[f64], u: &Inputs, e: &Evaluation) -> PowerFlows {
+        use state::*;
+        let (x, v, p_a, p_b, p_r, w) = (y[X], y[V], y[P_A], y[P_B], e.p_r, e.w);
+        let mut losses = [0.0; loss::COUNT];
+        losses[loss::PUMP_A] = e.q_leak_a * (p_a - p_r);
+        losses[loss::PUMP_B] = e.q_leak_b * (p_b - p_r);
+        losses[loss::SHAFT] = e.t_friction * w;
+        losses[loss::CHECK_VALVE_A] = e.q_check_a * (p_r - p_a);
+        losses[loss::CHECK_VALVE_B] = e.q_check_b * (p_r - p_b);
+        losses[loss::RELIEF_VALVE_A] = e.q_relief_a * (p_a - p_r);
+        losses[loss::RELIEF_VALVE_B] = e.q_relief_b * (p_b - p_r);
+        // Oil lost past the rod seal leaves at chamber B's pressure above the atmosphere.
+        losses[loss::CYLINDER] = e.f_friction * v + e.q_internal * (p_a - p_b) + e.q_external * (p_b - P_ATM);
+        losses[loss::END_STOPS] = c.end_stops.damping_power(x, v);
+        PowerFlows {
+            shaft: match self.drive {
+                Drive::Speed => e.t_shaft * w,
+                Drive::Torque => u.motor_torque * w,
+            },
+            hydraulic: e.q_pump_a * (p_a - p_r) + e.q_pump_b * (p_r - p_b),
+            cylinder: c.cylinder.pressure_force(p_a, p_b, P_ATM) * v,
+            load: u.load_force * v,
+            losses,
+        }
+    }
+
+    /// dy/dt at state `y` with inputs `u`: SPEC's states, then those of the enabled effects; and,
+    /// unless `energy_rates` is empty, d/dt of the energy integrals (`energy::rates`).
     #[inline]
-    pub fn derivatives(&self, c: &Circuit, y: &[f64], u: &Inputs, dydt: &mut [f64]) {
+    pub fn derivatives(
+        &self,
+        c: &Circuit,
+        y: &[f64],
+        u: &Inputs,
+        dydt: &mut [f64],
+        energy_rates: &mut [f64],
+    ) {
         let e = self.evaluate(c, y, u);
         let n = self.n_base_states();
         dydt[..n].copy_from_slice(&e.derivative[..n]);
@@ -289,6 +367,9 @@ impl Plant {
                 effect.rates(values, x, &op, e.p_loss, dxdt);
                 slot += k;
             }
+        }
+        if !energy_rates.is_empty() {
+            energy_rates.copy_from_slice(&crate::energy::rates(self.power_flows(c, y, u, &e).totals()));
         }
     }
 

@@ -1,7 +1,7 @@
 //! The plant's observable signals: the contract outputs of SPEC.md and the flows and forces that
 //! show which part does what. Declared once here; the FMU's outputs come from this table.
 
-use super::{state, Drive, Evaluation};
+use super::{loss, state, Drive, Evaluation, PowerFlows};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Signal {
@@ -25,6 +25,12 @@ pub enum Signal {
     FFriction,
     FEnd,
     PLoss,
+    PShaft,
+    PHydraulic,
+    PCylinder,
+    PLoad,
+    /// A part's dissipated power (an index of `plant::loss`).
+    Loss(usize),
 }
 
 pub struct SignalSpec {
@@ -111,6 +117,64 @@ pub const SIGNALS: &[SignalSpec] = &[
         "W",
         "power dissipated in the oil: leakage and valve flows through their pressure drops, rod and shaft friction",
     ),
+    both(
+        Signal::PShaft,
+        "P_shaft",
+        "W",
+        "mechanical power the motor gives the shaft, torque times speed (negative: regenerating)",
+    ),
+    both(
+        Signal::PHydraulic,
+        "P_hydraulic",
+        "W",
+        "hydraulic power of the pumps, their net flows times their pressure rises (negative: they motor)",
+    ),
+    both(
+        Signal::PCylinder,
+        "P_cylinder",
+        "W",
+        "power of the chamber pressures on the piston (counted from the atmosphere), pressure force times rod velocity",
+    ),
+    both(
+        Signal::PLoad,
+        "P_load",
+        "W",
+        "power the rod gives the external load, load_force v (negative: the load drives the rod)",
+    ),
+    both(
+        Signal::Loss(loss::PUMP_A),
+        "pump_A.P_loss",
+        "W",
+        "power lost in pump A: its leakage flow through its pressure rise",
+    ),
+    both(
+        Signal::Loss(loss::PUMP_B),
+        "pump_B.P_loss",
+        "W",
+        "power lost in pump B: its leakage flow through its pressure rise",
+    ),
+    both(
+        Signal::Loss(loss::SHAFT),
+        "shaft.P_loss",
+        "W",
+        "power lost to the pumps' friction torques on the shaft (viscous and effects)",
+    ),
+    both(Signal::Loss(loss::CHECK_VALVE_A), "check_valve_A.P_loss", "W", "power lost throttling in check valve A"),
+    both(Signal::Loss(loss::CHECK_VALVE_B), "check_valve_B.P_loss", "W", "power lost throttling in check valve B"),
+    both(Signal::Loss(loss::RELIEF_VALVE_A), "relief_valve_A.P_loss", "W", "power lost throttling in relief valve A"),
+    both(Signal::Loss(loss::RELIEF_VALVE_B), "relief_valve_B.P_loss", "W", "power lost throttling in relief valve B"),
+    both(
+        Signal::Loss(loss::CYLINDER),
+        "cylinder.P_loss",
+        "W",
+        "power lost in the cylinder: rod friction (viscous and effects), leakage across the piston and past the rod seal",
+    ),
+    both(
+        Signal::Loss(loss::END_STOPS),
+        "end_stops.P_loss",
+        "W",
+        "power the end stops' damping dissipates (in the stops, not in the oil)",
+    ),
 ];
 
 impl SignalSpec {
@@ -123,8 +187,8 @@ impl SignalSpec {
 }
 
 impl Signal {
-    /// The value of the signal at state `y` from the plant's evaluation there.
-    pub fn value(self, y: &[f64], e: &Evaluation) -> f64 {
+    /// The value of the signal at state `y` from the plant's evaluation and power flows there.
+    pub fn value(self, y: &[f64], e: &Evaluation, f: &PowerFlows) -> f64 {
         match self {
             Signal::XRod => y[state::X],
             Signal::VRod => y[state::V],
@@ -145,6 +209,11 @@ impl Signal {
             Signal::FFriction => e.f_friction,
             Signal::FEnd => e.f_end,
             Signal::PLoss => e.p_loss,
+            Signal::PShaft => f.shaft,
+            Signal::PHydraulic => f.hydraulic,
+            Signal::PCylinder => f.cylinder,
+            Signal::PLoad => f.load,
+            Signal::Loss(k) => f.losses[k],
         }
     }
 }
@@ -152,6 +221,13 @@ impl Signal {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_loss_is_an_output() {
+        for k in 0..loss::COUNT {
+            assert!(SIGNALS.iter().any(|s| s.signal == Signal::Loss(k)), "loss {k}");
+        }
+    }
 
     #[test]
     fn names_are_unique_and_each_drive_has_its_shaft_output() {

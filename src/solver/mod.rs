@@ -338,6 +338,16 @@ struct StepOutcome {
     theta: f64,
 }
 
+/// `out += m x` for a column-major `m` of `out.len()` rows and `x.len()` columns.
+fn mat_vec_add(m: &[f64], x: &[f64], out: &mut [f64]) {
+    let rows = out.len();
+    for (col, &xj) in m[..rows * x.len()].chunks_exact(rows).zip(x) {
+        for (o, &mij) in out.iter_mut().zip(col) {
+            *o += mij * xj;
+        }
+    }
+}
+
 /// `out = m x` for a column-major square `m`.
 fn mat_vec(m: &[f64], x: &[f64], out: &mut [f64]) {
     let n = x.len();
@@ -614,14 +624,14 @@ impl Integrator {
                     // Accept: y_{n+1} is the last stage value (stiffly accurate).
                     y.copy_from_slice(&w.z);
                     // Quadratures with the same weights (stiffly accurate: b = last row of A).
-                    for (c, qc) in q.iter_mut().enumerate() {
-                        let mut acc = 0.0;
-                        for j in 0..s {
-                            acc += tab.a[s - 1][j] * w.g[j * nq + c];
+                    if nq > 0 {
+                        for (gj, bj) in w.g.chunks_exact(nq).zip(&tab.a[s - 1][..s]) {
+                            for (qc, gc) in q.iter_mut().zip(gj) {
+                                *qc += h_step * bj * gc;
+                            }
                         }
-                        *qc += h_step * acc;
+                        w.g.copy_within((s - 1) * nq..s * nq, 0);
                     }
-                    w.g.copy_within((s - 1) * nq..s * nq, 0);
                     t = if last { t1 } else { t + h_step };
                     self.stats.steps += 1;
                     // FSAL: the last stage derivative is f(t_{n+1}, y_{n+1}) up to the Newton
@@ -961,12 +971,10 @@ impl Integrator {
             // The quadratures' integrand at the stage value: g at the last iterate, carried
             // through the last Newton correction linearly (often the only iterate is the
             // predictor, too far from the stage value for g there to be accurate).
-            for c in 0..nq {
-                let mut acc = gz[c];
-                for j in 0..n {
-                    acc += self.jac_q[j * nq + c] * dz[j];
-                }
-                g[i * nq + c] = acc;
+            if nq > 0 {
+                let gi = &mut g[i * nq..(i + 1) * nq];
+                gi.copy_from_slice(gz);
+                mat_vec_add(&self.jac_q, &dz[..n], gi);
             }
             // Stage derivative from the stage equation (no extra f evaluation).
             let ki = &mut k[i * n..(i + 1) * n];

@@ -12,6 +12,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import helpers  # noqa: E402
+from helpers import Slave  # noqa: E402
 
 @pytest.fixture(scope="session")
 def speed_fmu() -> Path:
@@ -87,3 +88,22 @@ def pytest_terminal_summary(terminalreporter):
         rel, t = channels[worst_ch]
         detail = "  ".join(f"{c}={channels[c][0]:.1e}" for c in channels)
         tr.write_line(f"{trace:36s} worst {rel:.2e} ({worst_ch} at t={t:.3f} s)   {detail}")
+
+
+@pytest.fixture
+def new_slave(speed_dir, speed_md, torque_dir, torque_md):
+    """new_slave(name, torque=False, logging_on=False, instantiate=True) -> Slave, freed at teardown."""
+    made = []
+
+    def make(name="eha", torque=False, logging_on=False, instantiate=True):
+        d, md = (torque_dir, torque_md) if torque else (speed_dir, speed_md)
+        s = Slave(d, md, instance_name=name, logging_on=logging_on, instantiate=instantiate)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        try:
+            s.free()
+        except Exception:
+            pass

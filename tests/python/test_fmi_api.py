@@ -26,25 +26,6 @@ N_CLEAN = 100  # steps of the short reference run that the error-path tests comp
 # fixtures
 # ----------------------------------------------------------------------------------------------
 
-@pytest.fixture
-def new_slave(speed_dir, speed_md, torque_dir, torque_md):
-    """new_slave(name, torque=False, logging_on=False, instantiate=True) -> Slave, freed at teardown."""
-    made = []
-
-    def make(name="eha", torque=False, logging_on=False, instantiate=True):
-        d, md = (torque_dir, torque_md) if torque else (speed_dir, speed_md)
-        s = Slave(d, md, instance_name=name, logging_on=logging_on, instantiate=instantiate)
-        made.append(s)
-        return s
-
-    yield make
-    for s in made:
-        try:
-            s.free()
-        except Exception:
-            pass
-
-
 def first_inputs(trace):
     return {c: float(trace.data[c][0]) for c in trace.inputs}
 

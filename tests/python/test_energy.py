@@ -1,0 +1,135 @@
+"""Energy accounting of the built-in FMUs (eha_crane, eha_crane_torque), through fmpy: the power
+flows and per-part losses are outputs always; the energy counters with `energy.enabled`. The
+balance is checked against the stored energy computed from the outputs alone (SPEC.md's
+parameters: kinetic energy, accumulator gas, oil compression)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import helpers
+from helpers import FMI2_ERROR, real_outputs, run_trace_steps
+
+P_ATM = 1e5  # SPEC.md: pressures are absolute, atmosphere 1 bar
+PARTS = [
+    "pump_A",
+    "pump_B",
+    "shaft",
+    "check_valve_A",
+    "check_valve_B",
+    "relief_valve_A",
+    "relief_valve_B",
+    "cylinder",
+    "end_stops",
+]
+COUNTERS = ["energy.E_supplied", "energy.E_regenerated", "energy.E_delivered", "energy.E_assisted", "energy.E_loss"]
+
+
+def stored_from_outputs(row: dict) -> float:
+    """Energy held at one instant, from the outputs and SPEC.md's parameters (gauge pressures,
+    as the accounting counts them); the difference of two instants is what the plant stored."""
+    p = helpers.PLANT_PARAMETERS
+    a_a = np.pi / 4 * p["d_piston"] ** 2
+    a_b = a_a - np.pi / 4 * p["d_rod"] ** 2
+    x, v = row["x_rod"], row["v_rod"]
+    v_a, v_b = p["V_A0"] + a_a * x, p["V_B0"] + a_b * (p["stroke"] - x)
+    kinetic = 0.5 * p["mass"] * v**2
+    # Polytropic gas: int p dV_oil = p V_gas / (n - 1) + const, less the atmosphere's share.
+    v_oil = row["accumulator.V_oil"]
+    gas = row["p_R"] * (p["V_acc"] - v_oil) / (p["n_poly"] - 1) - P_ATM * v_oil
+    oil = ((row["p_A"] - P_ATM) ** 2 * v_a + (row["p_B"] - P_ATM) ** 2 * v_b) / (2 * p["beta"])
+    return kinetic + gas + oil
+
+
+def run_base_cycle(new_slave, energy: bool, names):
+    tr = helpers.base_cycle()
+    s = new_slave(f"energy-{energy}")
+    s.initialize(start_values={"energy.enabled": energy}, inputs={c: float(tr.data[c][0]) for c in tr.inputs})
+    first = dict(zip(names, s.get(names)))
+    rows = run_trace_steps(s, tr, 0, len(tr.data["time"]) - 1, names)
+    return s, first, rows
+
+
+def test_counters_close_the_balance_over_the_base_cycle(new_slave, speed_md):
+    names = real_outputs(speed_md)
+    on, first, rows = run_base_cycle(new_slave, True, names)
+    col = {n: i for i, n in enumerate(names)}
+    last = dict(zip(names, rows[-1]))
+    supplied = last["energy.E_supplied"]
+    assert supplied > 0 and last["energy.E_regenerated"] > 0 and last["energy.E_loss"] > 0
+    stored = stored_from_outputs(last) - stored_from_outputs(first)
+    # The issue's test: input = output + losses + stored, to 0.5 % of the input.
+    assert abs(last["energy.E_stored"] - stored) < 5e-3 * supplied, (last["energy.E_stored"], stored, supplied)
+    # The counters are integrals of the powers' positive and negative parts: check by quadrature
+    # of the sampled powers (1 ms samples of a 20 s cycle; trapezoids are good to about 1 %).
+    t = helpers.base_cycle().data["time"][1:]
+    for counter, power, sign in [
+        ("energy.E_supplied", "energy.P_supplied", 1),
+        ("energy.E_regenerated", "energy.P_supplied", -1),
+        ("energy.E_loss", "energy.P_loss", 1),
+    ]:
+        integral = np.trapezoid(np.maximum(sign * rows[:, col[power]], 0.0), t)
+        assert abs(rows[-1, col[counter]] - integral) < 1e-2 * supplied, (counter, rows[-1, col[counter]], integral)
+    # eta_cycle as defined in README.md.
+    e = {n: last[n] for n in COUNTERS}
+    eta = (e["energy.E_delivered"] + e["energy.E_regenerated"]) / (e["energy.E_supplied"] + e["energy.E_assisted"])
+    assert last["energy.eta_cycle"] == pytest.approx(eta, rel=1e-12)
+
+
+def test_counters_do_not_change_the_plant(new_slave, speed_md):
+    """The counters are quadratures of the integrator: the other outputs are bit-identical with
+    them off, and the counters are zero then."""
+    names = real_outputs(speed_md)
+    _, _, on = run_base_cycle(new_slave, True, names)
+    _, _, off = run_base_cycle(new_slave, False, names)
+    energy = [i for i, n in enumerate(names) if n.startswith("energy.E_") or n == "energy.eta_cycle"]
+    rest = [i for i in range(len(names)) if i not in energy]
+    assert np.array_equal(on[:, rest], off[:, rest])
+    assert not np.any(off[:, energy])
+    assert on[-1, names.index("energy.E_supplied")] > 0 and on[-1, names.index("energy.E_loss")] > 0
+
+
+def test_powers_and_losses_are_consistent(new_slave, speed_md):
+    names = real_outputs(speed_md)
+    tr = helpers.base_cycle()
+    _, _, rows = run_base_cycle(new_slave, False, names)
+    col = {n: i for i, n in enumerate(names)}
+    losses = rows[:, [col[f"{p}.P_loss"] for p in PARTS]]
+    scale = np.abs(rows[:, col["P_shaft"]]).max()
+    # The parts' losses add up to the total; all but the end stops' to the oil's P_loss.
+    assert np.allclose(losses.sum(axis=1), rows[:, col["energy.P_loss"]], rtol=0, atol=1e-12 * scale)
+    assert np.allclose(losses[:, :-1].sum(axis=1), rows[:, col["P_loss"]], rtol=0, atol=1e-12 * scale)
+    # The speed drive supplies motor_torque times the imposed speed (held over the step).
+    speed = tr.data["motor_speed"][:-1]
+    assert np.allclose(rows[:, col["P_shaft"]], rows[:, col["motor_torque"]] * speed, rtol=1e-12, atol=1e-9)
+    assert np.array_equal(rows[:, col["P_shaft"]], rows[:, col["energy.P_supplied"]])
+    # The load takes load_force v; the pumps' shaft power is their hydraulic power plus their losses.
+    assert np.allclose(rows[:, col["P_load"]], tr.data["load_force"][:-1] * rows[:, col["v_rod"]], rtol=1e-12, atol=1e-9)
+    pumps = losses[:, 0] + losses[:, 1] + losses[:, 2]
+    assert np.allclose(rows[:, col["P_shaft"]], rows[:, col["P_hydraulic"]] + pumps, rtol=0, atol=1e-9 * scale)
+    # Losses dissipate; they never feed power in.
+    assert np.all(losses >= -1e-12 * scale)
+
+
+def test_torque_variant_supplies_torque_times_speed(new_slave, torque_md):
+    tr = helpers.load_trace(helpers.TRACE_DIR / "torque_cycle.csv.gz")
+    s = new_slave("energy-torque", torque=True)
+    names = real_outputs(torque_md)
+    s.initialize(start_values={"energy.enabled": True}, inputs={c: float(tr.data[c][0]) for c in tr.inputs})
+    rows = run_trace_steps(s, tr, 0, 2000, names)
+    col = {n: i for i, n in enumerate(names)}
+    torque = tr.data["motor_torque"][:2000]
+    assert np.allclose(rows[:, col["P_shaft"]], torque * rows[:, col["motor_speed"]], rtol=1e-12, atol=1e-9)
+    assert rows[-1, col["energy.E_supplied"]] > 0
+
+
+def test_energy_enabled_is_fixed(new_slave):
+    from fmpy.fmi1 import FMICallException
+
+    s = new_slave("energy-fixed")
+    s.initialize()
+    with pytest.raises(FMICallException) as exc:
+        s.fmu.setBoolean([s.vr("energy.enabled")], [True])
+    assert exc.value.status == FMI2_ERROR
+    assert s.get(["energy.enabled"]) == [False]
