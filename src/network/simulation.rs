@@ -1,8 +1,10 @@
 //! A network in time: its state and the stiff integrator that advances it with the inputs held.
 
+use std::cell::RefCell;
+
 use serde::{Deserialize, Serialize};
 
-use super::system::{Evaluation, HeldInputs, Layout, Network};
+use super::system::{Evaluation, HeldInputs, Layout, Network, Scratch};
 use crate::solver::{Integrator, SolverError, Stats, Tolerance};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -15,6 +17,9 @@ pub struct Simulation {
     layout: Option<Layout>,
     integrator: Integrator,
     tolerance: Tolerance,
+    /// The integrator's rhs calls evaluate into this, so they allocate nothing.
+    #[serde(skip)]
+    scratch: Scratch,
 }
 
 impl Simulation {
@@ -31,6 +36,7 @@ impl Simulation {
             layout: Some(layout),
             integrator: Integrator::new(n),
             tolerance: Tolerance::uniform(rtol, rtol, n),
+            scratch: Scratch::default(),
         }
     }
 
@@ -66,7 +72,7 @@ impl Simulation {
             self.layout = Some(self.network.layout());
         }
         let layout = self.layout.as_ref().expect("set above");
-        let ode = HeldInputs { network: &self.network, layout };
+        let ode = HeldInputs { network: &self.network, layout, scratch: RefCell::new(&mut self.scratch) };
         let t1 = self.time + h;
         let result = self.integrator.advance(&ode, self.time, t1, &mut self.state, &self.tolerance);
         match &result {

@@ -5,6 +5,8 @@
 // `!(x > 0.0)` on purpose: it refuses NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use std::cell::RefCell;
+
 use serde::{Deserialize, Serialize};
 
 use super::library::{Ctx, Domain, FluidState, Out, Power, TermSetting, TYPES};
@@ -233,6 +235,24 @@ impl Evaluation {
     }
 }
 
+/// What `Network::evaluate_with` fills and reuses: the evaluation, the per-port and per-node
+/// arrays it gathers the components' contributions in. Each simulation owns its own, so
+/// instances never share it.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    pub evaluation: Evaluation,
+    port_p: Vec<f64>,
+    port_w: Vec<f64>,
+    port_x: Vec<f64>,
+    flow: Vec<f64>,
+    volume: Vec<f64>,
+    compliance: Vec<f64>,
+    effort: Vec<f64>,
+    inertia: Vec<f64>,
+    node_flow: Vec<f64>,
+    node_volume: Vec<f64>,
+}
+
 impl Network {
     pub fn layout(&self) -> Layout {
         let mut l = Layout::default();
@@ -350,20 +370,62 @@ impl Network {
     }
 
     pub fn evaluate(&self, layout: &Layout, state: &[f64]) -> Evaluation {
-        let mut e = Evaluation {
-            p: vec![0.0; self.nodes.len()],
-            w: vec![0.0; self.bodies.len()],
-            x: vec![0.0; self.bodies.len()],
-            y: vec![0.0; layout.n_outputs],
-            term_y: vec![0.0; layout.n_terms],
-            derivative: vec![0.0; layout.n_states],
-            effort: vec![0.0; self.bodies.len()],
-            inertia: vec![0.0; self.bodies.len()],
-            compliance: vec![0.0; self.nodes.len()],
-            loss: vec![0.0; self.components.len()],
-            power: vec![Power::default(); self.components.len()],
-            heat_rejected: 0.0,
-        };
+        let mut scratch = Scratch::default();
+        self.evaluate_with(layout, state, &mut scratch);
+        scratch.evaluation
+    }
+
+    /// `evaluate` into `scratch`, whose buffers are reused (no allocation once they have grown
+    /// to this network's size): the same arithmetic in the same order, so the same bits.
+    pub fn evaluate_with<'s>(
+        &self,
+        layout: &Layout,
+        state: &[f64],
+        scratch: &'s mut Scratch,
+    ) -> &'s Evaluation {
+        let Scratch {
+            evaluation: e,
+            port_p,
+            port_w,
+            port_x,
+            flow,
+            volume,
+            compliance,
+            effort,
+            inertia,
+            node_flow,
+            node_volume,
+        } = scratch;
+        let (n_nodes, n_bodies, n_ports) = (self.nodes.len(), self.bodies.len(), layout.n_ports);
+        for (v, n) in [
+            (&mut e.p, n_nodes),
+            (&mut e.w, n_bodies),
+            (&mut e.x, n_bodies),
+            (&mut e.y, layout.n_outputs),
+            (&mut e.term_y, layout.n_terms),
+            (&mut e.derivative, layout.n_states),
+            (&mut e.effort, n_bodies),
+            (&mut e.inertia, n_bodies),
+            (&mut e.compliance, n_nodes),
+            (&mut e.loss, self.components.len()),
+            (port_p, n_ports),
+            (port_w, n_ports),
+            (port_x, n_ports),
+            (flow, n_ports),
+            (volume, n_ports),
+            (compliance, n_ports),
+            (effort, n_ports),
+            (inertia, n_ports),
+            (node_flow, n_nodes),
+        ] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        e.power.clear();
+        e.power.resize(self.components.len(), Power::default());
+        e.heat_rejected = 0.0;
+        node_volume.clear();
+        node_volume.extend(self.nodes.iter().map(|n| n.volume));
         for (i, node) in self.nodes.iter().enumerate() {
             e.p[i] = match (node.tank, layout.node_state[i]) {
                 (Some(t), _) => self.components[t].params[0],
@@ -382,17 +444,6 @@ impl Network {
             }
         }
         let fluid = self.fluid_state(layout.temperature.map_or(self.fluid[5], |k| state[k]));
-        let n_ports = layout.n_ports;
-        let mut port_p = vec![0.0; n_ports];
-        let mut port_w = vec![0.0; n_ports];
-        let mut port_x = vec![0.0; n_ports];
-        let mut flow = vec![0.0; n_ports];
-        let mut volume = vec![0.0; n_ports];
-        let mut compliance = vec![0.0; n_ports];
-        let mut effort = vec![0.0; n_ports];
-        let mut inertia = vec![0.0; n_ports];
-        let mut node_flow = vec![0.0; self.nodes.len()];
-        let mut node_volume: Vec<f64> = self.nodes.iter().map(|n| n.volume).collect();
         for (i, c) in self.components.iter().enumerate() {
             let ty = TYPES[c.ty];
             let p0 = layout.component_port[i];
@@ -524,6 +575,9 @@ impl Network {
 pub struct HeldInputs<'a> {
     pub network: &'a Network,
     pub layout: &'a Layout,
+    /// The caller's scratch, reused by every rhs call. `OdeSystem::rhs` takes `&self`, hence the
+    /// cell; the solver makes its calls one after another, so the borrow never overlaps.
+    pub scratch: RefCell<&'a mut Scratch>,
 }
 
 impl OdeSystem for HeldInputs<'_> {
@@ -532,7 +586,8 @@ impl OdeSystem for HeldInputs<'_> {
     }
 
     fn rhs(&self, _t: f64, y: &[f64], dydt: &mut [f64]) {
-        let e = self.network.evaluate(self.layout, y);
+        let mut scratch = self.scratch.borrow_mut();
+        let e = self.network.evaluate_with(self.layout, y, &mut scratch);
         dydt.copy_from_slice(&e.derivative);
     }
 }
