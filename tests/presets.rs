@@ -553,3 +553,30 @@ fn thermal_model_heats_the_oil_and_the_leakage_grows() {
     // The leakage at nearly the same pressure scales with 1/mu.
     assert!((leak / leak0 / ratio - 1.0).abs() < 0.02, "{} vs {ratio}", leak / leak0);
 }
+
+/// The engine keeps the fluid's fitted viscosity law between evaluations: a fluid parameter
+/// changed between steps still takes effect at once, bit for bit as in a simulation restored
+/// without that cache (the scratch is not serialised), and unlike one that kept the old value.
+#[test]
+fn fluid_parameters_changed_between_steps_take_effect() {
+    let path = format!("{}/tests/data/plants/heated_pump.toml", env!("CARGO_MANIFEST_DIR"));
+    let net =
+        network::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(net);
+    sim.initialize(0.0).unwrap();
+    run(&mut sim, 0.5, 0.05);
+    let mut unchanged = sim.clone();
+    // fluid.nu_1 and fluid.T_2 (see network::system::FLUID).
+    sim.network.fluid[6] = 100e-6;
+    sim.network.fluid[9] = 363.15;
+    let mut restored: Simulation = postcard::from_bytes(&postcard::to_allocvec(&sim).unwrap()).unwrap();
+    for s in [&mut sim, &mut restored, &mut unchanged] {
+        run(s, 0.5, 0.05);
+    }
+    let bits = |s: &Simulation| s.state.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&sim), bits(&restored));
+    let (leak, leak_before) =
+        (sim.output("pump", "q_leak").unwrap(), unchanged.output("pump", "q_leak").unwrap());
+    println!("q_leak {leak:.4e} m3/s with the thicker oil, {leak_before:.4e} without");
+    assert!(leak < 0.8 * leak_before, "{leak} vs {leak_before}");
+}

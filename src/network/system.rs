@@ -236,8 +236,8 @@ impl Evaluation {
 }
 
 /// What `Network::evaluate_with` fills and reuses: the evaluation, the per-port and per-node
-/// arrays it gathers the components' contributions in. Each simulation owns its own, so
-/// instances never share it.
+/// arrays it gathers the components' contributions in, and the fluid's fitted viscosity law.
+/// Each simulation owns its own, so instances never share it.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub evaluation: Evaluation,
@@ -251,6 +251,15 @@ pub struct Scratch {
     inertia: Vec<f64>,
     node_flow: Vec<f64>,
     node_volume: Vec<f64>,
+    fluid: FluidCache,
+}
+
+/// The Walther fit keyed by the bits of its four parameters (nu_1, T_1, nu_2, T_2), and the
+/// last fluid state keyed by those, the density and the temperature.
+#[derive(Clone, Copy, Debug, Default)]
+struct FluidCache {
+    walther: Option<([u64; 4], Walther)>,
+    state: Option<([u64; 6], FluidState)>,
 }
 
 impl Network {
@@ -302,11 +311,44 @@ impl Network {
 
     /// The oil at temperature `temp` (the fluid's parameter, or the thermal model's state).
     pub fn fluid_state(&self, temp: f64) -> FluidState {
+        self.fluid_at(self.walther(), temp)
+    }
+
+    /// The fluid's viscosity law, ASTM D341 through its two points (ISO VG 46 if they are unfit).
+    fn walther(&self) -> Walther {
         let f = &self.fluid;
-        let walther =
-            Walther::from_two_points(f[7], f[6], f[9], f[8]).unwrap_or_else(|_| Walther::iso_vg46());
+        Walther::from_two_points(f[7], f[6], f[9], f[8]).unwrap_or_else(|_| Walther::iso_vg46())
+    }
+
+    fn fluid_at(&self, walther: Walther, temp: f64) -> FluidState {
+        let f = &self.fluid;
         let nu = walther.kinematic(temp);
         FluidState { density: f[4], viscosity: nu * f[4], kinematic_viscosity: nu, temperature: temp }
+    }
+
+    /// `fluid_state` through `cache`: the Walther fit is redone only when its four parameters
+    /// change, the state only when they, the density or the temperature do (compared bit for bit,
+    /// so a parameter set by any path is seen).
+    fn fluid_state_cached(&self, cache: &mut FluidCache, temp: f64) -> FluidState {
+        let f = &self.fluid;
+        let key = [f[4], f[6], f[7], f[8], f[9], temp].map(f64::to_bits);
+        if let Some((k, s)) = cache.state {
+            if k == key {
+                return s;
+            }
+        }
+        let fit_key = [key[1], key[2], key[3], key[4]];
+        let walther = match cache.walther {
+            Some((k, w)) if k == fit_key => w,
+            _ => {
+                let w = self.walther();
+                cache.walther = Some((fit_key, w));
+                w
+            }
+        };
+        let s = self.fluid_at(walther, temp);
+        cache.state = Some((key, s));
+        s
     }
 
     /// The oil's effective bulk modulus at absolute pressure `p` (Nykanen when X0 > 0).
@@ -395,6 +437,7 @@ impl Network {
             inertia,
             node_flow,
             node_volume,
+            fluid: fluid_cache,
         } = scratch;
         let (n_nodes, n_bodies, n_ports) = (self.nodes.len(), self.bodies.len(), layout.n_ports);
         for (v, n) in [
@@ -443,7 +486,8 @@ impl Network {
                 e.x[i] = state[k];
             }
         }
-        let fluid = self.fluid_state(layout.temperature.map_or(self.fluid[5], |k| state[k]));
+        let fluid =
+            self.fluid_state_cached(fluid_cache, layout.temperature.map_or(self.fluid[5], |k| state[k]));
         for (i, c) in self.components.iter().enumerate() {
             let ty = TYPES[c.ty];
             let p0 = layout.component_port[i];
