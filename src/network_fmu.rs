@@ -284,7 +284,7 @@ pub struct NetworkFmu {
     sim: Simulation,
     rtol: f64,
     #[serde(skip)]
-    cache: std::cell::RefCell<Option<(Layout, Evaluation)>>,
+    cache: std::cell::RefCell<Option<Evaluation>>,
 }
 
 impl NetworkFmu {
@@ -299,8 +299,8 @@ impl NetworkFmu {
 
     fn with_evaluation<T>(&self, f: impl FnOnce(&Layout, &Evaluation) -> T) -> T {
         let mut cache = self.cache.borrow_mut();
-        let (layout, e) = cache.get_or_insert_with(|| (self.sim.layout(), self.sim.evaluation()));
-        f(layout, e)
+        let e = cache.get_or_insert_with(|| self.sim.evaluation());
+        f(&self.sim.layout(), e)
     }
 
     fn name(&self, index: usize) -> String {

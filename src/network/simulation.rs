@@ -1,5 +1,6 @@
 //! A network in time: its state and the stiff integrator that advances it with the inputs held.
 
+use std::borrow::Cow;
 use std::cell::RefCell;
 
 use serde::{Deserialize, Serialize};
@@ -41,9 +42,12 @@ impl Simulation {
     }
 
     /// The layout follows from the network's structure, which parameters do not change; it is
-    /// rebuilt after deserialisation.
-    pub fn layout(&self) -> Layout {
-        self.layout.clone().unwrap_or_else(|| self.network.layout())
+    /// rebuilt after deserialisation (borrowed otherwise: no copy per evaluation).
+    pub fn layout(&self) -> Cow<'_, Layout> {
+        match &self.layout {
+            Some(l) => Cow::Borrowed(l),
+            None => Cow::Owned(self.network.layout()),
+        }
     }
 
     /// Starts at `t0` from the description's initial state for the current parameters.
