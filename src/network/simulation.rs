@@ -1,8 +1,11 @@
 //! A network in time: its state and the stiff integrator that advances it with the inputs held.
 
+use std::borrow::Cow;
+use std::cell::RefCell;
+
 use serde::{Deserialize, Serialize};
 
-use super::system::{Evaluation, HeldInputs, Layout, Network};
+use super::system::{Evaluation, HeldInputs, Layout, Network, Scratch};
 use crate::solver::{Integrator, SolverError, Stats, Tolerance};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -15,6 +18,9 @@ pub struct Simulation {
     layout: Option<Layout>,
     integrator: Integrator,
     tolerance: Tolerance,
+    /// The integrator's rhs calls evaluate into this, so they allocate nothing.
+    #[serde(skip)]
+    scratch: Scratch,
 }
 
 impl Simulation {
@@ -31,13 +37,17 @@ impl Simulation {
             layout: Some(layout),
             integrator: Integrator::new(n),
             tolerance: Tolerance::uniform(rtol, rtol, n),
+            scratch: Scratch::default(),
         }
     }
 
     /// The layout follows from the network's structure, which parameters do not change; it is
-    /// rebuilt after deserialisation.
-    pub fn layout(&self) -> Layout {
-        self.layout.clone().unwrap_or_else(|| self.network.layout())
+    /// rebuilt after deserialisation (borrowed otherwise: no copy per evaluation).
+    pub fn layout(&self) -> Cow<'_, Layout> {
+        match &self.layout {
+            Some(l) => Cow::Borrowed(l),
+            None => Cow::Owned(self.network.layout()),
+        }
     }
 
     /// Starts at `t0` from the description's initial state for the current parameters.
@@ -66,7 +76,7 @@ impl Simulation {
             self.layout = Some(self.network.layout());
         }
         let layout = self.layout.as_ref().expect("set above");
-        let ode = HeldInputs { network: &self.network, layout };
+        let ode = HeldInputs { network: &self.network, layout, scratch: RefCell::new(&mut self.scratch) };
         let t1 = self.time + h;
         let result = self.integrator.advance(&ode, self.time, t1, &mut self.state, &self.tolerance);
         match &result {
