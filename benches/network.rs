@@ -95,7 +95,8 @@ fn run_plant(t: &Table) -> Run {
         Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][cl]);
         sim.step(t.rows[k][0] - t.rows[k - 1][0]).unwrap();
         let e = sim.evaluation();
-        sink += signals.iter().map(|s| s.value(&sim.state, &e)).sum::<f64>();
+        let f = sim.power_flows(&e);
+        sink += signals.iter().map(|s| s.value(&sim.state, &e, &f)).sum::<f64>();
     }
     let wall = start.elapsed().as_secs_f64();
     std::hint::black_box(sink);

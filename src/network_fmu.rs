@@ -312,7 +312,7 @@ impl NetworkFmu {
             Binding::TermOutput(c, t) => self.with_evaluation(|l, e| e.term_y[l.component_term[c] + t]),
             Binding::Pressure(n) => self.with_evaluation(|_, e| e.p[n]),
             Binding::Loss(c) => self.with_evaluation(|_, e| e.loss[c]),
-            Binding::Energy(o) => self.with_evaluation(|l, e| energy(o, &self.sim.state[l.energy..], e)),
+            Binding::Energy(o) => self.with_evaluation(|_, e| energy(o, &self.sim.energy, e)),
             Binding::TermEnabled(..) => f64::NAN,
         }
     }

@@ -13,6 +13,9 @@ pub struct Simulation {
     pub network: Network,
     pub time: f64,
     pub state: Vec<f64>,
+    /// The energy integrals of `energy::ENERGIES` since the start, J: quadratures of the
+    /// integrator, outside its Newton iteration and error test.
+    pub energy: [f64; 5],
     pub rtol: f64,
     #[serde(skip)]
     layout: Option<Layout>,
@@ -33,6 +36,7 @@ impl Simulation {
             network,
             time: 0.0,
             state,
+            energy: [0.0; 5],
             rtol,
             layout: Some(layout),
             integrator: Integrator::new(n),
@@ -62,6 +66,7 @@ impl Simulation {
         }
         self.time = t0;
         self.state = self.network.initial_state(&layout);
+        self.energy = [0.0; 5];
         let e = self.network.evaluate(&layout, &self.state);
         self.network.check_evaluation(&layout, &e)?;
         let nominal = self.network.nominal(&layout);
@@ -78,7 +83,14 @@ impl Simulation {
         let layout = self.layout.as_ref().expect("set above");
         let ode = HeldInputs { network: &self.network, layout, scratch: RefCell::new(&mut self.scratch) };
         let t1 = self.time + h;
-        let result = self.integrator.advance(&ode, self.time, t1, &mut self.state, &self.tolerance);
+        let result = self.integrator.advance_with_quadratures(
+            &ode,
+            self.time,
+            t1,
+            &mut self.state,
+            &mut self.energy,
+            &self.tolerance,
+        );
         match &result {
             Ok(()) => self.time = t1,
             Err(e) => self.time = e.t,
@@ -116,7 +128,7 @@ impl Simulation {
 
     /// An output of the energy accounting.
     pub fn energy(&self, o: super::system::EnergyOutput) -> f64 {
-        super::system::energy(o, &self.state[self.layout().energy..], &self.evaluation())
+        super::system::energy(o, &self.energy, &self.evaluation())
     }
 
     /// Output `output` of component `name`, the pressure `<node>.p` or a component's `P_loss`.

@@ -165,8 +165,6 @@ pub struct Layout {
     pub component_output: Vec<usize>,
     pub component_term: Vec<usize>,
     pub component_port: Vec<usize>,
-    /// Index of the first energy integral (see `ENERGIES`).
-    pub energy: usize,
     /// Index of the oil temperature (with a thermal model).
     pub temperature: Option<usize>,
     pub n_states: usize,
@@ -270,8 +268,6 @@ impl Network {
             t += c.terms.len();
             p += ty.ports.len();
         }
-        l.energy = n;
-        n += ENERGIES.len();
         if self.thermal.is_some() {
             l.temperature = Some(n);
             n += 1;
@@ -374,8 +370,6 @@ impl Network {
                 n[layout.component_state[i] + j] = *nominal;
             }
         }
-        // Energies grow without bound; their error is relative, with a floor of 1 J.
-        n[layout.energy..layout.energy + ENERGIES.len()].fill(1e6);
         if let Some(k) = layout.temperature {
             n[k] = 300.0;
         }
@@ -545,15 +539,7 @@ impl Network {
                 e.power[c].supplied = t * e.w[i] * factor;
             }
         }
-        let (supplied, delivered, loss) = e.totals();
-        let d = &mut e.derivative[layout.energy..layout.energy + ENERGIES.len()];
-        d.copy_from_slice(&[
-            supplied.max(0.0),
-            (-supplied).max(0.0),
-            delivered.max(0.0),
-            (-delivered).max(0.0),
-            loss,
-        ]);
+        let (_, _, loss) = e.totals();
         if let (Some(k), Some(t)) = (layout.temperature, &self.thermal) {
             let temp = state[k];
             e.heat_rejected = heat_rejected(t, temp);
@@ -604,5 +590,17 @@ impl OdeSystem for HeldInputs<'_> {
         let mut scratch = self.scratch.borrow_mut();
         let e = self.network.evaluate_with(self.layout, y, &mut scratch);
         dydt.copy_from_slice(&e.derivative);
+    }
+
+    fn quadratures(&self) -> usize {
+        ENERGIES.len()
+    }
+
+    fn rhs_with_quadratures(&self, _t: f64, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
+        let mut scratch = self.scratch.borrow_mut();
+        let e = self.network.evaluate_with(self.layout, y, &mut scratch);
+        dydt.copy_from_slice(&e.derivative);
+        let (supplied, delivered, loss) = e.totals();
+        dq.copy_from_slice(&crate::energy::rates(crate::energy::Powers { supplied, delivered, loss }));
     }
 }
