@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{665cbf93-bad9-4cb6-818a-02c57e78b27b}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{050a9dd1-ab10-1f3a-2ebd-344ad2ac403d}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -226,7 +226,7 @@
     <ScalarVariable name="end_stops.P_loss" valueReference="33" description="power the end stops&apos; damping dissipates (in the stops, not in the oil)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.enabled" valueReference="34" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 8 % of the run time; the powers and losses are outputs either way" causality="parameter" variability="fixed">
+    <ScalarVariable name="energy.enabled" valueReference="34" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 9 % of the run time; the powers and losses are outputs either way" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="energy.P_supplied" valueReference="35" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{4424f5f5-8408-4c7a-6f62-a5ac728451f6}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{dade814e-c0b9-4617-b4cb-0c86a0970a02}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_torque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -230,7 +230,7 @@
     <ScalarVariable name="end_stops.P_loss" valueReference="33" description="power the end stops&apos; damping dissipates (in the stops, not in the oil)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.enabled" valueReference="34" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 8 % of the run time; the powers and losses are outputs either way" causality="parameter" variability="fixed">
+    <ScalarVariable name="energy.enabled" valueReference="34" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 9 % of the run time; the powers and losses are outputs either way" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="energy.P_supplied" valueReference="35" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">

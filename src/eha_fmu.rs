@@ -131,7 +131,7 @@ fn describe(binding: Binding) -> Variable {
             causality: Parameter,
             variability: Fixed,
             unit: None,
-            description: "integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 8 % of the run time; the powers and losses are outputs either way".into(),
+            description: "integrates the energy counters energy.E_* (and so E_stored and eta_cycle), at about 9 % of the run time; the powers and losses are outputs either way".into(),
             start: Some(0.0),
             min: None,
             max: None,

@@ -17,7 +17,7 @@ pub struct Simulation {
     pub time: f64,
     pub state: Vec<f64>,
     /// Whether `energy` is integrated (from the next `initialize`). Off by default: the counters
-    /// cost about 8 % of the run time; the powers are there either way.
+    /// cost about 9 % of the run time; the powers are there either way.
     pub energy_enabled: bool,
     /// The energy integrals of `energy::ENERGIES` since the start, J: quadratures of the
     /// integrator, so they do not change its steps (zero unless `energy_enabled`).
