@@ -15,19 +15,14 @@ use eha::eha_fmu::EhaFmu;
 use eha::fmi::model_description::guid;
 use eha::fmi::FmuModel;
 use eha::fmi2_exports::*;
-use eha::plant::signals::{Input, Signal};
-use eha::plant::simulation::Simulation;
-use eha::plant::Drive;
 use eha::tools::data::Table;
 use fmi_sys::fmi2 as sys;
 
+mod common;
+use common::median;
+
 const OUTPUTS: [&str; 6] = ["x_rod", "v_rod", "p_A", "p_B", "p_R", "motor_torque"];
 const REPEATS: usize = 7;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 /// One run through the exported FMI functions, with or without the energy counters; returns the
 /// wall time and the outputs per row.
@@ -84,28 +79,6 @@ fn run_fmi(t: &Table, energy: bool) -> (f64, Vec<[f64; 6]>) {
     (start.elapsed().as_secs_f64(), rows)
 }
 
-/// The baseline: the same loop on the plant simulation, without the FMI layer.
-fn run_direct(t: &Table) -> f64 {
-    let (cs, cl) = (t.column("motor_speed").unwrap(), t.column("load_force").unwrap());
-    let signals = [Signal::XRod, Signal::VRod, Signal::PA, Signal::PB, Signal::PR, Signal::MotorTorque];
-    let start = Instant::now();
-    let mut sim = Simulation::new(Drive::Speed);
-    Input::MotorSpeed.set(&mut sim.inputs, t.rows[0][cs]);
-    Input::LoadForce.set(&mut sim.inputs, t.rows[0][cl]);
-    sim.initialize(0.0).unwrap();
-    let mut sink = 0.0;
-    for k in 1..t.rows.len() {
-        Input::MotorSpeed.set(&mut sim.inputs, t.rows[k - 1][cs]);
-        Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][cl]);
-        sim.step(t.rows[k][0] - t.rows[k - 1][0]).unwrap();
-        let e = sim.evaluation();
-        let f = sim.power_flows(&e);
-        sink += signals.iter().map(|s| s.value(&sim.state, &e, &f)).sum::<f64>();
-    }
-    std::hint::black_box(sink);
-    start.elapsed().as_secs_f64()
-}
-
 fn main() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/traces/base_cycle.csv.gz");
     let t = Table::read(&path).expect("reference trace");
@@ -119,7 +92,7 @@ fn main() {
         let (dt, rows) = run_fmi(&t, false);
         fmi_times.push(dt);
         last = rows;
-        direct_times.push(run_direct(&t));
+        direct_times.push(common::plant_base_cycle(&t).0);
         let (dt, rows) = run_fmi(&t, true);
         energy_times.push(dt);
         assert!(rows == last, "the energy counters changed the outputs");

@@ -12,18 +12,13 @@ use std::path::Path;
 use std::time::Instant;
 
 use eha::network::{self, simulation::Simulation as NetSim};
-use eha::plant::signals::{Input, Signal};
-use eha::plant::simulation::Simulation;
-use eha::plant::Drive;
 use eha::tools::data::Table;
+
+mod common;
+use common::median;
 
 const REPEATS: usize = 9;
 const H: f64 = 1e-3;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 /// Order-sensitive checksum of the bits of a state vector.
 fn checksum(state: &[f64]) -> u64 {
@@ -80,26 +75,9 @@ fn run_network_crane(t: &Table) -> Run {
     finish(&sim, start, t.rows.len() - 1, sink)
 }
 
-/// (b) The baseline: the same loop on the hand-written plant simulation (as benches/base_cycle.rs).
+/// (b) The baseline: the same loop on the hand-written plant simulation.
 fn run_plant(t: &Table) -> Run {
-    let (cs, cl) = (t.column("motor_speed").unwrap(), t.column("load_force").unwrap());
-    let signals = [Signal::XRod, Signal::VRod, Signal::PA, Signal::PB, Signal::PR, Signal::MotorTorque];
-    let start = Instant::now();
-    let mut sim = Simulation::new(Drive::Speed);
-    Input::MotorSpeed.set(&mut sim.inputs, t.rows[0][cs]);
-    Input::LoadForce.set(&mut sim.inputs, t.rows[0][cl]);
-    sim.initialize(0.0).unwrap();
-    let mut sink = 0.0;
-    for k in 1..t.rows.len() {
-        Input::MotorSpeed.set(&mut sim.inputs, t.rows[k - 1][cs]);
-        Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][cl]);
-        sim.step(t.rows[k][0] - t.rows[k - 1][0]).unwrap();
-        let e = sim.evaluation();
-        let f = sim.power_flows(&e);
-        sink += signals.iter().map(|s| s.value(&sim.state, &e, &f)).sum::<f64>();
-    }
-    let wall = start.elapsed().as_secs_f64();
-    std::hint::black_box(sink);
+    let (wall, sim) = common::plant_base_cycle(t);
     let steps = t.rows.len() - 1;
     Run {
         wall,
