@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{3c12966a-173f-cb21-9ca6-bdbed4a4dc05}" description="Direct driven hydraulics: motor, 1:1.5 gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{74b46986-454a-d098-2e4f-60dce2d97b25}" description="Direct driven hydraulics: motor, 1:1.5 gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -221,295 +221,298 @@
     <ScalarVariable name="cylinder.F_end" valueReference="29" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="30" description="power dissipated in cylinder" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="30" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F" valueReference="31" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_loss" valueReference="31" description="power dissipated in cylinder" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F" valueReference="32" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.P_loss" valueReference="32" description="power dissipated in friction" causality="output" variability="continuous">
+    <ScalarVariable name="friction.P_loss" valueReference="33" description="power dissipated in friction" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.theta" valueReference="33" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.theta" valueReference="34" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.F_gravity" valueReference="34" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.F_gravity" valueReference="35" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.P_loss" valueReference="35" description="power dissipated in boom" causality="output" variability="continuous">
+    <ScalarVariable name="boom.P_loss" valueReference="36" description="power dissipated in boom" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.q" valueReference="36" description="flow from a to b (acc_valve)" causality="output" variability="continuous">
+    <ScalarVariable name="acc_valve.q" valueReference="37" description="flow from a to b (acc_valve)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.opening" valueReference="37" description="opening, 0 .. 1 (acc_valve)" causality="output" variability="continuous">
+    <ScalarVariable name="acc_valve.opening" valueReference="38" description="opening, 0 .. 1 (acc_valve)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.P_loss" valueReference="38" description="power dissipated in acc_valve" causality="output" variability="continuous">
+    <ScalarVariable name="acc_valve.P_loss" valueReference="39" description="power dissipated in acc_valve" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="39" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.V_oil" valueReference="40" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="40" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="41" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="41" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="42" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="42" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="43" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="43" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="44" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="44" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="45" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="45" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="46" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="46" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="47" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="47" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="48" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="48" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="49" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="49" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="50" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.P_loss" valueReference="50" description="power dissipated in tank" causality="output" variability="continuous">
+    <ScalarVariable name="tank.P_loss" valueReference="51" description="power dissipated in tank" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="51" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="52" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="52" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="53" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="53" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="54" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="54" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="55" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="55" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="56" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="56" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="57" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="57" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="58" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="58" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="59" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="59" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="60" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="60" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="61" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio" valueReference="61" description="speed ratio w_out / w_in" causality="parameter" variability="fixed">
+    <ScalarVariable name="gearbox.ratio" valueReference="62" description="speed ratio w_out / w_in" causality="parameter" variability="fixed">
       <Real unit="1" start="1.5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.D" valueReference="62" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_A.D" valueReference="63" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="2.28e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="63" description="switches on the term of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="64" description="switches on the term of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="64" description="intercept" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="65" description="intercept" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="65" description="coefficient of |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="66" description="coefficient of |dp|" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="7.833e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="66" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="67" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="67" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="68" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="68" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="69" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.q" valueReference="69" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.leak_regression.q" valueReference="70" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="70" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_B.D" valueReference="71" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.44e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="71" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="72" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="72" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="73" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="73" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="74" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="74" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_piston" valueReference="75" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="75" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="76" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="76" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="77" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="77" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="78" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="78" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="79" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="79" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="80" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="10.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="80" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="81" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="81" description="end-stop stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="82" description="end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="82" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="83" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="83" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="84" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="84" description="bristle stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma0" valueReference="85" description="bristle stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="10000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="85" description="bristle damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma1" valueReference="86" description="bristle damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="1000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="86" description="viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma2" valueReference="87" description="viscous friction" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="13000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="87" description="Coulomb force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_c" valueReference="88" description="Coulomb force" causality="parameter" variability="fixed">
       <Real unit="N" start="1500.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="88" description="static (breakaway) force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_s" valueReference="89" description="static (breakaway) force" causality="parameter" variability="fixed">
       <Real unit="N" start="2000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="89" description="Stribeck velocity" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.v_s" valueReference="90" description="Stribeck velocity" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.01" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="90" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.x_A" valueReference="91" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="91" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.y_A" valueReference="92" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
       <Real unit="m" start="-0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="92" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_B" valueReference="93" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
       <Real unit="m" start="0.6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="93" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_B" valueReference="94" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="94" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.L0" valueReference="95" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
       <Real unit="m" start="0.785" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="95" description="boom mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_boom" valueReference="96" description="boom mass" causality="parameter" variability="fixed">
       <Real unit="kg" start="60.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="96" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_boom" valueReference="97" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="97" description="boom inertia about its centre of gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.J_boom" valueReference="98" description="boom inertia about its centre of gravity" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="16.2" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="98" description="payload at the tip" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_load" valueReference="99" description="payload at the tip" causality="parameter" variability="fixed">
       <Real unit="kg" start="50.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="99" description="distance of the payload from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_load" valueReference="100" description="distance of the payload from O" causality="parameter" variability="fixed">
       <Real unit="m" start="1.8" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.gain" valueReference="100" description="conductance when fully open" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.gain" valueReference="101" description="conductance when fully open" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.tau" valueReference="101" description="time constant of the opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.tau" valueReference="102" description="time constant of the opening" causality="parameter" variability="fixed">
       <Real unit="s" start="0.05" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.open0" valueReference="102" description="initial opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.open0" valueReference="103" description="initial opening" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="103" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="104" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="104" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="105" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="105" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="106" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="106" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="107" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="107" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="108" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="108" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="109" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="109" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="110" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="110" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="111" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="111" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="112" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="112" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="113" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="113" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="114" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="114" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="115" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="115" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="116" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="116" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.beta_oil" valueReference="117" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1400000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="117" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="118" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.045" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="118" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="119" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="119" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="120" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="120" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="121" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="121" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="122" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="122" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="123" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="123" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="124" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="124" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="125" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="125" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="126" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="126" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="127" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -573,8 +576,9 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="70"/>
-      <Unknown index="74"/>
+      <Unknown index="62"/>
+      <Unknown index="71"/>
+      <Unknown index="75"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -635,8 +639,9 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="70"/>
-      <Unknown index="74"/>
+      <Unknown index="62"/>
+      <Unknown index="71"/>
+      <Unknown index="75"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_net" guid="{0c588fd1-c564-6ecc-1dc8-39805eb8675b}" description="Reference EHA of the test crane, assembled from the component library (speed-driven)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_net" guid="{96284841-ccbf-c159-5c1f-a966be5eecf1}" description="Reference EHA of the test crane, assembled from the component library (speed-driven)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_net" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -185,211 +185,214 @@
     <ScalarVariable name="cylinder.F_end" valueReference="26" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="27" description="power dissipated in cylinder" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="27" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="28" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_loss" valueReference="28" description="power dissipated in cylinder" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_oil" valueReference="29" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="29" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="30" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="30" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="31" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="31" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="32" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="32" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="33" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="33" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="34" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="34" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="35" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="35" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="36" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="36" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="37" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="37" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="38" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="38" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="39" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="39" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="40" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="40" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="41" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="41" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="42" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="42" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="43" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="43" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="44" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="44" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="45" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="45" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="46" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="46" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="47" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="47" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="48" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="48" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="49" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.D" valueReference="49" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_A.D" valueReference="50" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.303e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="50" description="switches on the term of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="51" description="switches on the term of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="51" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="52" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="52" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="53" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="53" description="switches on the term of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="54" description="switches on the term of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="54" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="55" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="55" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="56" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="56" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_B.D" valueReference="57" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="9.35e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="57" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="58" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="58" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="59" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="59" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="60" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="60" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_piston" valueReference="61" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="61" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="62" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="62" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="63" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="63" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="64" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="64" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="65" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="65" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="66" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="100.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="66" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="67" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="67" description="end-stop stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="68" description="end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="68" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="69" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="20000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="69" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="70" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="70" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="71" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="71" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="72" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="3000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="72" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="73" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="73" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="74" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="74" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="75" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="400000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="75" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="76" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="76" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="77" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="77" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="78" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="78" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="79" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="79" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="80" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="80" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="81" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="81" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="82" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="82" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="83" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="83" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="84" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="84" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="85" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="85" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.beta_oil" valueReference="86" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
       <Real unit="Pa" start="800000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="86" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="87" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="87" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="88" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="88" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="89" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="89" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="90" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="90" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="91" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="91" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="92" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="92" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="93" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="93" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="94" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="94" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="95" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="95" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="96" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -442,10 +445,11 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
-      <Unknown index="53"/>
-      <Unknown index="56"/>
-      <Unknown index="60"/>
-      <Unknown index="73"/>
+      <Unknown index="50"/>
+      <Unknown index="54"/>
+      <Unknown index="57"/>
+      <Unknown index="61"/>
+      <Unknown index="74"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -495,10 +499,11 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
-      <Unknown index="53"/>
-      <Unknown index="56"/>
-      <Unknown index="60"/>
-      <Unknown index="73"/>
+      <Unknown index="50"/>
+      <Unknown index="54"/>
+      <Unknown index="57"/>
+      <Unknown index="61"/>
+      <Unknown index="74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

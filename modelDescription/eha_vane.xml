@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{f682c5d4-1014-5db8-06cc-6bbce66977ea}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump, balanced jack, accumulator, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{ad3c6917-d0e8-f2bd-7d1a-9368cdf230bf}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump, balanced jack, accumulator, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -196,214 +196,217 @@
     <ScalarVariable name="jack.F_end" valueReference="23" description="end-stop force, + extending (jack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.P_loss" valueReference="24" description="power dissipated in jack" causality="output" variability="continuous">
+    <ScalarVariable name="jack.P_cylinder" valueReference="24" description="power of the chamber pressures on the piston, F_pressure v (jack)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="25" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.P_loss" valueReference="25" description="power dissipated in jack" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_oil" valueReference="26" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="26" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="27" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="27" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="28" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="28" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="29" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="29" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="30" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="30" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="31" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="31" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="32" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="32" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="33" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="33" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="34" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="34" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="35" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="35" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="36" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="36" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="37" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="37" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="38" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="38" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="39" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="39" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="40" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="40" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="41" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="41" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="42" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="42" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="43" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="43" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="44" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="44" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="45" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="45" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="46" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.J" valueReference="46" description="rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.J" valueReference="47" description="rotor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.B" valueReference="47" description="viscous loss of the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.B" valueReference="48" description="viscous loss of the rotor" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.T_max" valueReference="48" description="torque limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.T_max" valueReference="49" description="torque limit" causality="parameter" variability="fixed">
       <Real unit="N.m" start="30.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_x" valueReference="49" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_x" valueReference="50" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
       <Real unit="Pa/m" start="136000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pp" valueReference="50" description="pressure loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_pp" valueReference="51" description="pressure loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="rad/(s.Pa)" start="0.000162" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_ip" valueReference="51" description="pressure loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_ip" valueReference="52" description="pressure loop integral gain" causality="parameter" variability="fixed">
       <Real unit="rad/(s2.Pa)" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pw" valueReference="52" description="speed loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_pw" valueReference="53" description="speed loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_iw" valueReference="53" description="speed loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_iw" valueReference="54" description="speed loop integral gain" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="18.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="54" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.D" valueReference="55" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="6e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="55" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="56" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="56" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="57" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="57" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="58" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_piston" valueReference="58" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_piston" valueReference="59" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod" valueReference="59" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod" valueReference="60" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.stroke" valueReference="60" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.stroke" valueReference="61" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_a0" valueReference="61" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_a0" valueReference="62" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_b0" valueReference="62" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_b0" valueReference="63" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.mass" valueReference="63" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.mass" valueReference="64" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="500.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.x0" valueReference="64" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.x0" valueReference="65" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.k_stop" valueReference="65" description="end-stop stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.k_stop" valueReference="66" description="end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_stop" valueReference="66" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_stop" valueReference="67" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod_a" valueReference="67" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod_a" valueReference="68" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="68" description="switches on the term of jack: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="69" description="switches on the term of jack: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.b" valueReference="69" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.b" valueReference="70" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F" valueReference="70" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F" valueReference="71" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="71" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="72" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0005" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="72" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="73" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="300000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="73" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="74" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="74" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="75" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="75" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="76" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="76" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="77" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="77" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="78" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="78" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="79" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="79" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="80" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="80" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="81" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="81" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="82" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="82" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="83" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="83" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.beta_oil" valueReference="84" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="84" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="85" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="85" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="86" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="86" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="87" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="87" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="88" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="88" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="89" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="89" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="90" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="90" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="91" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="91" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="92" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="92" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="93" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="93" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="94" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -453,8 +456,9 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
-      <Unknown index="58"/>
-      <Unknown index="71"/>
+      <Unknown index="47"/>
+      <Unknown index="59"/>
+      <Unknown index="72"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -501,8 +505,9 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
-      <Unknown index="58"/>
-      <Unknown index="71"/>
+      <Unknown index="47"/>
+      <Unknown index="59"/>
+      <Unknown index="72"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

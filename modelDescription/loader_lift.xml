@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{22005970-37a3-96f1-6d21-2d4f4b338baa}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{7e25f6ef-f417-2c83-3055-6a4e5e0db4ee}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -268,313 +268,316 @@
     <ScalarVariable name="cylinder.F_end" valueReference="34" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="35" description="power dissipated in cylinder" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="35" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.q" valueReference="36" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_loss" valueReference="36" description="power dissipated in cylinder" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.q" valueReference="37" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.opening" valueReference="37" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.opening" valueReference="38" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.dp" valueReference="38" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.dp" valueReference="39" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.P_loss" valueReference="39" description="power dissipated in lhv_A" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.P_loss" valueReference="40" description="power dissipated in lhv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.q" valueReference="40" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.q" valueReference="41" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.opening" valueReference="41" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.opening" valueReference="42" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.dp" valueReference="42" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.dp" valueReference="43" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.P_loss" valueReference="43" description="power dissipated in lhv_B" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.P_loss" valueReference="44" description="power dissipated in lhv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.q" valueReference="44" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.q" valueReference="45" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.opening" valueReference="45" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.opening" valueReference="46" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.P_loss" valueReference="46" description="power dissipated in pocv_A" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.P_loss" valueReference="47" description="power dissipated in pocv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.q" valueReference="47" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.q" valueReference="48" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.opening" valueReference="48" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.opening" valueReference="49" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.P_loss" valueReference="49" description="power dissipated in pocv_B" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.P_loss" valueReference="50" description="power dissipated in pocv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="50" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="51" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="51" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="52" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="52" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="53" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="53" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="54" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="54" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.V_oil" valueReference="55" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="55" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="56" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="56" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="57" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="57" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="58" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="58" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="59" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="59" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="60" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="60" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="61" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="61" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="62" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="62" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="63" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="63" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="64" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="64" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="65" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="65" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="66" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="66" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="67" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.R_s" valueReference="67" description="stator phase resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.R_s" valueReference="68" description="stator phase resistance" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.03365079365079365" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.L_s" valueReference="68" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.L_s" valueReference="69" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
       <Real unit="H" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.pole_pairs" valueReference="69" description="pole pairs" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.pole_pairs" valueReference="70" description="pole pairs" causality="parameter" variability="fixed">
       <Real unit="1" start="3.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.psi" valueReference="70" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.psi" valueReference="71" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
       <Real unit="Wb" start="0.13" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.J" valueReference="71" description="rotor inertia J_PM" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.J" valueReference="72" description="rotor inertia J_PM" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0035" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_pc" valueReference="72" description="current loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_pc" valueReference="73" description="current loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="V/A" start="3.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ic" valueReference="73" description="current loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ic" valueReference="74" description="current loop integral gain" causality="parameter" variability="fixed">
       <Real unit="V/(A.s)" start="106.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ps" valueReference="74" description="speed loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ps" valueReference="75" description="speed loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="A.s/rad" start="2.28" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_is" valueReference="75" description="speed loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_is" valueReference="76" description="speed loop integral gain" causality="parameter" variability="fixed">
       <Real unit="A/rad" start="115.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.U_dc" valueReference="76" description="DC-link voltage" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.U_dc" valueReference="77" description="DC-link voltage" causality="parameter" variability="fixed">
       <Real unit="V" start="650.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.eta_inv" valueReference="77" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.eta_inv" valueReference="78" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
       <Real unit="1" start="0.97" min="0.5" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.i_max" valueReference="78" description="current limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.i_max" valueReference="79" description="current limit" causality="parameter" variability="fixed">
       <Real unit="A" start="300.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.m_Fe" valueReference="79" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.m_Fe" valueReference="80" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
       <Real unit="kg" start="25.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.eps_Fe" valueReference="80" description="iron fraction of that mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.eps_Fe" valueReference="81" description="iron fraction of that mass" causality="parameter" variability="fixed">
       <Real unit="1" start="0.5" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_p" valueReference="81" description="position loop gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_p" valueReference="82" description="position loop gain" causality="parameter" variability="fixed">
       <Real unit="1/s" start="2.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ff" valueReference="82" description="velocity feedforward gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ff" valueReference="83" description="velocity feedforward gain" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.w_pf" valueReference="83" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.w_pf" valueReference="84" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="6.6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_pf" valueReference="84" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_pf" valueReference="85" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
       <Real unit="m/(s.Pa)" start="1.5e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.D_pump" valueReference="85" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.D_pump" valueReference="86" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="5.07e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.A_a" valueReference="86" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.A_a" valueReference="87" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.01005" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.A_b" valueReference="87" description="annulus area (load pressure)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.A_b" valueReference="88" description="annulus area (load pressure)" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.00687" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.p_load0" valueReference="88" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.p_load0" valueReference="89" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
       <Real unit="Pa" start="4975124.4"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.T0" valueReference="89" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.T0" valueReference="90" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="36.571"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="90" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.D" valueReference="91" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="5.07e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="91" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="92" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="92" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="93" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="93" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="94" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="94" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_piston" valueReference="95" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.11311966" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="95" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="96" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06363098" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="96" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="97" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.64" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="97" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="98" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="98" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="99" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="99" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="100" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="1000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="100" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="101" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="101" description="end-stop stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="102" description="end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="102" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="103" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="103" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="104" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="104" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="105" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="105" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="106" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="5000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="106" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="107" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="107" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_A.area" valueReference="108" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="108" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.area" valueReference="109" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="109" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.area" valueReference="110" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="110" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.area" valueReference="111" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="111" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="112" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="112" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="113" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="113" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="114" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="114" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="115" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="115" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="116" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="116" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="117" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="117" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="118" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="118" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="119" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="119" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.beta_oil" valueReference="120" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="120" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="121" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="121" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="122" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="122" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="123" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="123" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="124" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="124" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="125" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="125" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="126" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="126" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="127" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="127" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="128" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="128" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="129" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="129" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="130" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="130" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="131" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="131" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="132" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="132" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="133" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="133" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="134" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="134" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="135" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="135" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="136" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="136" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="137" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="137" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="138" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -640,10 +643,11 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="94"/>
-      <Unknown index="107"/>
-      <Unknown index="136"/>
+      <Unknown index="68"/>
+      <Unknown index="95"/>
+      <Unknown index="108"/>
       <Unknown index="137"/>
+      <Unknown index="138"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -706,10 +710,11 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="94"/>
-      <Unknown index="107"/>
-      <Unknown index="136"/>
+      <Unknown index="68"/>
+      <Unknown index="95"/>
+      <Unknown index="108"/>
       <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -493,15 +493,49 @@ fn loader_lift_cycle_and_energy() {
     let h = 0.005;
     let mut x_ref = 0.2;
     let mut worst = 0.0f64;
+    let (mut chain, mut pg_acc) = (Vec::new(), 0.0);
     for (v, t) in [(0.0, 0.5), (0.1, 3.0), (0.0, 1.0), (-0.1, 3.0), (0.0, 1.5)] {
         sim.set_input("drive", "v_ref", v).unwrap();
-        for _ in 0..(t / h) as usize {
+        for i in 0..(t / h) as usize {
             x_ref += v * h;
             sim.set_input("drive", "x_ref", x_ref).unwrap();
             sim.step(h).unwrap();
             worst = worst.max((sim.output("cylinder", "x").unwrap() - x_ref).abs());
+            if v > 0.0 && i == (1.5 / h) as usize {
+                // Mid-lift, at steady speed: the power at each stage, DC link to load.
+                let o = |c: &str, n: &str| sim.output(c, n).unwrap();
+                chain = vec![
+                    ("DC link", o("drive", "P_dc")),
+                    ("terminals", o("drive", "P_el")),
+                    ("pump shaft", o("pump", "P_shaft")),
+                    ("pump hydraulic", o("pump", "P_hyd")),
+                    ("cylinder", o("cylinder", "P_cylinder")),
+                    ("load", sim.energy(EnergyOutput::PowerDelivered)),
+                ];
+                pg_acc = o("ACC", "p") - 1e5;
+                // Each stage's drop is that stage's loss: the inverter's, the pump's.
+                let inverter = o("drive", "P_inverter");
+                assert!(
+                    (chain[0].1 - chain[1].1 - inverter).abs() < 1e-6 * chain[0].1,
+                    "{chain:?} {inverter}"
+                );
+                let pump = o("pump", "P_loss");
+                assert!((chain[2].1 - chain[3].1 - pump).abs() < 1e-6 * chain[2].1, "{chain:?} {pump}");
+            }
         }
     }
+    println!("mid-lift power chain: {chain:?}; accumulator at {pg_acc:.0} Pa gauge");
+    // Every stage of the drive loses (the pump's leakage is off in this preset: shaft = hydraulic).
+    assert!(chain[0].1 > chain[1].1 && chain[1].1 > chain[2].1 && chain[2].1 >= chain[3].1, "{chain:?}");
+    // The accumulator gives the area difference's oil, (A_a - A_b) v, at its pressure: the cylinder
+    // gets more than the pump gives, by that less the losses in the valves on the way.
+    let from_acc = pg_acc * (100.5e-4 - 68.7e-4) * 0.1;
+    let gain = chain[4].1 - chain[3].1;
+    assert!(
+        gain > 0.0 && gain < from_acc,
+        "{chain:?}: {gain} W more than the pump, {from_acc} W from the accumulator"
+    );
+    assert!(chain[4].1 > chain[5].1 && chain[5].1 > 0.95 * 50e3 * 0.1, "{chain:?}");
     let e = |k| sim.energy(EnergyOutput::Integral(k));
     let (sup, regen, del, assist, lost) = (e(0), e(1), e(2), e(3), e(4));
     let accounted = sim.energy(EnergyOutput::Stored);

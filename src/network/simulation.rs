@@ -147,6 +147,9 @@ impl Simulation {
             .enumerate()
             .find(|(_, c)| c.name == name)
             .ok_or(format!("no component {name}"))?;
+        if output == "P_loss" {
+            return Ok(e.loss[i]);
+        }
         let ty = super::library::TYPES[c.ty];
         let k = ty
             .outputs

@@ -31,7 +31,7 @@ fn eval(c: &Ctx, o: &mut Out) {
     o.volume[1] = cyl.volume_b(x);
     o.effort[2] = f_p - friction + f_end - c.u[0];
     o.inertia[2] = c.p[5];
-    o.y.copy_from_slice(&[x, v, f_p, friction, f_end]);
+    o.y.copy_from_slice(&[x, v, f_p, friction, f_end, f_p * v]);
     o.power.delivered = c.u[0] * v;
 }
 
@@ -88,6 +88,7 @@ pub static CYLINDER: ComponentType = ComponentType {
         signal("F_pressure", "N", "pressure force on the piston, + extending"),
         signal("F_friction", "N", "friction force of the enabled terms, + opposing extension"),
         signal("F_end", "N", "end-stop force, + extending"),
+        signal("P_cylinder", "W", "power of the chamber pressures on the piston, F_pressure v"),
     ],
     terms: LINEAR,
     check,
