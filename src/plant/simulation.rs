@@ -16,7 +16,7 @@ pub struct Simulation {
     pub inputs: Inputs,
     pub time: f64,
     pub state: Vec<f64>,
-    /// Whether `energy` is integrated (from the next `initialize`). Off by default: the counters
+    /// Whether `energy` is integrated. Off by default: the counters
     /// cost about 9 % of the run time; the powers are there either way.
     pub energy_enabled: bool,
     /// The energy integrals of `energy::ENERGIES` since the start, J: quadratures of the
