@@ -133,3 +133,28 @@ def test_energy_enabled_is_fixed(new_slave):
         s.fmu.setBoolean([s.vr("energy.enabled")], [True])
     assert exc.value.status == FMI2_ERROR
     assert s.get(["energy.enabled"]) == [False]
+
+
+def test_counters_survive_a_serialized_fmu_state(new_slave, speed_md):
+    """The counters are part of the FMU state: restored into a fresh instance, the run goes on to
+    bit-identical counters (and so does the run that kept going)."""
+    tr = helpers.base_cycle()
+    names = real_outputs(speed_md)
+    inputs = {c: float(tr.data[c][0]) for c in tr.inputs}
+    s = new_slave("energy-state")
+    s.initialize(start_values={"energy.enabled": True}, inputs=inputs)
+    run_trace_steps(s, tr, 0, 2000, names)
+    state = s.fmu.getFMUstate()
+    blob = s.fmu.serializeFMUstate(state)
+    s.fmu.freeFMUstate(state)
+    first = run_trace_steps(s, tr, 2000, 3000, names)
+
+    fresh = new_slave("energy-state-fresh")
+    fresh.initialize(inputs=inputs)  # counters off here: the state brings the switch along
+    restored = fresh.fmu.deSerializeFMUstate(blob)
+    fresh.fmu.setFMUstate(restored)
+    fresh.fmu.freeFMUstate(restored)
+    assert fresh.get(["energy.enabled"]) == [True]
+    again = run_trace_steps(fresh, tr, 2000, 3000, names)
+    assert np.array_equal(first, again)
+    assert first[-1, names.index("energy.E_supplied")] > 0
