@@ -3,13 +3,14 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::components::fluid::CavitationWatch;
 use crate::components::params::{Bound, Fit, ParamSpec};
 use crate::effects::LIBRARY;
 use crate::energy::EnergyOutput;
 use crate::fmi::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
 use crate::plant::signals::{Input, Signal, INPUTS, SIGNALS};
 use crate::plant::simulation::{Simulation, DEFAULT_RTOL};
-use crate::plant::{Drive, Evaluation, PlantParams, PowerFlows};
+use crate::plant::{state, Drive, Evaluation, PlantParams, PowerFlows};
 
 /// The built-in variants (modelIdentifier, modelName, description); a variant is its index here.
 const VARIANTS: &[(&str, &str, &str)] = &[
@@ -203,6 +204,10 @@ pub struct EhaFmu {
     evaluation: std::cell::OnceCell<Evaluation>,
     #[serde(skip)]
     power_flows: std::cell::OnceCell<PowerFlows>,
+    /// The chambers' pressures against cavitation, and what the last step found.
+    cavitation: CavitationWatch,
+    #[serde(skip)]
+    warnings: Vec<String>,
 }
 
 impl EhaFmu {
@@ -247,6 +252,8 @@ impl FmuModel for EhaFmu {
             rtol: DEFAULT_RTOL,
             evaluation: Default::default(),
             power_flows: Default::default(),
+            cavitation: Default::default(),
+            warnings: Vec::new(),
         }
     }
 
@@ -367,12 +374,21 @@ impl FmuModel for EhaFmu {
     fn initialize(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String> {
         self.sim.rtol = tolerance.unwrap_or(self.rtol);
         self.changed();
+        self.cavitation = CavitationWatch::default();
         self.sim.initialize(start_time)
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), String> {
         self.changed();
-        self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))
+        self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))?;
+        let y = &self.sim.state;
+        self.warnings =
+            self.cavitation.check(self.sim.time, [("p_A", y[state::P_A]), ("p_B", y[state::P_B])]);
+        Ok(())
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     fn time(&self) -> f64 {

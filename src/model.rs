@@ -137,6 +137,10 @@ impl FmuModel for Model {
         dispatch!(self, m => m.do_step(h))
     }
 
+    fn take_warnings(&mut self) -> Vec<String> {
+        dispatch!(self, m => m.take_warnings())
+    }
+
     fn time(&self) -> f64 {
         dispatch!(self, m => m.time())
     }

@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::components::fluid::CavitationWatch;
 use crate::components::params::{Bound, Fit, ParamSpec};
 use crate::fmi::{Annotation, Causality, VarType, Variability, Variable};
 use crate::network::library::{TermKind, TYPES};
@@ -273,12 +274,23 @@ pub struct NetworkFmu {
     rtol: f64,
     #[serde(skip)]
     cache: std::cell::RefCell<Option<Evaluation>>,
+    /// The nodes' pressures against cavitation, and what the last step found.
+    cavitation: CavitationWatch,
+    #[serde(skip)]
+    warnings: Vec<String>,
 }
 
 impl NetworkFmu {
     pub fn new(net: &Network) -> Self {
         let sim = Simulation::new(net.clone());
-        Self { bindings: bindings(net), rtol: net.experiment.tolerance, sim, cache: Default::default() }
+        Self {
+            bindings: bindings(net),
+            rtol: net.experiment.tolerance,
+            sim,
+            cache: Default::default(),
+            cavitation: Default::default(),
+            warnings: Vec::new(),
+        }
     }
 
     fn changed(&mut self) {
@@ -388,12 +400,22 @@ impl NetworkFmu {
     pub fn initialize(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String> {
         self.sim.rtol = tolerance.unwrap_or(self.rtol);
         self.changed();
+        self.cavitation = CavitationWatch::default();
         self.sim.initialize(start_time)
     }
 
     pub fn do_step(&mut self, h: f64) -> Result<(), String> {
         self.changed();
-        self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))
+        self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))?;
+        let (sim, layout) = (&self.sim, self.sim.layout());
+        let nodes = sim.network.nodes.iter().zip(&layout.node_state);
+        let pressures = nodes.filter_map(|(node, k)| k.map(|k| (node.name.as_str(), sim.state[k])));
+        self.warnings = self.cavitation.check(sim.time, pressures);
+        Ok(())
+    }
+
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     pub fn time(&self) -> f64 {

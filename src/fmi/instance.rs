@@ -563,7 +563,15 @@ impl<M: FmuModel> Instance<M> {
                 if self.logging_on && self.categories[CAT_SOLVER] {
                     self.log(Status::Ok, CAT_SOLVER, &self.s.model.solver_summary());
                 }
-                Status::Ok
+                let warnings = self.s.model.take_warnings();
+                for w in &warnings {
+                    self.warn(&format!("fmi2DoStep from t = {t} with h = {h}: {w}"));
+                }
+                if warnings.is_empty() {
+                    Status::Ok
+                } else {
+                    Status::Warning
+                }
             }
             Err(e) => {
                 self.s.mode = Error;

@@ -117,6 +117,11 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn initialize(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String>;
     /// Advances from `time()` by `h` with the inputs held.
     fn do_step(&mut self, h: f64) -> Result<(), String>;
+    /// What the last `do_step` found not quite right, though the run can go on (the step then
+    /// returns fmi2Warning and the messages go to the logger's warning category).
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
     fn time(&self) -> f64;
     /// A one-line summary of solver work so far, for the solver log category.
     fn solver_summary(&self) -> String;

@@ -718,3 +718,35 @@ def test_setup_experiment_tolerance_overrides_solver_rtol(new_slave):
     assert np.array_equal(a, b), "tolerance=1e-4 in fmi2SetupExperiment differs from solver.rtol=1e-4"
     assert np.array_equal(a, d), "fmi2SetupExperiment's tolerance did not override solver.rtol"
     assert not np.array_equal(a, c), "the tolerance has no effect"
+
+
+def test_cavitation_is_a_warning(new_slave):
+    """With the check valves held shut (cracking 20 bar, above the accumulator's 6 bar), the pumps
+    at -200 rad/s pull 0.41 l/s out of chamber A (0.48 l) faster than the 100 kg rod can follow:
+    A's pressure falls through 0.1 bar absolute within the first step, where real oil would
+    cavitate, and then oscillates through it (-12 .. +16 bar: nothing holds it at the vapour
+    pressure). The first step returns fmi2Warning with a message naming p_A, once per run; the
+    run goes on."""
+    inst = "cavitation"
+    s = new_slave(inst, logging_on=True)
+    s.initialize(start_values={"cv_crack": 2e6})
+    s.set({"motor_speed": -200.0})
+    p_a = [s.get(["p_A"])[0]]
+    with capture_log(inst) as log:
+        for k in range(500):
+            s.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+            p_a.append(s.get(["p_A"])[0])
+    calls = [m for _, cat, m in log if cat == "logCalls" and m.startswith("fmi2DoStep(")]
+    assert len(calls) == 500
+    warned = [k for k, m in enumerate(calls) if m.endswith("-> Warning")]
+    # The step after which p_A first sits below 0.1 bar absolute.
+    first_below = next(k for k in range(500) if p_a[k + 1] < 1e4 <= p_a[k])
+    assert sum(p_a[k + 1] < 1e4 <= p_a[k] for k in range(500)) > 5, "it crosses again and again"
+    messages = [m.split(": ", 1)[1] for _, cat, m in log if cat == "logStatusWarning"]
+    names = [m.split(":")[0] for m in messages]
+    # p_A first, at that step; each pressure once per run (B follows when the rod swings back).
+    assert warned[0] == first_below and names[0] == "p_A", (warned, first_below, names)
+    assert len(names) == len(set(names)) == len(warned) and set(names) <= {"p_A", "p_B"}, names
+    assert all("cavitate" in m for m in messages), messages
+    assert all(m.endswith("-> Ok") for k, m in enumerate(calls) if k not in warned)
+    assert min(p_a) < 0, "the model goes on below zero: hence the warning"

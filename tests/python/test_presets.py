@@ -233,3 +233,27 @@ def test_hst_against_the_thesis_steady_points():
     top = second["candidates"][0]["name"]
     assert top in speed_losses or second["candidates"][1]["name"] in speed_losses, [c["name"] for c in second["candidates"][:3]]
     assert second["verdict"] == "none"
+
+
+def test_cavitation_in_a_network_is_a_warning(tmp_path):
+    """The reference plant as a network with its check valves held shut (20 bar): the pumps at
+    -200 rad/s empty node A below 0.1 bar absolute within milliseconds. The step returns
+    fmi2Warning and names the node, once per run (as the built-in FMU does)."""
+    d = tmp_path / "net"
+    fmpy.extract(str(preset_fmu("eha_crane_net")), unzipdir=str(d))
+    md = fmpy.read_model_description(str(d))
+    s = helpers.Slave(d, md, instance_name="net-cavitation", logging_on=True)
+    s.initialize(start_values={"check_A.p_crack": 2e6, "check_B.p_crack": 2e6})
+    s.set({"drive.speed": -200.0})
+    p_a = []
+    with helpers.capture_log("net-cavitation") as log:
+        for k in range(200):
+            s.step(1e-3, k * 1e-3)
+            p_a.append(s.get(["A.p"])[0])
+    warnings = [m for _, cat, m in log if cat == "logStatusWarning"]
+    calls = [m for _, cat, m in log if cat == "logCalls" and m.startswith("fmi2DoStep(")]
+    assert min(p_a) < 1e4 and len(warnings) >= 1, (min(p_a), warnings)
+    assert "A: pressure" in warnings[0] and "cavitate" in warnings[0], warnings
+    names = [w.split(": ", 2)[1] for w in warnings]
+    assert len(names) == len(set(names)) == sum(c.endswith("-> Warning") for c in calls), (names, warnings)
+    s.free()
