@@ -295,7 +295,7 @@ impl FmuModel for EhaFmu {
         let plant = &self.sim.plant;
         match self.bindings[index] {
             Binding::Input(i) => i.get(&self.sim.inputs),
-            Binding::Signal(s) => s.value(&self.sim.state, self.evaluation(), self.power_flows()),
+            Binding::Signal(s) => s.value(&self.sim.state, self.evaluation(), || self.power_flows()),
             Binding::Energy(o) => o.value(&self.sim.energy, self.power_flows().totals()),
             Binding::PlantParam(i) => plant.params.get(i),
             Binding::EffectParam(e, k) => plant.effects[e].values[k],

@@ -30,8 +30,12 @@ pub fn plant_base_cycle(t: &Table) -> (f64, Simulation) {
         Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][cl]);
         sim.step(t.rows[k][0] - t.rows[k - 1][0]).unwrap();
         let e = sim.evaluation();
-        let f = sim.power_flows(&e);
-        sink += signals.iter().map(|s| s.value(&sim.state, &e, &f)).sum::<f64>();
+        // Contract signals only: the power flows are never asked for.
+        let f = std::cell::OnceCell::new();
+        sink += signals
+            .iter()
+            .map(|s| s.value(&sim.state, &e, || f.get_or_init(|| sim.power_flows(&e))))
+            .sum::<f64>();
     }
     std::hint::black_box(sink);
     (start.elapsed().as_secs_f64(), sim)

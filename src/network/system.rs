@@ -59,8 +59,7 @@ pub use crate::energy::{EnergyOutput, ENERGIES};
 
 /// An energy output from the energy integrals `E` (in the order of `ENERGIES`) and the evaluation.
 pub fn energy(o: EnergyOutput, e_int: &[f64], e: &Evaluation) -> f64 {
-    let (supplied, delivered, loss) = e.totals();
-    o.value(e_int, crate::energy::Powers { supplied, delivered, loss })
+    o.value(e_int, e.totals())
 }
 
 /// The optional lumped thermal model (`[thermal]`): the oil and the steel share one temperature,
@@ -197,10 +196,12 @@ pub struct Evaluation {
 
 impl Evaluation {
     /// Total power the drives supply, the loads take, the components dissipate, W.
-    pub fn totals(&self) -> (f64, f64, f64) {
-        let supplied = self.power.iter().map(|p| p.supplied).sum();
-        let delivered = self.power.iter().map(|p| p.delivered).sum();
-        (supplied, delivered, self.loss.iter().sum())
+    pub fn totals(&self) -> crate::energy::Powers {
+        crate::energy::Powers {
+            supplied: self.power.iter().map(|p| p.supplied).sum(),
+            delivered: self.power.iter().map(|p| p.delivered).sum(),
+            loss: self.loss.iter().sum(),
+        }
     }
 }
 
@@ -539,8 +540,8 @@ impl Network {
                 e.power[c].supplied = t * e.w[i] * factor;
             }
         }
-        let (_, _, loss) = e.totals();
         if let (Some(k), Some(t)) = (layout.temperature, &self.thermal) {
+            let loss: f64 = e.loss.iter().sum();
             let temp = state[k];
             e.heat_rejected = heat_rejected(t, temp);
             let c = crate::components::thermal::HeatCapacity { oil_mass: t[0], steel_mass: t[1] }.at(temp);
@@ -600,7 +601,6 @@ impl OdeSystem for HeldInputs<'_> {
         let mut scratch = self.scratch.borrow_mut();
         let e = self.network.evaluate_with(self.layout, y, &mut scratch);
         dydt.copy_from_slice(&e.derivative);
-        let (supplied, delivered, loss) = e.totals();
-        dq.copy_from_slice(&crate::energy::rates(crate::energy::Powers { supplied, delivered, loss }));
+        dq.copy_from_slice(&crate::energy::rates(e.totals()));
     }
 }

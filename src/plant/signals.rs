@@ -187,8 +187,9 @@ impl SignalSpec {
 }
 
 impl Signal {
-    /// The value of the signal at state `y` from the plant's evaluation and power flows there.
-    pub fn value(self, y: &[f64], e: &Evaluation, f: &PowerFlows) -> f64 {
+    /// The value of the signal at state `y` from the plant's evaluation there, and its power flows
+    /// (`flows` is called only for a power signal: the others do not pay for them).
+    pub fn value<'a>(self, y: &[f64], e: &Evaluation, flows: impl FnOnce() -> &'a PowerFlows) -> f64 {
         match self {
             Signal::XRod => y[state::X],
             Signal::VRod => y[state::V],
@@ -209,11 +210,11 @@ impl Signal {
             Signal::FFriction => e.f_friction,
             Signal::FEnd => e.f_end,
             Signal::PLoss => e.p_loss,
-            Signal::PShaft => f.shaft,
-            Signal::PHydraulic => f.hydraulic,
-            Signal::PCylinder => f.cylinder,
-            Signal::PLoad => f.load,
-            Signal::Loss(k) => f.losses[k],
+            Signal::PShaft => flows().shaft,
+            Signal::PHydraulic => flows().hydraulic,
+            Signal::PCylinder => flows().cylinder,
+            Signal::PLoad => flows().load,
+            Signal::Loss(k) => flows().losses[k],
         }
     }
 }

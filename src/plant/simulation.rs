@@ -166,7 +166,8 @@ impl Simulation {
 
     pub fn signal(&self, s: Signal) -> f64 {
         let e = self.evaluation();
-        s.value(&self.state, &e, &self.power_flows(&e))
+        let f = std::cell::OnceCell::new();
+        s.value(&self.state, &e, || f.get_or_init(|| self.power_flows(&e)))
     }
 
     /// An output of the energy accounting.
