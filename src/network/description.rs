@@ -4,7 +4,7 @@
 // `!(x > 0.0)` on purpose: it refuses NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::fmt;
 use std::ops::Range;
 
@@ -345,7 +345,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
     }
 
     // [[connect]]
-    let mut port_of: HashMap<(usize, usize), (usize, Range<usize>)> = HashMap::new();
+    let mut port_of: BTreeMap<(usize, usize), (usize, Range<usize>)> = BTreeMap::new();
     let mut groups: Vec<Group> = Vec::new();
     let list = match connects {
         Some(v) => v
