@@ -11,10 +11,10 @@ use std::ffi::CString;
 use std::path::Path;
 use std::time::Instant;
 
-use eha::eha_fmu::EhaFmu;
 use eha::fmi::model_description::guid;
 use eha::fmi::FmuModel;
 use eha::fmi2_exports::*;
+use eha::fmu::builtin::EhaFmu;
 use eha::tools::data::Table;
 use fmi_sys::fmi2 as sys;
 

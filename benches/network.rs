@@ -11,7 +11,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use eha::network::{self, simulation::Simulation as NetSim};
+use eha::engine::{self, simulation::Simulation as NetSim};
 use eha::tools::data::Table;
 
 mod common;
@@ -28,7 +28,7 @@ fn checksum(state: &[f64]) -> u64 {
 fn preset(name: &str) -> NetSim {
     let path = format!("{}/presets/{name}.toml", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
-    NetSim::new(network::parse(&path, &text).unwrap_or_else(|e| panic!("{e}")))
+    NetSim::new(engine::parse(&path, &text).unwrap_or_else(|e| panic!("{e}")))
 }
 
 /// What one run reports: wall time, simulated time, rhs evaluations per communication step and

@@ -1,27 +1,25 @@
 //! Electro-hydrostatic actuator (EHA) models as FMI 2.0 Co-Simulation FMUs.
 //!
 //! Layers, each ignorant of the ones above it:
-//! - [`components`]: physical laws (cylinder, pumps, valves, accumulator, fluid, friction, motor);
-//! - [`effects`]: the switchable effect library, one file per effect;
-//! - [`plant`]: the reference plant that connects them, and its simulation in time;
+//! - [`meta`]: declarations everything reads: parameters with units and ranges, units;
+//! - [`physics`]: the physical laws (cylinder, pumps, valves, accumulator, fluid, friction,
+//!   lines, thermal, PMSM), written once;
+//! - [`plant`], [`effects`]: the hand-written reference plant (being replaced by [`engine`]);
 //! - [`solver`]: the embedded stiff integrator, generic;
-//! - [`energy`]: the energy accounting every plant reports, named once;
-//! - [`fmi`]: the FMI 2.0 Co-Simulation layer, generic over [`fmi::FmuModel`];
-//! - [`network`]: plants described in a file: the component library, the network, the format;
-//! - [`eha_fmu`], [`network_fmu`]: the bridges that present either as an FMU (variants,
-//!   variables); [`model`] joins them into the one model the binary exports.
+//! - [`engine`]: plants described in a file: the component library, the network, the format,
+//!   its simulation and energy accounting;
+//! - [`fmu`]: the adapter that presents a plant as an FMU (variables, bindings);
+//! - [`fmi`]: the FMI 2.0 Co-Simulation layer, generic over [`fmi::FmuModel`].
 
-pub mod components;
 pub mod effects;
-pub mod eha_fmu;
-pub mod energy;
+pub mod engine;
 pub mod fmi;
-pub mod model;
-pub mod network;
-pub mod network_fmu;
+pub mod fmu;
+pub mod meta;
+pub mod physics;
 pub mod plant;
 pub mod solver;
 #[cfg(feature = "tools")]
 pub mod tools;
 
-export_fmi2!(model::Model);
+export_fmi2!(fmu::Model);

@@ -1,11 +1,11 @@
 //! The presets against the numbers their sources publish, simulated without FMI.
 
-use eha::network::{self, simulation::Simulation};
+use eha::engine::{self, simulation::Simulation};
 
 fn load(name: &str) -> Simulation {
     let path = format!("{}/presets/{name}.toml", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
-    let net = network::parse(&path, &text).unwrap_or_else(|e| panic!("{e}"));
+    let net = engine::parse(&path, &text).unwrap_or_else(|e| panic!("{e}"));
     let mut sim = Simulation::new(net);
     sim.initialize(0.0).unwrap();
     sim
@@ -104,7 +104,7 @@ fn load_edited(name: &str, edits: &[(&str, &str)]) -> Simulation {
         assert!(text.contains(from), "{from}");
         text = text.replacen(from, to, 1);
     }
-    let mut sim = Simulation::new(network::parse(&path, &text).unwrap_or_else(|e| panic!("{e}")));
+    let mut sim = Simulation::new(engine::parse(&path, &text).unwrap_or_else(|e| panic!("{e}")));
     sim.initialize(0.0).unwrap();
     sim
 }
@@ -280,7 +280,7 @@ fn ddh_nykanen_bulk_modulus() {
 /// the simulated bristle state reaches that steady curve while the rod slides.
 #[test]
 fn ddh_lugre_steady_friction() {
-    use eha::components::lugre::LuGre;
+    use eha::physics::lugre::LuGre;
     let sim = load("ddh");
     let c = sim.network.components.iter().find(|c| c.name == "friction").unwrap();
     let p = &c.params;
@@ -305,8 +305,8 @@ fn ddh_leakage_regression_point() {
     let mut sim = load("ddh");
     sim.network.fluid[5] = 293.15;
     let c = sim.network.components.iter().find(|c| c.name == "pump_A").unwrap();
-    let law = eha::network::library::TYPES[c.ty].terms[c.terms[0].term].law;
-    let at = eha::network::library::TermPoint { dp: 100e5, w: 100.0, mu: 0.0, temperature: 293.15 };
+    let law = eha::engine::library::TYPES[c.ty].terms[c.terms[0].term].law;
+    let at = eha::engine::library::TermPoint { dp: 100e5, w: 100.0, mu: 0.0, temperature: 293.15 };
     let q = law(&c.terms[0].values, &at) * 60e3;
     assert!((q / 0.47 - 1.0).abs() < 1e-3, "{q} l/min");
 }
@@ -368,7 +368,7 @@ fn eha_crane_boom_holds_and_lifts() {
 /// constant), each against the start. Closes to 0.5 % of the energy supplied (issue 5).
 #[test]
 fn energy_balance_closes_over_a_lift_and_lower_cycle() {
-    use eha::network::system::EnergyOutput;
+    use eha::engine::system::EnergyOutput;
     let mut sim = load("eha_crane_boom");
     let g = 9.80665;
     let beta = 0.8e9;
@@ -462,7 +462,7 @@ fn loader_lift_load_holding() {
 /// independently from the state (kinetic energy, accumulator gas, oil compression), to 0.5 %.
 #[test]
 fn loader_lift_cycle_and_energy() {
-    use eha::network::system::EnergyOutput;
+    use eha::engine::system::EnergyOutput;
     let mut sim = load("loader_lift");
     let beta = 1.5e9;
     let stored = |sim: &Simulation| {
@@ -561,10 +561,10 @@ fn loader_lift_cycle_and_energy() {
 /// leakage K_mu dp / mu grows by mu(T0) / mu(T).
 #[test]
 fn thermal_model_heats_the_oil_and_the_leakage_grows() {
-    use eha::components::viscosity::Walther;
+    use eha::physics::viscosity::Walther;
     let path = format!("{}/tests/data/plants/heated_pump.toml", env!("CARGO_MANIFEST_DIR"));
     let net =
-        network::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}"));
+        engine::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}"));
     let mut sim = Simulation::new(net);
     sim.initialize(0.0).unwrap();
     sim.step(1e-3).unwrap();
@@ -595,7 +595,7 @@ fn thermal_model_heats_the_oil_and_the_leakage_grows() {
 fn fluid_parameters_changed_between_steps_take_effect() {
     let path = format!("{}/tests/data/plants/heated_pump.toml", env!("CARGO_MANIFEST_DIR"));
     let net =
-        network::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}"));
+        engine::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}"));
     let mut sim = Simulation::new(net);
     sim.initialize(0.0).unwrap();
     run(&mut sim, 0.5, 0.05);

@@ -1,8 +1,8 @@
 //! The effect `thermal_viscosity` of the reference plant over a long run: the oil heats with the
 //! dissipated power towards T_sur + R_th P_loss, and the pump leakage grows as the oil thins.
 
-use eha::components::viscosity::Walther;
 use eha::effects::{self, LIBRARY};
+use eha::physics::viscosity::Walther;
 use eha::plant::signals::Signal;
 use eha::plant::simulation::Simulation;
 use eha::plant::Drive;

@@ -3,7 +3,7 @@
 //! README.md.
 
 use eha::fmi::{model_description, FmuModel};
-use eha::model::{Config, Model};
+use eha::fmu::{Config, Model};
 
 fn main() {
     let builtin = Model::builtin();

@@ -1,5 +1,5 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Laminar leakage across the piston seal, from A to B: K_i (p_A - p_B).
 pub struct CrossPistonLeakage;

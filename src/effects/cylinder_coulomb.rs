@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    friction,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction;
 
 /// Coulomb friction of the cylinder seals: F_c tanh(v / v_c).
 pub struct CylinderCoulomb;

@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    friction,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction;
 
 /// Seal friction that grows with the chamber pressures: k_pf ((p_A - p_atm) + (p_B - p_atm)) tanh(v/v_c).
 pub struct CylinderPressureFriction;

@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    friction,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction;
 
 /// Stribeck friction of the cylinder: the breakaway excess F_s exp(-(v/v_s)^2) tanh(v/v_c).
 pub struct CylinderStribeck;

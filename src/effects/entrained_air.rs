@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    fluid,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::fluid;
 
 /// Free air in the oil softens it at low pressure (Nykanen): beta(p) = max(B_N(p), 1e-3 beta).
 pub struct EntrainedAir;

@@ -6,7 +6,7 @@
 //! enabled effects to its state vector. Adding an effect means adding a file here and one line to
 //! `LIBRARY`; nothing else in the plant, the FMU or the tools changes.
 
-use crate::components::params::ParamSpec;
+use crate::meta::params::ParamSpec;
 
 mod cross_piston_leakage;
 mod cylinder_coulomb;

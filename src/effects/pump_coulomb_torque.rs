@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    friction,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction;
 
 /// Constant (Coulomb) friction torque of the pumps: T_c tanh(w / w_c).
 pub struct PumpCoulombTorque;

@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::{
-    friction,
-    params::{Bound, Fit, ParamSpec},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction;
 
 /// Friction torque of the pumps proportional to their load: c_p (D_A |dp_A| + D_B |dp_B|) tanh(w/w_c).
 pub struct PumpPressureTorque;

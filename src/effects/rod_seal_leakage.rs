@@ -1,5 +1,5 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Leakage past the rod seal to the outside, lost from the circuit: K_e (p_B - p_atm).
 pub struct RodSealLeakage;

@@ -1,5 +1,5 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Leakage of each pump that grows with its speed: C2 |w| dp.
 pub struct SpeedDependentLeakage;

@@ -1,8 +1,6 @@
 use super::{Effect, EffectOutput, OperatingPoint, StateSpec, Term, Terms};
-use crate::components::{
-    params::{Bound, Fit, ParamSpec},
-    viscosity::{OilDensity, Walther},
-};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::viscosity::{OilDensity, Walther};
 
 /// The oil warms with the power the plant dissipates and thins: a lumped heat balance
 /// C dT/dt = P_loss - (T - T_sur) / R_th, and the viscosity of ASTM D341 (Walther) through the

@@ -1,5 +1,5 @@
 use super::{Effect, EffectOutput, OperatingPoint, Term, Terms};
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Turbulent (square-root) leakage of each pump: K_t dp / sqrt(|dp| + 1e4 Pa).
 pub struct TurbulentPumpLeakage;

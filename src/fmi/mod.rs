@@ -9,7 +9,6 @@ pub mod instance;
 pub mod model;
 pub mod model_description;
 pub mod serialize;
-pub mod units;
 
 pub use model::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
 pub use model_description::{DefaultExperiment, DEFAULT_EXPERIMENT};

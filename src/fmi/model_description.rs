@@ -6,7 +6,7 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use super::model::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
-use super::units;
+use crate::meta::units;
 
 /// Log categories the FMU declares and honors.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -268,7 +268,7 @@ pub fn markdown_table(vars: &[Variable]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eha_fmu::EhaFmu;
+    use crate::fmu::builtin::EhaFmu;
 
     #[test]
     fn guid_follows_the_interface_not_the_start_values() {

@@ -1,4 +1,4 @@
-//! The reference EHA plant: the components of `crate::components` connected as in SPEC.md, with
+//! The reference EHA plant: the components of `crate::physics` connected as in SPEC.md, with
 //! the effects of `crate::effects` switchable on top. It knows nothing of FMI; `simulation` adds
 //! time, state and the integrator. The state vector is SPEC's (`state`), followed by the states of
 //! the enabled effects in the order of `effects::LIBRARY`.
@@ -9,7 +9,8 @@ pub mod simulation;
 
 use serde::{Deserialize, Serialize};
 
-use crate::components::{
+use crate::effects::{self, Effect, OperatingPoint, Terms, LIBRARY};
+use crate::physics::{
     accumulator::GasAccumulator,
     cylinder::{DifferentialCylinder, EndStops},
     fluid, friction,
@@ -17,7 +18,6 @@ use crate::components::{
     pump::{self, FixedDisplacementPump},
     valves::{CheckValve, ReliefValve},
 };
-use crate::effects::{self, Effect, OperatingPoint, Terms, LIBRARY};
 pub use params::PlantParams;
 
 /// Atmospheric pressure, Pa (pressures are absolute).
@@ -147,8 +147,12 @@ pub struct PowerFlows {
 
 impl PowerFlows {
     /// The powers of the energy accounting: the motor supplies, the load takes, the parts lose.
-    pub fn totals(&self) -> crate::energy::Powers {
-        crate::energy::Powers { supplied: self.shaft, delivered: self.load, loss: self.losses.iter().sum() }
+    pub fn totals(&self) -> crate::engine::energy::Powers {
+        crate::engine::energy::Powers {
+            supplied: self.shaft,
+            delivered: self.load,
+            loss: self.losses.iter().sum(),
+        }
     }
 }
 
@@ -369,7 +373,8 @@ impl Plant {
             }
         }
         if !energy_rates.is_empty() {
-            energy_rates.copy_from_slice(&crate::energy::rates(self.power_flows(c, y, u, &e).totals()));
+            energy_rates
+                .copy_from_slice(&crate::engine::energy::rates(self.power_flows(c, y, u, &e).totals()));
         }
     }
 

@@ -1,6 +1,6 @@
 //! Parameters of the reference plant (SPEC.md's table, the names are a contract).
 
-use crate::components::params::Bound::{NonNegative, Positive};
+use crate::meta::params::Bound::{NonNegative, Positive};
 use crate::parameters;
 
 parameters! {

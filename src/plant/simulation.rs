@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{signals::Signal, state, Circuit, Drive, Evaluation, Inputs, Plant, PowerFlows, P_ATM};
 use crate::effects::{self, LIBRARY};
-use crate::energy::{EnergyOutput, ENERGIES};
+use crate::engine::energy::{EnergyOutput, ENERGIES};
 use crate::solver::{Integrator, OdeSystem, SolverError, Tolerance};
 
 /// Default relative tolerance of the integrator.

@@ -6,7 +6,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::fmi::{model_description, FmuModel};
-use crate::model::{Config, Model, PLANT_FILE};
+use crate::fmu::{Config, Model, PLANT_FILE};
 
 /// The FMU binaries packaged by build.rs, embedded (empty when built with EHA_SKIP_FMU).
 const LINUX64: &[u8] = include_bytes!(env!("EHA_FMU_LINUX64"));

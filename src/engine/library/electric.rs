@@ -1,9 +1,9 @@
 //! The wheel-loader EHA's electric drive: a PMSM in dq with its current loops, speed loop and
-//! position loop (`crate::components::pmsm`), the inverter on a DC link, and its losses. Its
+//! position loop (`crate::physics::pmsm`), the inverter on a DC link, and its losses. Its
 //! energy comes from the DC link (`supplied`); what it loses is copper, iron and inverter.
 
 use super::*;
-use crate::components::pmsm::{self, CurrentLoop, Inverter, IronLoss, Pmsm, PositionLoop, SpeedLoop};
+use crate::physics::pmsm::{self, CurrentLoop, Inverter, IronLoss, Pmsm, PositionLoop, SpeedLoop};
 
 const CONTROL: &[&str] = &["torque", "speed", "position"];
 

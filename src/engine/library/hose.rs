@@ -2,7 +2,7 @@
 //! Hagen-Poiseuille blended into turbulent Blasius). The flow is the drop law inverted.
 
 use super::*;
-use crate::components::lines::Hose;
+use crate::physics::lines::Hose;
 
 /// The flow that makes the hose's pressure drop equal `dp`: the law is odd and monotone, so a
 /// bracketed secant (Illinois) search from the laminar solution converges in a few steps.

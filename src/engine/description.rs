@@ -97,7 +97,7 @@ fn is_identifier(s: &str) -> bool {
 fn params(
     src: &Source,
     entries: &[Entry],
-    specs: &[(crate::components::params::ParamSpec, bool)],
+    specs: &[(crate::meta::params::ParamSpec, bool)],
     prefix: &str,
     whole: Range<usize>,
 ) -> Result<Vec<f64>, DescriptionError> {

@@ -1,15 +1,18 @@
-//! What the FMU binary exports: the built-in reference plant (`eha_fmu`) or a plant that the FMU's
-//! `resources/plant.toml` describes (`network_fmu`). One binary serves both, so an FMU generated
+//! What the FMU binary exports: the built-in reference plant (`builtin`) or a plant that the FMU's
+//! `resources/plant.toml` describes (`described`). One binary serves both, so an FMU generated
 //! from a description needs no compilation: it is this binary, that file and its description.
 
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::eha_fmu::EhaFmu;
+pub mod builtin;
+pub mod described;
+
+use crate::engine::Network;
 use crate::fmi::{Annotation, DefaultExperiment, FmuModel, Variable, Variant};
-use crate::network::Network;
-use crate::network_fmu::{self, NetworkFmu};
+use builtin::EhaFmu;
+use described::NetworkFmu;
 
 /// The file in an FMU's resources that describes its plant.
 pub const PLANT_FILE: &str = "plant.toml";
@@ -33,7 +36,7 @@ impl Config {
     /// Reads a plant description (for the FMU's resources and for `eha build`).
     pub fn from_description(file: &std::path::Path) -> Result<Config, String> {
         let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
-        crate::network::parse(&file.display().to_string(), &text)
+        crate::engine::parse(&file.display().to_string(), &text)
             .map(|n| Config::Described(Arc::new(n)))
             .map_err(|e| e.to_string())
     }
@@ -67,7 +70,7 @@ impl FmuModel for Model {
         match config {
             Config::Builtin(v) => EhaFmu::variant(v),
             Config::Described(n) => {
-                let [model_identifier, model_name, description] = network_fmu::identity(n);
+                let [model_identifier, model_name, description] = described::identity(n);
                 Variant { model_identifier, model_name, description }
             }
         }
@@ -83,14 +86,14 @@ impl FmuModel for Model {
     fn variables(config: &Config) -> Vec<Variable> {
         match config {
             Config::Builtin(v) => EhaFmu::variables(v),
-            Config::Described(n) => network_fmu::variables(n),
+            Config::Described(n) => described::variables(n),
         }
     }
 
     fn annotations(config: &Config) -> (&'static str, Vec<Annotation>) {
         match config {
             Config::Builtin(v) => EhaFmu::annotations(v),
-            Config::Described(n) => ("eha", network_fmu::annotations(n)),
+            Config::Described(n) => ("eha", described::annotations(n)),
         }
     }
 

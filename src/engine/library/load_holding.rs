@@ -1,8 +1,8 @@
 //! The wheel-loader EHA's valves: pilot-operated check valves and the normally-closed on/off
-//! load-holding valves (`crate::components::load_holding`), each with its lagged opening.
+//! load-holding valves (`crate::physics::load_holding`), each with its lagged opening.
 
 use super::*;
-use crate::components::load_holding::{LoadHoldingValve, PilotCheckValve};
+use crate::physics::load_holding::{LoadHoldingValve, PilotCheckValve};
 
 fn pocv(p: &[f64]) -> PilotCheckValve {
     PilotCheckValve { max_area: p[0], ..PilotCheckValve::WHEEL_LOADER }

@@ -92,10 +92,10 @@ macro_rules! parameters {
 
         #[allow(dead_code)]
         impl $name {
-            pub const SPECS: &'static [$crate::components::params::ParamSpec] = &[
-                $( $crate::components::params::ParamSpec {
+            pub const SPECS: &'static [$crate::meta::params::ParamSpec] = &[
+                $( $crate::meta::params::ParamSpec {
                     name: stringify!($field), unit: $unit, default: $default, bound: $bound, description: $desc,
-                    fit: $crate::components::params::Fit::Shape,
+                    fit: $crate::meta::params::Fit::Shape,
                 }, )*
             ];
             /// The value of parameter `i` in the order of `SPECS`.

@@ -1,7 +1,7 @@
 //! A plant assembled from components: hydraulic nodes (a pressure state each, unless a tank fixes
 //! it), rigid bodies (a speed state per shaft unless a speed drive imposes it, position and
 //! velocity per rod) and the components' own states. It knows nothing of FMI or the description
-//! file: `description` builds it, `crate::network_fmu` presents it.
+//! file: `description` builds it, `crate::fmu::described` presents it.
 // `!(x > 0.0)` on purpose: it refuses NaN too.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
@@ -10,9 +10,9 @@ use std::cell::RefCell;
 use serde::{Deserialize, Serialize};
 
 use super::library::{Ctx, Domain, FluidState, Out, Power, TermSetting, TYPES};
-use crate::components::fluid::nykanen_bulk_modulus;
-use crate::components::params::{Bound, Fit, ParamSpec};
-use crate::components::viscosity::Walther;
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::fluid::nykanen_bulk_modulus;
+use crate::physics::viscosity::Walther;
 use crate::solver::OdeSystem;
 
 const fn fluid_param(
@@ -55,7 +55,7 @@ pub const FLUID: &[ParamSpec] = &[
 /// returns to a tank at atmospheric pressure carries no power away.
 pub const P_ATM: f64 = 1e5;
 
-pub use crate::energy::{EnergyOutput, ENERGIES};
+pub use crate::engine::energy::{EnergyOutput, ENERGIES};
 
 /// An energy output from the energy integrals `E` (in the order of `ENERGIES`) and the evaluation.
 pub fn energy(o: EnergyOutput, e_int: &[f64], e: &Evaluation) -> f64 {
@@ -75,8 +75,8 @@ pub const THERMAL: &[ParamSpec] = &[
     fluid_param("R_th", "K/W", 0.0, Bound::NonNegative, "one constant thermal resistance to ambient; 0: the wheel-loader EHA's four elements (pump, hoses, cylinder, accumulator)"),
 ];
 
-fn lumped(t: &[f64]) -> crate::components::thermal::LumpedThermal {
-    use crate::components::thermal::{HeatCapacity, LumpedThermal};
+fn lumped(t: &[f64]) -> crate::physics::thermal::LumpedThermal {
+    use crate::physics::thermal::{HeatCapacity, LumpedThermal};
     let mut l = LumpedThermal::wheel_loader_lift(HeatCapacity { oil_mass: t[0], steel_mass: t[1] });
     l.ambient = t[2];
     l.convection_factor = t[4];
@@ -196,8 +196,8 @@ pub struct Evaluation {
 
 impl Evaluation {
     /// Total power the drives supply, the loads take, the components dissipate, W.
-    pub fn totals(&self) -> crate::energy::Powers {
-        crate::energy::Powers {
+    pub fn totals(&self) -> crate::engine::energy::Powers {
+        crate::engine::energy::Powers {
             supplied: self.power.iter().map(|p| p.supplied).sum(),
             delivered: self.power.iter().map(|p| p.delivered).sum(),
             loss: self.loss.iter().sum(),
@@ -544,7 +544,7 @@ impl Network {
             let loss: f64 = e.loss.iter().sum();
             let temp = state[k];
             e.heat_rejected = heat_rejected(t, temp);
-            let c = crate::components::thermal::HeatCapacity { oil_mass: t[0], steel_mass: t[1] }.at(temp);
+            let c = crate::physics::thermal::HeatCapacity { oil_mass: t[0], steel_mass: t[1] }.at(temp);
             e.derivative[k] = (loss - e.heat_rejected) / c;
         }
         e
@@ -601,6 +601,6 @@ impl OdeSystem for HeldInputs<'_> {
         let mut scratch = self.scratch.borrow_mut();
         let e = self.network.evaluate_with(self.layout, y, &mut scratch);
         dydt.copy_from_slice(&e.derivative);
-        dq.copy_from_slice(&crate::energy::rates(e.totals()));
+        dq.copy_from_slice(&crate::engine::energy::rates(e.totals()));
     }
 }

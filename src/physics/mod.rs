@@ -15,7 +15,6 @@ pub mod loss_table;
 pub mod lugre;
 pub mod motor;
 pub mod orifice;
-pub mod params;
 pub mod pmsm;
 pub mod pump;
 pub mod pump_losses;

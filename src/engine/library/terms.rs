@@ -2,9 +2,9 @@
 //! on or off in the FMU, whose output is its own flow, torque or force. A description lists the
 //! terms a component has; those it lists but switches off are what `eha diagnose` may propose.
 
-use crate::components::friction::smooth_sign;
-use crate::components::params::{Bound, Fit, ParamSpec};
-use crate::components::pump_losses::LeakageRegression;
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::friction::smooth_sign;
+use crate::physics::pump_losses::LeakageRegression;
 
 /// Where a term acts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,7 +3,7 @@
 //! (the gas margin left) the oil volume follows the polytropic law; outside it stays at the stop.
 
 use super::*;
-use crate::components::accumulator::GasAccumulator;
+use crate::physics::accumulator::GasAccumulator;
 
 fn gas(p: &[f64]) -> GasAccumulator {
     GasAccumulator { gas_volume: p[0], precharge: p[1], polytropic_exponent: p[2] }

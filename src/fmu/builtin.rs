@@ -3,11 +3,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::components::fluid::CavitationWatch;
-use crate::components::params::{Bound, Fit, ParamSpec};
 use crate::effects::LIBRARY;
-use crate::energy::EnergyOutput;
+use crate::engine::energy::EnergyOutput;
 use crate::fmi::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::fluid::CavitationWatch;
 use crate::plant::signals::{Input, Signal, INPUTS, SIGNALS};
 use crate::plant::simulation::{Simulation, DEFAULT_RTOL};
 use crate::plant::{state, Drive, Evaluation, PlantParams, PowerFlows};
@@ -418,7 +418,7 @@ mod tests {
 
     #[test]
     fn readme_lists_every_variable() {
-        let readme = include_str!("../README.md");
+        let readme = include_str!("../../README.md");
         for variant in EhaFmu::builtin() {
             for v in EhaFmu::variables(&variant) {
                 assert!(readme.contains(&format!("`{}`", v.name)), "README.md does not list {}", v.name);

@@ -4,13 +4,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::components::fluid::CavitationWatch;
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::engine::library::{TermKind, TYPES};
+use crate::engine::simulation::Simulation;
+use crate::engine::system::{energy, EnergyOutput, Evaluation, Layout, FLUID, THERMAL};
+use crate::engine::Network;
 use crate::fmi::{Annotation, Causality, VarType, Variability, Variable};
-use crate::network::library::{TermKind, TYPES};
-use crate::network::simulation::Simulation;
-use crate::network::system::{energy, EnergyOutput, Evaluation, Layout, FLUID, THERMAL};
-use crate::network::Network;
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::fluid::CavitationWatch;
 
 /// What a value reference stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -434,7 +434,7 @@ impl NetworkFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::units;
+    use crate::meta::units;
 
     fn presets() -> Vec<Network> {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/presets");
@@ -444,7 +444,7 @@ mod tests {
             if path.extension().is_some_and(|e| e == "toml") {
                 let text = std::fs::read_to_string(&path).unwrap();
                 out.push(
-                    crate::network::parse(&path.display().to_string(), &text)
+                    crate::engine::parse(&path.display().to_string(), &text)
                         .unwrap_or_else(|e| panic!("{e}")),
                 );
             }

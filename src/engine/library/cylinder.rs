@@ -3,7 +3,7 @@
 
 use super::terms::LINEAR;
 use super::*;
-use crate::components::cylinder::{DifferentialCylinder, EndStops};
+use crate::physics::cylinder::{DifferentialCylinder, EndStops};
 
 /// Pressure outside the cylinder, on the rod's annulus balance, Pa.
 const P_ATM: f64 = 1e5;
@@ -96,15 +96,8 @@ pub static CYLINDER: ComponentType = ComponentType {
     ..ComponentType::DEFAULT
 };
 
-fn lugre(p: &[f64]) -> crate::components::lugre::LuGre {
-    crate::components::lugre::LuGre {
-        sigma0: p[0],
-        sigma1: p[1],
-        sigma2: p[2],
-        f_c: p[3],
-        f_s: p[4],
-        v_s: p[5],
-    }
+fn lugre(p: &[f64]) -> crate::physics::lugre::LuGre {
+    crate::physics::lugre::LuGre { sigma0: p[0], sigma1: p[1], sigma2: p[2], f_c: p[3], f_s: p[4], v_s: p[5] }
 }
 
 fn lugre_eval(c: &Ctx, o: &mut Out) {

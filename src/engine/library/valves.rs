@@ -1,8 +1,8 @@
 //! Boundaries, volumes and valves: one- and two-port hydraulic elements without states.
 
 use super::*;
-use crate::components::orifice::{hydraulic_diameter, Orifice};
-use crate::components::valves::{CheckValve, ReliefValve};
+use crate::physics::orifice::{hydraulic_diameter, Orifice};
+use crate::physics::valves::{CheckValve, ReliefValve};
 
 /// Makes its node a pressure boundary; handled by the network, it computes nothing itself.
 pub static TANK: ComponentType = ComponentType {

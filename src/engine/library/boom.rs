@@ -3,7 +3,7 @@
 //! term of the varying reflected mass is neglected (slow luffing).
 
 use super::*;
-use crate::components::kinematics::{Boom, BoomGeometry, LinkMass};
+use crate::physics::kinematics::{Boom, BoomGeometry, LinkMass};
 
 fn boom(p: &[f64]) -> Boom {
     Boom {

@@ -3,7 +3,7 @@
 //! its inputs, outputs and internal states, and the law that turns port values into flows,
 //! torques and forces. Adding a component type means adding a file and one line to `TYPES`.
 
-use crate::components::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, Fit, ParamSpec};
 
 mod accumulator;
 mod boom;
