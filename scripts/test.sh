@@ -10,7 +10,7 @@ bash scripts/setup.sh
 cargo build --release
 cargo test --release
 # The benchmark prints its figures (real-time factor, error against the reference); no threshold.
-cargo bench --bench base_cycle
+cargo bench --bench speed
 .venv/bin/python -m pytest tests/python -q
 # The diagnosis benchmark prints its figures (median wall time against the 10 s target).
 bash scripts/bench_diagnose.sh 3

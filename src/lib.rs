@@ -4,20 +4,17 @@
 //! - [`meta`]: declarations everything reads: parameters with units and ranges, units;
 //! - [`physics`]: the physical laws (cylinder, pumps, valves, accumulator, fluid, friction,
 //!   lines, thermal, PMSM), written once;
-//! - [`plant`], [`effects`]: the hand-written reference plant (being replaced by [`engine`]);
 //! - [`solver`]: the embedded stiff integrator, generic;
 //! - [`engine`]: plants described in a file: the component library, the network, the format,
 //!   its simulation and energy accounting;
 //! - [`fmu`]: the adapter that presents a plant as an FMU (variables, bindings);
 //! - [`fmi`]: the FMI 2.0 Co-Simulation layer, generic over [`fmi::FmuModel`].
 
-pub mod effects;
 pub mod engine;
 pub mod fmi;
 pub mod fmu;
 pub mod meta;
 pub mod physics;
-pub mod plant;
 pub mod solver;
 #[cfg(feature = "tools")]
 pub mod tools;

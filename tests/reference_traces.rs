@@ -1,29 +1,54 @@
-//! The plant and its integrator against SPEC.md's reference traces, without the FMI layer (the
-//! pytest suite checks the same through the FMUs). Tolerance from issue 2: every output channel
-//! within 1e-3 of its range at every sample.
+//! The contract FMUs' model (the engine with the contract presets' interfaces, without the C
+//! layer) against SPEC.md's reference traces; the pytest suite checks the same through the FMUs.
+//! Tolerance from issue 2: every output channel within 1e-3 of its range at every sample.
 
 use std::path::Path;
 
-use eha::effects;
-use eha::plant::signals::{Input, SIGNALS};
-use eha::plant::simulation::Simulation;
-use eha::plant::{Drive, Inputs};
+use eha::fmi::{FmuModel, VarType};
+use eha::fmu::{Config, Model};
 use eha::tools::data::Table;
+
+/// The contract model of `variant` by value references of its names.
+struct Plant {
+    model: Model,
+    names: Vec<(String, VarType)>,
+}
+
+impl Plant {
+    fn new(variant: &str) -> Plant {
+        let config: Config =
+            Model::builtin().into_iter().find(|c| Model::variant(c).model_identifier == variant).unwrap();
+        let names = Model::variables(&config).into_iter().map(|v| (v.name, v.var_type)).collect();
+        Plant { model: Model::new(&config), names }
+    }
+
+    fn vr(&self, name: &str) -> usize {
+        self.names.iter().position(|(n, _)| n == name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    fn set(&mut self, name: &str, value: f64) {
+        let i = self.vr(name);
+        self.model.set_real(i, value).unwrap_or_else(|e| panic!("{e}"));
+    }
+
+    fn get(&self, name: &str) -> f64 {
+        self.model.get_real(self.vr(name))
+    }
+}
 
 /// Parses the effect and its parameters from the trace's first comment, as SPEC's files state them:
 /// `... only effect NAME on: {"P": value, ...}`.
-fn configure(sim: &mut Simulation, comment: &str) {
+fn configure(p: &mut Plant, comment: &str) {
     let Some((_, rest)) = comment.split_once("only effect ") else {
         return;
     };
     let (name, json) = rest.split_once(" on: ").expect("effect header");
-    let e = effects::index_of(name).unwrap_or_else(|| panic!("unknown effect {name}"));
+    let i = p.vr(&format!("{name}.enabled"));
+    assert_eq!(p.names[i].1, VarType::Boolean);
+    p.model.set_boolean(i, true).unwrap();
     let params: serde_json::Map<String, serde_json::Value> = serde_json::from_str(json).unwrap();
-    sim.plant.effects[e].enabled = true;
-    for (k, spec) in effects::LIBRARY[e].params().iter().enumerate() {
-        if let Some(v) = params.get(spec.name) {
-            sim.plant.effects[e].values[k] = v.as_f64().unwrap();
-        }
+    for (k, v) in params {
+        p.set(&format!("{name}.{k}"), v.as_f64().unwrap());
     }
 }
 
@@ -33,42 +58,33 @@ fn rtol_for(file: &str) -> f64 {
     if file.starts_with("effect_cylinder_stribeck") {
         1e-8
     } else {
-        eha::plant::simulation::DEFAULT_RTOL
+        1e-6
     }
 }
 
 fn check(file: &str) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/traces").join(file);
     let t = Table::read(&path).unwrap();
-    let drive = if file.starts_with("torque") { Drive::Torque } else { Drive::Speed };
-    let mut sim = Simulation::new(drive);
-    configure(&mut sim, &t.comments[0].text);
-    let inputs: Vec<(usize, Input)> = [
-        ("motor_speed", Input::MotorSpeed),
-        ("motor_torque", Input::MotorTorque),
-        ("load_force", Input::LoadForce),
-    ]
-    .into_iter()
-    .filter_map(|(n, i)| {
-        t.column(n)
-            .filter(|_| eha::plant::signals::INPUTS.iter().any(|s| s.input == i && s.exists_for(drive)))
-            .map(|c| (c, i))
-    })
-    .collect();
-    let outputs: Vec<(usize, eha::plant::signals::Signal)> = SIGNALS
-        .iter()
-        .filter(|s| s.exists_for(drive))
-        .filter_map(|s| t.column(s.name).map(|c| (c, s.signal)))
+    let torque = file.starts_with("torque");
+    let mut p = Plant::new(if torque { "eha_crane_torque" } else { "eha_crane" });
+    configure(&mut p, &t.comments[0].text);
+    let inputs: Vec<(usize, &str)> = if torque {
+        vec![(t.column("motor_torque").unwrap(), "motor_torque"), (t.column("load_force").unwrap(), "load_force")]
+    } else {
+        vec![(t.column("motor_speed").unwrap(), "motor_speed"), (t.column("load_force").unwrap(), "load_force")]
+    };
+    let shaft = if torque { "motor_speed" } else { "motor_torque" };
+    let outputs: Vec<(usize, &str)> = ["x_rod", "v_rod", "p_A", "p_B", "p_R", shaft]
+        .into_iter()
+        .map(|n| (t.column(n).unwrap_or_else(|| panic!("{file}: no column {n}")), n))
         .collect();
-    assert_eq!(outputs.len(), 6, "{file}: outputs found {outputs:?}");
-    let apply = |u: &mut Inputs, row: &[f64]| {
-        for (c, i) in &inputs {
-            i.set(u, row[*c]);
+    let apply = |p: &mut Plant, row: &[f64]| {
+        for (c, name) in &inputs {
+            p.set(name, row[*c]);
         }
     };
-    apply(&mut sim.inputs, &t.rows[0]);
-    sim.rtol = rtol_for(file);
-    sim.initialize(t.rows[0][0]).unwrap();
+    apply(&mut p, &t.rows[0]);
+    p.model.initialize(t.rows[0][0], Some(rtol_for(file))).unwrap();
     let mut worst = vec![(0.0f64, 0.0f64); outputs.len()];
     let ranges: Vec<f64> = outputs
         .iter()
@@ -79,25 +95,22 @@ fn check(file: &str) {
         .collect();
     for k in 0..t.rows.len() {
         if k > 0 {
-            apply(&mut sim.inputs, &t.rows[k - 1]);
-            let h = t.rows[k][0] - sim.time;
-            sim.step(h).unwrap_or_else(|e| panic!("{file}: {e}"));
+            apply(&mut p, &t.rows[k - 1]);
+            let h = t.rows[k][0] - p.model.time();
+            p.model.do_step(h).unwrap_or_else(|e| panic!("{file}: {e}"));
         }
-        for (j, (c, s)) in outputs.iter().enumerate() {
-            let err = (sim.signal(*s) - t.rows[k][*c]).abs() / ranges[j];
+        for (j, (c, name)) in outputs.iter().enumerate() {
+            let err = (p.get(name) - t.rows[k][*c]).abs() / ranges[j];
             if err > worst[j].0 {
                 worst[j] = (err, t.rows[k][0]);
             }
         }
     }
-    let report: Vec<String> = outputs
-        .iter()
-        .zip(&worst)
-        .map(|((c, _), (e, at))| format!("{} {:.2e} at {at} s", t.columns[*c], e))
-        .collect();
+    let report: Vec<String> =
+        outputs.iter().zip(&worst).map(|((_, n), (e, at))| format!("{n} {e:.2e} at {at} s")).collect();
     println!("{file}: {}", report.join(", "));
-    for ((c, _), (e, at)) in outputs.iter().zip(&worst) {
-        assert!(*e <= 1e-3, "{file}: {} off by {e:.3e} of its range at t = {at}", t.columns[*c]);
+    for ((_, n), (e, at)) in outputs.iter().zip(&worst) {
+        assert!(*e <= 1e-3, "{file}: {n} off by {e:.3e} of its range at t = {at}");
     }
 }
 
@@ -129,22 +142,23 @@ fn stribeck_region_amplifies_perturbations() {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/traces/effect_cylinder_stribeck.csv.gz");
     let t = Table::read(&path).unwrap();
     let run = |perturbation: f64| {
-        let mut sim = Simulation::new(Drive::Speed);
-        configure(&mut sim, &t.comments[0].text);
-        sim.rtol = 1e-10;
-        Input::MotorSpeed.set(&mut sim.inputs, t.rows[0][1]);
-        Input::LoadForce.set(&mut sim.inputs, t.rows[0][2]);
-        sim.initialize(0.0).unwrap();
+        let mut p = Plant::new("eha_crane");
+        configure(&mut p, &t.comments[0].text);
+        p.set("motor_speed", t.rows[0][1]);
+        p.set("load_force", t.rows[0][2]);
+        p.model.initialize(0.0, Some(1e-10)).unwrap();
         let mut v = Vec::new();
         for k in 1..=13_970 {
-            Input::MotorSpeed.set(&mut sim.inputs, t.rows[k - 1][1]);
-            Input::LoadForce.set(&mut sim.inputs, t.rows[k - 1][2]);
-            sim.step(t.rows[k][0] - sim.time).unwrap();
+            p.set("motor_speed", t.rows[k - 1][1]);
+            p.set("load_force", t.rows[k - 1][2]);
+            p.model.do_step(t.rows[k][0] - p.model.time()).unwrap();
             if k == 13_900 {
-                sim.state[eha::plant::state::V] += perturbation;
+                let sim = p.model.simulation_mut();
+                let v = sim.state_names().iter().position(|n| n == "cylinder.rod.v").expect("the rod's speed");
+                sim.state[v] += perturbation;
             }
             if k > 13_900 {
-                v.push(sim.state[eha::plant::state::V]);
+                v.push(p.get("v_rod"));
             }
         }
         v

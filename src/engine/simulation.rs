@@ -1,96 +1,193 @@
-//! A network in time: its state and the stiff integrator that advances it with the inputs held.
+//! A network in time: its state and the stiff integrator that advances it with the inputs held;
+//! reading and setting its quantities by `Quantity`.
 
-use std::borrow::Cow;
 use std::cell::RefCell;
 
 use serde::{Deserialize, Serialize};
 
-use super::system::{Evaluation, HeldInputs, Layout, Network, Scratch};
-use crate::solver::{Integrator, SolverError, Stats, Tolerance};
+use super::energy::{self, EnergyOutput, ENERGIES};
+use super::fluid::{FLUID, FLUID_EFFECTS, HEATING, T0};
+use super::interface::{Quantity, RTOL};
+use super::library::{Role, TYPES};
+use super::network::{Evaluation, Holder, Layout, Network, Scratch, THERMAL};
+use crate::meta::params::ParamSpec;
+use crate::solver::{Integrator, OdeSystem, SolverError, Stats, Tolerance};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(try_from = "Saved")]
 pub struct Simulation {
     pub network: Network,
     pub time: f64,
     pub state: Vec<f64>,
     /// The energy integrals of `energy::ENERGIES` since the start, J: quadratures of the
-    /// integrator, outside its Newton iteration and error test.
+    /// integrator, outside its Newton iteration and error test (zero unless `network.energy`).
     pub energy: [f64; 5],
     pub rtol: f64,
-    #[serde(skip)]
-    layout: Option<Layout>,
     integrator: Integrator,
     tolerance: Tolerance,
+    /// Follows from the network's structure; rebuilt when a saved simulation is read.
+    #[serde(skip)]
+    layout: Layout,
     /// The integrator's rhs calls evaluate into this, so they allocate nothing.
     #[serde(skip)]
     scratch: Scratch,
 }
 
+/// A simulation as it is stored, checked before it becomes one again.
+#[derive(Deserialize)]
+struct Saved {
+    network: Network,
+    time: f64,
+    state: Vec<f64>,
+    energy: [f64; 5],
+    rtol: f64,
+    integrator: Integrator,
+    tolerance: Tolerance,
+}
+
+impl TryFrom<Saved> for Simulation {
+    type Error = String;
+
+    fn try_from(s: Saved) -> Result<Self, String> {
+        let layout = s.network.layout();
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if s.state.len() != layout.n_states || s.integrator.dim() != layout.n_states {
+            return Err(format!("the state has {} values; the plant has {} states", s.state.len(), layout.n_states));
+        }
+        if !(finite(&s.state) && finite(&s.energy) && s.time.is_finite() && s.rtol > 0.0 && s.rtol < 1.0) {
+            return Err("the state holds a non-finite value".into());
+        }
+        let scratch = s.network.scratch(&layout);
+        Ok(Simulation {
+            network: s.network,
+            time: s.time,
+            state: s.state,
+            energy: s.energy,
+            rtol: s.rtol,
+            integrator: s.integrator,
+            tolerance: s.tolerance,
+            layout,
+            scratch,
+        })
+    }
+}
+
+/// The network's ODE with the inputs held, as the solver sees it.
+struct HeldInputs<'a> {
+    network: &'a Network,
+    layout: &'a Layout,
+    /// The simulation's scratch, reused by every rhs call. `OdeSystem::rhs` takes `&self`, hence
+    /// the cell; the solver makes its calls one after another, so the borrow never overlaps.
+    scratch: RefCell<&'a mut Scratch>,
+}
+
+impl OdeSystem for HeldInputs<'_> {
+    fn dim(&self) -> usize {
+        self.layout.n_states
+    }
+
+    fn rhs(&self, _t: f64, y: &[f64], dydt: &mut [f64]) {
+        let mut scratch = self.scratch.borrow_mut();
+        let e = self.network.evaluate(self.layout, y, &mut scratch, false);
+        dydt.copy_from_slice(&e.derivative);
+    }
+
+    fn quadratures(&self) -> usize {
+        if self.network.energy {
+            ENERGIES.len()
+        } else {
+            0
+        }
+    }
+
+    fn rhs_with_quadratures(&self, _t: f64, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
+        let mut scratch = self.scratch.borrow_mut();
+        let e = self.network.evaluate(self.layout, y, &mut scratch, !dq.is_empty());
+        dydt.copy_from_slice(&e.derivative);
+        if !dq.is_empty() {
+            dq.copy_from_slice(&energy::rates(e.totals()));
+        }
+    }
+}
+
+/// The specification a Real quantity is checked against, if it can be set.
+fn spec_of(net: &Network, q: Quantity) -> Option<ParamSpec> {
+    use Quantity::*;
+    Some(match q {
+        Param(c, i) => TYPES[net.components[c].ty].params[i].spec,
+        TermParam(c, t, k) => net.components[c].terms[t].effect().params[k],
+        Fluid(i) => FLUID[i],
+        FluidParam(e, k) => FLUID_EFFECTS[e].params[k],
+        Thermal(i) => THERMAL[i],
+        Rtol => RTOL,
+        InitialPressure(_) => super::interface::INITIAL_PRESSURE,
+        _ => return None,
+    })
+}
+
 impl Simulation {
     pub fn new(network: Network) -> Self {
         let layout = network.layout();
-        let state = network.initial_state(&layout);
+        // A network from `parse` has a defined initial state; a zero one is the fallback for
+        // parameters that `initialize` will refuse.
+        let state = network.initial_state(&layout).unwrap_or_else(|_| vec![0.0; layout.n_states]);
         let n = layout.n_states;
         let rtol = network.experiment.tolerance;
+        let scratch = network.scratch(&layout);
         Self {
             network,
             time: 0.0,
             state,
             energy: [0.0; 5],
             rtol,
-            layout: Some(layout),
             integrator: Integrator::new(n),
             tolerance: Tolerance::uniform(rtol, rtol, n),
-            scratch: Scratch::default(),
+            layout,
+            scratch,
         }
     }
 
-    /// The layout follows from the network's structure, which parameters do not change; it is
-    /// rebuilt after deserialisation (borrowed otherwise: no copy per evaluation).
-    pub fn layout(&self) -> Cow<'_, Layout> {
-        match &self.layout {
-            Some(l) => Cow::Borrowed(l),
-            None => Cow::Owned(self.network.layout()),
-        }
+    pub fn layout(&self) -> &Layout {
+        &self.layout
     }
 
-    /// Starts at `t0` from the description's initial state for the current parameters.
+    /// Starts at `t0` from the description's initial state for the current parameters and inputs.
     pub fn initialize(&mut self, t0: f64) -> Result<(), String> {
         if !(self.rtol > 0.0 && self.rtol < 1.0) {
             return Err(format!("relative tolerance {} must lie in (0, 1)", self.rtol));
         }
-        let layout = self.network.layout();
-        for c in &self.network.components {
-            let ty = super::library::TYPES[c.ty];
-            (ty.check)(&c.params, &c.options).map_err(|m| format!("{}: {m}", c.name))?;
-        }
+        self.network.check_parameters()?;
+        self.layout = self.network.layout();
+        self.scratch = self.network.scratch(&self.layout);
         self.time = t0;
-        self.state = self.network.initial_state(&layout);
+        self.state = self.network.initial_state(&self.layout)?;
         self.energy = [0.0; 5];
-        let e = self.network.evaluate(&layout, &self.state);
-        self.network.check_evaluation(&layout, &e)?;
-        let nominal = self.network.nominal(&layout);
-        self.tolerance = Tolerance { rtol: self.rtol, atol: nominal.iter().map(|n| n * self.rtol).collect() };
-        self.integrator = Integrator::new(layout.n_states);
-        self.layout = Some(layout);
+        let mut scratch = self.network.scratch(&self.layout);
+        let e = self.network.evaluate(&self.layout, &self.state, &mut scratch, true);
+        self.network.check_evaluation(&self.layout, e)?;
+        if let Some(bad) = e.derivative.iter().position(|d| !d.is_finite()) {
+            return Err(format!("the plant's equations are not finite at the initial state (state {bad})"));
+        }
+        self.tolerance = self.tolerance_for();
+        self.integrator = Integrator::new(self.layout.n_states);
         Ok(())
     }
 
+    fn tolerance_for(&self) -> Tolerance {
+        let nominal = self.network.nominal(&self.layout);
+        Tolerance { rtol: self.rtol, atol: nominal.iter().map(|n| n * self.rtol).collect() }
+    }
+
     pub fn step(&mut self, h: f64) -> Result<(), SolverError> {
-        if self.layout.is_none() {
-            self.layout = Some(self.network.layout());
-        }
-        let layout = self.layout.as_ref().expect("set above");
-        let ode = HeldInputs { network: &self.network, layout, scratch: RefCell::new(&mut self.scratch) };
+        let ode = HeldInputs {
+            network: &self.network,
+            layout: &self.layout,
+            scratch: RefCell::new(&mut self.scratch),
+        };
         let t1 = self.time + h;
-        let result = self.integrator.advance_with_quadratures(
-            &ode,
-            self.time,
-            t1,
-            &mut self.state,
-            &mut self.energy,
-            &self.tolerance,
-        );
+        let energy = if self.network.energy { &mut self.energy[..] } else { &mut [] };
+        let result =
+            self.integrator.advance_with_quadratures(&ode, self.time, t1, &mut self.state, energy, &self.tolerance);
         match &result {
             Ok(()) => self.time = t1,
             Err(e) => self.time = e.t,
@@ -98,64 +195,234 @@ impl Simulation {
         result
     }
 
+    /// Evaluates the network at the current state into `scratch` (with the powers).
+    pub fn evaluate<'s>(&self, scratch: &'s mut Scratch) -> &'s Evaluation {
+        self.network.evaluate(&self.layout, &self.state, scratch, true)
+    }
+
+    /// The network at the current state, with the powers (for tools and tests).
     pub fn evaluation(&self) -> Evaluation {
-        self.network.evaluate(&self.layout(), &self.state)
+        let mut s = self.network.scratch(&self.layout);
+        self.evaluate(&mut s).clone()
     }
 
     pub fn solver_stats(&self) -> &Stats {
         self.integrator.stats()
     }
 
+    /// The value of `q` at the current state, `e` being the evaluation there. Switches give 0/1.
+    pub fn value(&self, q: Quantity, e: &Evaluation) -> f64 {
+        use Quantity::*;
+        let l = &self.layout;
+        match q {
+            Output(c, k) => e.y[l.component_output[c] + k],
+            TermOutput(c, t) => e.term_y[l.component_term[c] + 2 * t],
+            TermViscous(c, t) => e.term_y[l.component_term[c] + 2 * t + 1],
+            Pressure(n) => e.p[n],
+            BulkModulus(n) => e.beta[n],
+            Loss(c) => e.loss[c],
+            Energy(o) => o.value(&self.energy, e.totals()),
+            HeatRejected => e.heat_rejected,
+            _ => self.value_without_evaluation(q),
+        }
+    }
+
+    /// The value of a quantity that the network holds (parameters, switches, inputs, the
+    /// temperature), without evaluating it; NaN for what only an evaluation gives.
+    pub fn value_without_evaluation(&self, q: Quantity) -> f64 {
+        use Quantity::*;
+        let net = &self.network;
+        match q {
+            Input(c, i) => net.components[c].inputs[i],
+            Param(c, i) => net.components[c].params[i],
+            TermEnabled(c, t) => f64::from(u8::from(net.components[c].terms[t].enabled)),
+            TermParam(c, t, k) => net.components[c].terms[t].values[k],
+            InitialPressure(n) => net.nodes[n].p0,
+            EnergyEnabled => f64::from(u8::from(net.energy)),
+            Fluid(i) => net.fluid.params[i],
+            FluidEnabled(x) => f64::from(u8::from(net.fluid.effects[x].enabled)),
+            FluidParam(x, k) => net.fluid.effects[x].values[k],
+            Thermal(i) => net.thermal.as_ref().map_or(f64::NAN, |t| t[i]),
+            Temperature => match self.layout.temperature {
+                Some(k) => self.state[k],
+                None => net.fluid.effects[HEATING].values[T0],
+            },
+            Rtol => self.rtol,
+            _ => f64::NAN,
+        }
+    }
+
+    /// Whether `value` may be given to `q`; the message names the rule.
+    pub fn check(&self, q: Quantity, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{value} is not a finite number"));
+        }
+        match q {
+            Quantity::Input(c, i) => {
+                let s = &TYPES[self.network.components[c].ty].inputs[i];
+                let (lo, hi) = crate::meta::params::range(crate::meta::params::Bound::Any, s.unit);
+                if (lo..=hi).contains(&value) {
+                    Ok(())
+                } else {
+                    Err(format!("{value} is not admissible: must be within [{lo}, {hi}] {} ({})", s.unit, s.description))
+                }
+            }
+            _ => match spec_of(&self.network, q) {
+                Some(s) => s.check(value),
+                None => Err("cannot be set".into()),
+            },
+        }
+    }
+
+    /// Sets a Real quantity (checked with `check` first).
+    pub fn set(&mut self, q: Quantity, value: f64) -> Result<(), String> {
+        use Quantity::*;
+        self.check(q, value)?;
+        let net = &mut self.network;
+        match q {
+            Input(c, i) => net.components[c].inputs[i] = value,
+            Param(c, i) => net.components[c].params[i] = value,
+            TermParam(c, t, k) => net.components[c].terms[t].values[k] = value,
+            Fluid(i) => net.fluid.params[i] = value,
+            FluidParam(x, k) => net.fluid.effects[x].values[k] = value,
+            Thermal(i) => {
+                if let Some(t) = net.thermal.as_mut() {
+                    t[i] = value;
+                }
+            }
+            InitialPressure(n) => net.nodes[n].p0 = value,
+            Rtol => self.rtol = value,
+            _ => return Err("cannot be set".into()),
+        }
+        Ok(())
+    }
+
+    /// Sets a switch. Switching the oil's heating adds its temperature to the state (at its
+    /// initial value) or removes it, and the integrator starts afresh on the new state vector.
+    pub fn set_switch(&mut self, q: Quantity, on: bool) -> Result<(), String> {
+        use Quantity::*;
+        match q {
+            TermEnabled(c, t) => self.network.components[c].terms[t].enabled = on,
+            EnergyEnabled => self.network.energy = on,
+            FluidEnabled(x) => {
+                let was = self.network.has_temperature();
+                self.network.fluid.effects[x].enabled = on;
+                if x == HEATING && self.network.thermal.is_some() && on {
+                    self.network.fluid.effects[x].enabled = false;
+                    return Err("the plant has a [thermal] model: its heating effect cannot be on as well".into());
+                }
+                if self.network.has_temperature() != was {
+                    if on {
+                        let k = self.layout.n_states;
+                        self.state.insert(k, self.network.fluid.effects[HEATING].values[T0]);
+                    } else if let Some(k) = self.layout.temperature {
+                        self.state.remove(k);
+                    }
+                    self.layout = self.network.layout();
+                    self.scratch = self.network.scratch(&self.layout);
+                    self.integrator = Integrator::new(self.layout.n_states);
+                    self.tolerance = self.tolerance_for();
+                }
+            }
+            _ => return Err("is not a switch".into()),
+        }
+        Ok(())
+    }
+
+    /// The name of each state: `<node>.p`, `<body>.w` (a shaft's speed), `<body>.x` and
+    /// `<body>.v` (a rod's position and velocity), `<component>.<state>`, and the oil's
+    /// temperature by the name of its output.
+    pub fn state_names(&self) -> Vec<String> {
+        let (net, l) = (&self.network, &self.layout);
+        let mut names = vec![String::new(); l.n_states];
+        for (i, k) in l.node_state.iter().enumerate() {
+            if let Some(k) = k {
+                names[*k] = format!("{}.p", net.nodes[i].name);
+            }
+        }
+        for (i, b) in net.bodies.iter().enumerate() {
+            let rod = b.domain == super::library::Domain::Translational;
+            if let Some(k) = l.body_speed[i] {
+                names[k] = format!("{}.{}", b.name, if rod { "v" } else { "w" });
+            }
+            if let Some(k) = l.body_position[i] {
+                names[k] = format!("{}.x", b.name);
+            }
+        }
+        for (i, c) in net.components.iter().enumerate() {
+            for (j, (s, _)) in TYPES[c.ty].states.iter().enumerate() {
+                names[l.component_state[i] + j] = format!("{}.{}", c.name, s.name);
+            }
+        }
+        if let Some(k) = l.temperature {
+            names[k] = super::interface::describe(net, Quantity::Temperature).name;
+        }
+        names
+    }
+
+    /// The index of component `name`.
+    pub fn component(&self, name: &str) -> Result<usize, String> {
+        self.network.components.iter().position(|c| c.name == name).ok_or(format!("no component {name}"))
+    }
+
     /// Sets the input `input` of component `name` (for tests and tools that skip FMI).
     pub fn set_input(&mut self, name: &str, input: &str, value: f64) -> Result<(), String> {
-        let c = self
-            .network
-            .components
-            .iter_mut()
-            .find(|c| c.name == name)
-            .ok_or(format!("no component {name}"))?;
-        let ty = super::library::TYPES[c.ty];
+        let ci = self.component(name)?;
+        let c = &mut self.network.components[ci];
+        let ty = TYPES[c.ty];
         let i =
             ty.inputs.iter().position(|s| s.name == input).ok_or(format!("{name} has no input {input}"))?;
         c.inputs[i] = value;
         Ok(())
     }
 
-    /// The oil temperature of the thermal model, K (None without one).
+    /// The oil temperature, K (None without a temperature model).
     pub fn temperature(&self) -> Option<f64> {
-        self.layout().temperature.map(|k| self.state[k])
+        self.layout.temperature.map(|k| self.state[k])
     }
 
     /// An output of the energy accounting.
-    pub fn energy(&self, o: super::system::EnergyOutput) -> f64 {
-        super::system::energy(o, &self.energy, &self.evaluation())
+    pub fn energy(&self, o: EnergyOutput) -> f64 {
+        o.value(&self.energy, self.evaluation().totals())
     }
 
     /// Output `output` of component `name`, the pressure `<node>.p` or a component's `P_loss`.
     pub fn output(&self, name: &str, output: &str) -> Result<f64, String> {
         let e = self.evaluation();
-        let layout = self.layout();
         if output == "p" {
             if let Some(n) = self.network.nodes.iter().position(|n| n.name == name) {
                 return Ok(e.p[n]);
             }
         }
-        let (i, c) = self
-            .network
-            .components
-            .iter()
-            .enumerate()
-            .find(|(_, c)| c.name == name)
-            .ok_or(format!("no component {name}"))?;
+        let i = self.component(name)?;
         if output == "P_loss" {
             return Ok(e.loss[i]);
         }
-        let ty = super::library::TYPES[c.ty];
+        let ty = TYPES[self.network.components[i].ty];
         let k = ty
             .outputs
             .iter()
             .position(|s| s.name == output)
             .ok_or(format!("{name} has no output {output}"))?;
-        Ok(e.y[layout.component_output[i] + k])
+        Ok(e.y[self.layout.component_output[i] + k])
+    }
+
+    /// The pressures that are states or held by a reservoir, with their nodes' names (for the
+    /// cavitation watch).
+    pub fn pressures(&self) -> impl Iterator<Item = (&str, f64)> + '_ {
+        self.network.nodes.iter().enumerate().filter_map(move |(i, node)| {
+            let p = match node.holder {
+                Holder::State => self.state[self.layout.node_state[i]?],
+                Holder::Reservoir(c) => match TYPES[self.network.components[c].ty].role {
+                    Role::Reservoir { pressure } => pressure(
+                        &self.network.components[c].params,
+                        self.state[self.layout.component_state[c]],
+                    ),
+                    _ => return None,
+                },
+                Holder::Tank(_) => return None,
+            };
+            Some((node.name.as_str(), p))
+        })
     }
 }

@@ -10,5 +10,6 @@ pub mod model;
 pub mod model_description;
 pub mod serialize;
 
-pub use model::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
-pub use model_description::{DefaultExperiment, DEFAULT_EXPERIMENT};
+pub use model::{
+    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant, DEFAULT_EXPERIMENT,
+};

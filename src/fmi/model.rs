@@ -4,7 +4,6 @@
 
 use serde::{de::DeserializeOwned, Serialize};
 
-use super::model_description::{DefaultExperiment, DEFAULT_EXPERIMENT};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -26,6 +25,18 @@ pub enum VarType {
     Real,
     Boolean,
 }
+
+/// Default experiment written into the description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// A horizon and grid for models that name none.
+pub const DEFAULT_EXPERIMENT: DefaultExperiment =
+    DefaultExperiment { stop_time: 20.0, tolerance: 1e-6, step_size: 1e-3 };
 
 /// One model variable as the FMI layer publishes it.
 #[derive(Clone, Debug, PartialEq)]
@@ -125,4 +136,89 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn time(&self) -> f64;
     /// A one-line summary of solver work so far, for the solver log category.
     fn solver_summary(&self) -> String;
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    /// The smallest model the FMI layer can serve, for its own tests: dx/dt = -gain x, the output
+    /// x, two variants that differ in their identifier only.
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Toy {
+        x: f64,
+        gain: f64,
+        t: f64,
+    }
+
+    impl FmuModel for Toy {
+        type Config = usize;
+        fn builtin() -> Vec<usize> {
+            vec![0, 1]
+        }
+        fn variant(c: &usize) -> Variant {
+            Variant { model_identifier: format!("toy{c}"), model_name: "toy".into(), description: "a decay".into() }
+        }
+        fn new(_: &usize) -> Self {
+            Toy { x: 1.0, gain: 2.0, t: 0.0 }
+        }
+        fn variables(_: &usize) -> Vec<Variable> {
+            let v = |name: &str, causality, variability, start, min, max| Variable {
+                name: name.into(),
+                var_type: VarType::Real,
+                causality,
+                variability,
+                unit: Some(if name == "x" { "m" } else { "1/s" }),
+                description: format!("the {name}"),
+                start,
+                min,
+                max,
+            };
+            vec![
+                v("x", Causality::Output, Variability::Continuous, None, None, None),
+                v("gain", Causality::Parameter, Variability::Fixed, Some(2.0), Some(0.0), Some(10.0)),
+            ]
+        }
+        fn get_real(&self, i: usize) -> f64 {
+            [self.x, self.gain][i]
+        }
+        fn check_real(&self, i: usize, v: f64) -> Result<(), String> {
+            if i == 1 && (0.0..=10.0).contains(&v) {
+                Ok(())
+            } else {
+                Err(format!("{v} is not admissible"))
+            }
+        }
+        fn set_real(&mut self, i: usize, v: f64) -> Result<(), String> {
+            self.check_real(i, v)?;
+            self.gain = v;
+            Ok(())
+        }
+        fn get_boolean(&self, _: usize) -> bool {
+            false
+        }
+        fn check_boolean(&self, _: usize, _: bool) -> Result<(), String> {
+            Err("no Booleans".into())
+        }
+        fn set_boolean(&mut self, _: usize, _: bool) -> Result<(), String> {
+            Err("no Booleans".into())
+        }
+        fn initialize(&mut self, t: f64, _: Option<f64>) -> Result<(), String> {
+            self.t = t;
+            self.x = 1.0;
+            Ok(())
+        }
+        fn do_step(&mut self, h: f64) -> Result<(), String> {
+            self.x *= (-self.gain * h).exp();
+            self.t += h;
+            Ok(())
+        }
+        fn time(&self) -> f64 {
+            self.t
+        }
+        fn solver_summary(&self) -> String {
+            String::new()
+        }
+    }
 }

@@ -5,7 +5,7 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-use super::model::{Annotation, Causality, FmuModel, VarType, Variability, Variable, Variant};
+use super::model::{Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant};
 use crate::meta::units;
 
 /// Log categories the FMU declares and honors.
@@ -16,18 +16,6 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logCalls", "every FMI function call with its arguments"),
     ("logSolver", "integrator statistics after every communication step"),
 ];
-
-/// Default experiment written into the description.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DefaultExperiment {
-    pub stop_time: f64,
-    pub tolerance: f64,
-    pub step_size: f64,
-}
-
-/// The reference cycle's horizon and grid.
-pub const DEFAULT_EXPERIMENT: DefaultExperiment =
-    DefaultExperiment { stop_time: 20.0, tolerance: 1e-6, step_size: 1e-3 };
 
 fn causality(c: Causality) -> &'static str {
     match c {
@@ -268,41 +256,40 @@ pub fn markdown_table(vars: &[Variable]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmu::builtin::EhaFmu;
+    use crate::fmi::model::tests::Toy;
 
     #[test]
     fn guid_follows_the_interface_not_the_start_values() {
-        let vars = EhaFmu::variables(&0);
-        let g = |vars: &[Variable]| Interface { vars: vars.to_vec(), ..Interface::of::<EhaFmu>(&0) }.guid();
+        let vars = Toy::variables(&0);
+        let g = |vars: &[Variable]| Interface { vars: vars.to_vec(), ..Interface::of::<Toy>(&0) }.guid();
         let base = g(&vars);
-        assert_eq!(base, guid::<EhaFmu>(&0));
-        assert_ne!(base, guid::<EhaFmu>(&1), "the two variants differ");
+        assert_eq!(base, guid::<Toy>(&0));
+        assert_ne!(base, guid::<Toy>(&1), "the two variants differ");
         let mut started = vars.clone();
-        started[10].start = Some(123.0);
+        started[1].start = Some(123.0);
         assert_eq!(g(&started), base, "a new start value keeps the interface");
         let mut renamed = vars.clone();
         renamed[0].name = "other".into();
         assert_ne!(g(&renamed), base);
         let mut reunit = vars.clone();
-        reunit[2].unit = Some("m/s");
+        reunit[1].unit = Some("m/s");
         assert_ne!(g(&reunit), base);
         assert_ne!(g(&vars[1..]), base);
     }
 
     #[test]
-    fn readme_holds_the_variable_table() {
-        // README.md's table of eha_crane is `eha-model-description --markdown eha_crane`.
-        let table = markdown_table(&EhaFmu::variables(&0));
-        assert!(include_str!("../../README.md").contains(&table), "README.md's table is stale:\n{table}");
-    }
-
-    #[test]
-    fn committed_model_descriptions_are_current() {
-        // build.rs rewrites modelDescription/*.xml; a stale copy means the interface changed unseen.
-        assert_eq!(include_str!("../../modelDescription/eha_crane.xml"), model_description::<EhaFmu>(&0));
-        assert_eq!(
-            include_str!("../../modelDescription/eha_crane_torque.xml"),
-            model_description::<EhaFmu>(&1)
-        );
+    fn the_description_declares_what_the_model_says() {
+        let xml = model_description::<Toy>(&0);
+        for needle in [
+            "modelIdentifier=\"toy0\"",
+            "<Unit name=\"m\">",
+            "name=\"x\" valueReference=\"0\"",
+            "causality=\"output\"",
+            "name=\"gain\" valueReference=\"1\"",
+            "start=\"2.0\" min=\"0.0\" max=\"10.0\"",
+            "stopTime=\"20.0\"",
+        ] {
+            assert!(xml.contains(needle), "{needle} missing in\n{xml}");
+        }
     }
 }

@@ -1,61 +1,157 @@
-//! What the FMU binary exports: the built-in reference plant (`builtin`) or a plant that the FMU's
-//! `resources/plant.toml` describes (`described`). One binary serves both, so an FMU generated
-//! from a description needs no compilation: it is this binary, that file and its description.
+//! The one adapter between plants and the FMI layer: any plant description, with the interface
+//! it publishes, as an `FmuModel`. The contract FMUs `eha_crane` and `eha_crane_torque` are
+//! descriptions built into the binary; every other FMU carries its description as
+//! `resources/plant.toml`, and the binary builds the plant from it when instantiated, so an FMU
+//! generated from a description needs no compilation.
+//!
+//! It knows the engine's quantities, not what they mean: the FMI layer below it knows neither.
 
+use std::cell::{Cell, RefCell};
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-pub mod builtin;
-pub mod described;
-
-use crate::engine::Network;
-use crate::fmi::{Annotation, DefaultExperiment, FmuModel, Variable, Variant};
-use builtin::EhaFmu;
-use described::NetworkFmu;
+use crate::engine::cavitation::CavitationWatch;
+use crate::engine::interface::{Access, Interface, Quantity};
+use crate::engine::network::Scratch;
+use crate::engine::simulation::Simulation;
+use crate::engine::Description;
+use crate::fmi::{Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant};
 
 /// The file in an FMU's resources that describes its plant.
 pub const PLANT_FILE: &str = "plant.toml";
 
-#[derive(Clone, Debug)]
-pub enum Config {
-    /// A variant of the built-in reference plant.
-    Builtin(usize),
-    Described(Arc<Network>),
-}
+/// The plants built into the binary: the contract FMUs of SPEC.md, as descriptions.
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("presets/eha_crane.toml", include_str!("../../presets/eha_crane.toml")),
+    ("presets/eha_crane_torque.toml", include_str!("../../presets/eha_crane_torque.toml")),
+];
 
-// One model per instance, allocated once: the size difference of the variants does not matter.
-#[allow(clippy::large_enum_variant)]
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub enum Model {
-    Builtin(EhaFmu),
-    Described(NetworkFmu),
-}
+/// A plant this binary can instantiate.
+#[derive(Clone, Debug)]
+pub struct Config(pub Arc<Description>);
 
 impl Config {
     /// Reads a plant description (for the FMU's resources and for `eha build`).
     pub fn from_description(file: &std::path::Path) -> Result<Config, String> {
         let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
-        crate::engine::parse(&file.display().to_string(), &text)
-            .map(|n| Config::Described(Arc::new(n)))
-            .map_err(|e| e.to_string())
+        Self::parse(&file.display().to_string(), &text)
+    }
+
+    pub fn parse(file: &str, text: &str) -> Result<Config, String> {
+        crate::engine::parse(file, text).map(|d| Config(Arc::new(d))).map_err(|e| e.to_string())
+    }
+
+    pub fn interface(&self) -> &Interface {
+        &self.0.interface
     }
 }
 
-macro_rules! dispatch {
-    ($self:expr, $m:ident => $e:expr) => {
-        match $self {
-            Model::Builtin($m) => $e,
-            Model::Described($m) => $e,
+/// What one value reference stands for.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Binding {
+    name: String,
+    access: Access,
+    targets: Vec<(f64, Quantity)>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Model {
+    bindings: Vec<Binding>,
+    sim: Simulation,
+    /// The `solver.rtol` parameter (the experiment's tolerance overrides it).
+    rtol: f64,
+    /// The plant evaluated at the current state and inputs, for outputs, and whether it is
+    /// current (any change makes it stale).
+    #[serde(skip)]
+    scratch: RefCell<Scratch>,
+    #[serde(skip)]
+    evaluated: Cell<bool>,
+    /// The pressures against cavitation, and what the last step found.
+    cavitation: CavitationWatch,
+    #[serde(skip)]
+    warnings: Vec<String>,
+}
+
+fn variable(b: &crate::engine::interface::Published) -> Variable {
+    let info = &b.info;
+    let (causality, variability, var_type) = match info.access {
+        Access::Input => (Causality::Input, Variability::Continuous, VarType::Real),
+        Access::Output => (Causality::Output, Variability::Continuous, VarType::Real),
+        Access::Parameter { tunable } => {
+            (Causality::Parameter, if tunable { Variability::Tunable } else { Variability::Fixed }, VarType::Real)
+        }
+        Access::Switch { tunable } => {
+            (Causality::Parameter, if tunable { Variability::Tunable } else { Variability::Fixed }, VarType::Boolean)
         }
     };
+    let (min, max) = info.range.map_or((None, None), |(lo, hi)| (Some(lo), Some(hi)));
+    Variable {
+        name: info.name.clone(),
+        var_type,
+        causality,
+        variability,
+        unit: info.unit,
+        description: info.description.clone(),
+        start: info.start,
+        min,
+        max,
+    }
+}
+
+impl Model {
+    fn changed(&mut self) {
+        self.evaluated.set(false);
+    }
+
+    /// The value of a quantity that needs no evaluation, if it is one.
+    fn stored(&self, q: Quantity) -> Option<f64> {
+        use Quantity::*;
+        match q {
+            Rtol => Some(self.rtol),
+            Input(..) | Param(..) | TermEnabled(..) | TermParam(..) | InitialPressure(_) | EnergyEnabled
+            | Fluid(_) | FluidEnabled(_) | FluidParam(..) | Thermal(_) | Temperature => {
+                Some(self.sim.value_without_evaluation(q))
+            }
+            _ => None,
+        }
+    }
+
+    fn read(&self, q: Quantity) -> f64 {
+        if let Some(v) = self.stored(q) {
+            return v;
+        }
+        let mut scratch = self.scratch.borrow_mut();
+        if !self.evaluated.get() {
+            self.sim.evaluate(&mut scratch);
+            self.evaluated.set(true);
+        }
+        self.sim.value(q, &scratch.evaluation)
+    }
+
+    fn binding(&self, index: usize) -> &Binding {
+        &self.bindings[index]
+    }
+
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// The simulation, to change its state between steps (tests and tools that study it).
+    pub fn simulation_mut(&mut self) -> &mut Simulation {
+        self.changed();
+        &mut self.sim
+    }
 }
 
 impl FmuModel for Model {
     type Config = Config;
 
     fn builtin() -> Vec<Config> {
-        EhaFmu::builtin().into_iter().map(Config::Builtin).collect()
+        BUILTIN
+            .iter()
+            .map(|(file, text)| Config::parse(file, text).expect("the built-in descriptions parse (a unit test checks)"))
+            .collect()
     }
 
     fn from_resources(resources: &std::path::Path) -> Result<Option<Config>, String> {
@@ -67,89 +163,151 @@ impl FmuModel for Model {
     }
 
     fn variant(config: &Config) -> Variant {
-        match config {
-            Config::Builtin(v) => EhaFmu::variant(v),
-            Config::Described(n) => {
-                let [model_identifier, model_name, description] = described::identity(n);
-                Variant { model_identifier, model_name, description }
-            }
+        let i = config.interface();
+        Variant {
+            model_identifier: config.0.network.name.clone(),
+            model_name: i.model_name.clone(),
+            description: i.description.clone(),
         }
     }
 
     fn new(config: &Config) -> Self {
-        match config {
-            Config::Builtin(v) => Model::Builtin(EhaFmu::new(v)),
-            Config::Described(n) => Model::Described(NetworkFmu::new(n)),
+        let net = &config.0.network;
+        Model {
+            bindings: config
+                .interface()
+                .variables
+                .iter()
+                .map(|v| Binding { name: v.info.name.clone(), access: v.info.access, targets: v.targets.clone() })
+                .collect(),
+            rtol: net.experiment.tolerance,
+            sim: Simulation::new(net.clone()),
+            scratch: RefCell::new(Scratch::default()),
+            evaluated: Cell::new(false),
+            cavitation: CavitationWatch::default(),
+            warnings: Vec::new(),
         }
     }
 
     fn variables(config: &Config) -> Vec<Variable> {
-        match config {
-            Config::Builtin(v) => EhaFmu::variables(v),
-            Config::Described(n) => described::variables(n),
-        }
+        config.interface().variables.iter().map(variable).collect()
     }
 
+    /// For the diagnosis tools: which parameters form each effect (its switch, its magnitude, the
+    /// parameters to estimate) and which plant parameters may be wrong.
     fn annotations(config: &Config) -> (&'static str, Vec<Annotation>) {
-        match config {
-            Config::Builtin(v) => EhaFmu::annotations(v),
-            Config::Described(n) => ("eha", described::annotations(n)),
+        let attr = |k: &str, v: String| (k.to_string(), v);
+        let i = config.interface();
+        let mut out = Vec::new();
+        for e in &i.effects {
+            out.push(Annotation {
+                tag: "Effect".into(),
+                attributes: vec![
+                    attr("name", e.name.clone()),
+                    attr("switch", e.switch.clone()),
+                    attr("magnitude", e.magnitude.clone()),
+                    attr("fit", e.fit.join(" ")),
+                ],
+            });
         }
+        for p in &i.plant_parameters {
+            out.push(Annotation { tag: "PlantParameter".into(), attributes: vec![attr("name", p.clone())] });
+        }
+        ("eha", out)
     }
 
     fn default_experiment(config: &Config) -> DefaultExperiment {
-        match config {
-            Config::Builtin(v) => EhaFmu::default_experiment(v),
-            Config::Described(n) => DefaultExperiment {
-                stop_time: n.experiment.stop_time,
-                tolerance: n.experiment.tolerance,
-                step_size: n.experiment.step_size,
-            },
-        }
+        let e = &config.0.network.experiment;
+        DefaultExperiment { stop_time: e.stop_time, tolerance: e.tolerance, step_size: e.step_size }
     }
 
     fn get_real(&self, index: usize) -> f64 {
-        dispatch!(self, m => m.get_real(index))
+        let b = self.binding(index);
+        match b.access {
+            Access::Output => b.targets.iter().map(|(f, q)| f * self.read(*q)).sum(),
+            _ => self.read(b.targets[0].1),
+        }
     }
 
     fn check_real(&self, index: usize, value: f64) -> Result<(), String> {
-        dispatch!(self, m => m.check_real(index, value))
+        let b = self.binding(index);
+        match b.access {
+            Access::Output | Access::Switch { .. } => Err(format!("{} cannot be set", b.name)),
+            _ => {
+                for (_, q) in &b.targets {
+                    if *q != Quantity::Rtol {
+                        self.sim.check(*q, value).map_err(|m| format!("{} = {value}: {m}", b.name))?;
+                    } else if !(value > 0.0 && value < 1.0) {
+                        return Err(format!("solver.rtol = {value} must lie in (0, 1)"));
+                    }
+                }
+                Ok(())
+            }
+        }
     }
 
     fn set_real(&mut self, index: usize, value: f64) -> Result<(), String> {
-        dispatch!(self, m => m.set_real(index, value))
+        self.check_real(index, value)?;
+        let targets = self.bindings[index].targets.clone();
+        for (_, q) in targets {
+            if q == Quantity::Rtol {
+                self.rtol = value;
+            } else {
+                self.sim.set(q, value)?;
+            }
+        }
+        self.changed();
+        Ok(())
     }
 
     fn get_boolean(&self, index: usize) -> bool {
-        dispatch!(self, m => m.get_boolean(index))
+        let b = self.binding(index);
+        matches!(b.access, Access::Switch { .. }) && self.read(b.targets[0].1) != 0.0
     }
 
-    fn check_boolean(&self, index: usize, value: bool) -> Result<(), String> {
-        dispatch!(self, m => m.check_boolean(index, value))
+    fn check_boolean(&self, index: usize, _value: bool) -> Result<(), String> {
+        let b = self.binding(index);
+        match b.access {
+            Access::Switch { .. } => Ok(()),
+            _ => Err(format!("{} is not a Boolean", b.name)),
+        }
     }
 
     fn set_boolean(&mut self, index: usize, value: bool) -> Result<(), String> {
-        dispatch!(self, m => m.set_boolean(index, value))
+        self.check_boolean(index, value)?;
+        let targets = self.bindings[index].targets.clone();
+        let name = self.bindings[index].name.clone();
+        for (_, q) in targets {
+            self.sim.set_switch(q, value).map_err(|m| format!("{name}: {m}"))?;
+        }
+        self.changed();
+        Ok(())
     }
 
     fn initialize(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String> {
-        dispatch!(self, m => m.initialize(start_time, tolerance))
+        self.sim.rtol = tolerance.unwrap_or(self.rtol);
+        self.changed();
+        self.cavitation = CavitationWatch::default();
+        self.sim.initialize(start_time)
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), String> {
-        dispatch!(self, m => m.do_step(h))
+        self.changed();
+        self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))?;
+        self.warnings = self.cavitation.check(self.sim.time, self.sim.pressures());
+        Ok(())
     }
 
     fn take_warnings(&mut self) -> Vec<String> {
-        dispatch!(self, m => m.take_warnings())
+        std::mem::take(&mut self.warnings)
     }
 
     fn time(&self) -> f64 {
-        dispatch!(self, m => m.time())
+        self.sim.time
     }
 
     fn solver_summary(&self) -> String {
-        dispatch!(self, m => m.solver_summary())
+        self.sim.solver_stats().summary(self.sim.time)
     }
 }
 
@@ -157,32 +315,66 @@ impl FmuModel for Model {
 mod tests {
     use super::*;
     use crate::fmi::model_description::model_description;
+    use crate::meta::units;
 
-    #[test]
-    fn committed_preset_descriptions_are_current() {
-        // build.rs writes modelDescription/<name>.xml for every preset; a stale copy means the
-        // interface changed unseen (run `cargo build --release` and commit the result).
+    fn presets() -> Vec<Config> {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        let mut n = 0;
+        let mut out = Vec::new();
         for entry in std::fs::read_dir(root.join("presets")).unwrap() {
             let path = entry.unwrap().path();
             if path.extension().is_some_and(|e| e == "toml") {
-                let config = Config::from_description(&path).unwrap();
-                let id = Model::variant(&config).model_identifier;
-                let committed = std::fs::read_to_string(root.join(format!("modelDescription/{id}.xml")))
-                    .unwrap_or_else(|e| panic!("modelDescription/{id}.xml: {e}"));
-                assert_eq!(committed, model_description::<Model>(&config), "{id}");
-                n += 1;
+                out.push(Config::from_description(&path).unwrap_or_else(|e| panic!("{e}")));
             }
         }
-        assert!(n >= 5, "the presets are missing");
+        out
     }
 
     #[test]
-    fn builtin_guids_are_those_of_the_reference_plant() {
-        use crate::fmi::model_description::guid;
-        for (k, c) in Model::builtin().iter().enumerate() {
-            assert_eq!(guid::<Model>(c), guid::<EhaFmu>(&k));
+    fn committed_descriptions_are_current() {
+        // build.rs writes modelDescription/<name>.xml for every preset; a stale copy means the
+        // interface changed unseen (run `cargo build --release` and commit the result).
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let configs = presets();
+        assert!(configs.len() >= 7, "the presets are missing");
+        for config in configs {
+            let id = Model::variant(&config).model_identifier;
+            let committed = std::fs::read_to_string(root.join(format!("modelDescription/{id}.xml")))
+                .unwrap_or_else(|e| panic!("modelDescription/{id}.xml: {e}"));
+            assert_eq!(committed, model_description::<Model>(&config), "{id}");
         }
+    }
+
+    #[test]
+    fn every_variable_has_a_known_unit_a_description_and_a_unique_name() {
+        for config in presets() {
+            let vars = Model::variables(&config);
+            for (i, v) in vars.iter().enumerate() {
+                assert!(!v.description.is_empty(), "{}", v.name);
+                match v.unit {
+                    Some(u) => assert!(units::lookup(u).is_some(), "{}: unit {u} undeclared", v.name),
+                    None => assert_eq!(v.var_type, VarType::Boolean, "{}", v.name),
+                }
+                assert!(vars[i + 1..].iter().all(|w| w.name != v.name), "{}: {} twice", config.0.network.name, v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn the_builtin_plants_are_the_contract_presets() {
+        let ids: Vec<String> = Model::builtin().iter().map(|c| Model::variant(c).model_identifier).collect();
+        assert_eq!(ids, ["eha_crane", "eha_crane_torque"]);
+    }
+
+    #[test]
+    fn bad_values_are_rejected_by_name_and_change_nothing() {
+        let config = presets().into_iter().find(|c| c.0.network.name == "hst").unwrap();
+        let mut m = Model::new(&config);
+        let vars = Model::variables(&config);
+        let d = vars.iter().position(|v| v.name == "pump.D").unwrap();
+        let err = m.set_real(d, -1.0).unwrap_err();
+        assert!(err.contains("pump.D"), "{err}");
+        assert_eq!(m.get_real(d), 10.55e-6);
+        let out = vars.iter().position(|v| v.name == "P1.p").unwrap();
+        assert!(m.set_real(out, 1.0).unwrap_err().contains("P1.p cannot be set"));
     }
 }

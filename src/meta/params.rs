@@ -1,9 +1,10 @@
 //! Parameter metadata shared by components, effects and the plant: a name, an SI unit, a default,
 //! the physically admissible range and a description, declared once next to the field it describes.
 
-use std::fmt;
 
-/// The admissible range of a parameter; anything outside is non-physical and rejected.
+/// The admissible range of a parameter; anything outside is non-physical and rejected. Besides
+/// the sign, `Any`, `Positive` and `NonNegative` keep a value within the physical limit of its
+/// unit (`units::limit`); `Within` is the range itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Bound {
     Any,
@@ -13,26 +14,29 @@ pub enum Bound {
     Within(f64, f64),
 }
 
-impl Bound {
-    pub fn admits(self, value: f64) -> bool {
-        value.is_finite()
-            && match self {
-                Bound::Any => true,
-                Bound::Positive => value > 0.0,
-                Bound::NonNegative => value >= 0.0,
-                Bound::Within(lo, hi) => (lo..=hi).contains(&value),
-            }
+/// The closed range [min, max] a value of `unit` may take under `bound` (Positive also excludes
+/// its min, 0).
+pub fn range(bound: Bound, unit: &str) -> (f64, f64) {
+    let l = super::units::limit(unit);
+    match bound {
+        Bound::Any => (-l, l),
+        Bound::Positive | Bound::NonNegative => (0.0, l),
+        Bound::Within(lo, hi) => (lo, hi),
     }
 }
 
-impl fmt::Display for Bound {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Bound::Any => write!(f, "finite"),
-            Bound::Positive => write!(f, "> 0"),
-            Bound::NonNegative => write!(f, ">= 0"),
-            Bound::Within(lo, hi) => write!(f, "within [{lo}, {hi}]"),
-        }
+/// Whether `value` of `unit` lies in the range `bound` gives it.
+pub fn admits(bound: Bound, unit: &str, value: f64) -> bool {
+    let (lo, hi) = range(bound, unit);
+    value.is_finite() && (lo..=hi).contains(&value) && !(bound == Bound::Positive && value == 0.0)
+}
+
+/// How a range reads in a message.
+fn describe_range(bound: Bound, unit: &str) -> String {
+    let (lo, hi) = range(bound, unit);
+    match bound {
+        Bound::Positive => format!("> 0 and <= {hi} {unit}"),
+        _ => format!("within [{lo}, {hi}] {unit}"),
     }
 }
 
@@ -58,16 +62,27 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
-    /// Checks a value against the bound; the message names the parameter, the value and the rule.
+    /// Checks a value against the range; the message names the parameter, the value and the rule.
     pub fn check(&self, value: f64) -> Result<(), String> {
-        if self.bound.admits(value) {
+        if self.admits(value) {
             Ok(())
         } else {
             Err(format!(
                 "{} = {value} is not admissible: must be {} ({})",
-                self.name, self.bound, self.description
+                self.name,
+                describe_range(self.bound, self.unit),
+                self.description
             ))
         }
+    }
+
+    pub fn admits(&self, value: f64) -> bool {
+        admits(self.bound, self.unit, value)
+    }
+
+    /// The range [min, max] of the parameter.
+    pub fn range(&self) -> (f64, f64) {
+        range(self.bound, self.unit)
     }
 }
 

@@ -62,10 +62,86 @@ pub const UNITS: &[UnitDef] = &[
     si("A/rad", [0, 0, 0, 1, 0, 0, 0, -1]),
     si("m/(s.Pa)", [-1, 2, 1, 0, 0, 0, 0, 0]),
     UnitDef { name: "m3/(s.Pa0.5)", base: None },
+    si("1/K", [0, 0, 0, 0, -1, 0, 0, 0]),
 ];
+
+/// The largest magnitude a quantity of each unit takes in a hydraulic drive (with a wide margin):
+/// lengths up to 10 m, pressures up to 1000 bar, speeds up to 1e4 rad/s, and so on. Parameters
+/// and inputs that declare no range of their own are held within +/- this; a value beyond it is
+/// refused as non-physical. Units not listed here: 1e6.
+pub const LIMITS: &[(&str, f64)] = &[
+    ("1", 1e4),
+    ("s", 1e4),
+    ("1/s", 1e6),
+    ("m", 10.0),
+    ("m/s", 100.0),
+    ("m2", 10.0),
+    ("m3", 10.0),
+    ("m3/s", 10.0),
+    ("kg", 1e6),
+    ("kg.m2", 1e4),
+    ("N", 1e8),
+    ("N/m", 1e12),
+    ("N.s/m", 1e9),
+    ("N/Pa", 1.0),
+    ("N.m", 1e6),
+    ("N.m.s/rad", 1e4),
+    ("N.m.s/rad2", 1e4),
+    ("N.m.s2/rad2", 10.0),
+    ("N.m/rad", 1e8),
+    ("Pa", 1e8),
+    ("Pa.s", 10.0),
+    ("Pa/m", 1e12),
+    ("rad", 100.0),
+    ("rad/s", 1e4),
+    ("m3/rev", 1e-2),
+    ("m3/rad", 1e-2),
+    ("m3/(s.Pa)", 1e-6),
+    ("m3/(s.Pa0.5)", 1e-3),
+    ("m3/(s.Pa.rad/s)", 1e-9),
+    ("m3/(Pa.rad)", 1e-9),
+    ("m/(s.Pa)", 1e-3),
+    ("rad/(s.Pa)", 1e3),
+    ("rad/(s2.Pa)", 1e3),
+    ("K", 1000.0),
+    ("K/J", 1.0),
+    ("K/W", 1e4),
+    ("1/K", 0.1),
+    ("kg/m3", 2e4),
+    ("m2/s", 1e-2),
+    ("W", 1e8),
+    ("J", 1e12),
+    ("A", 1e5),
+    ("V", 1e5),
+    ("Ohm", 1e3),
+    ("H", 10.0),
+    ("Wb", 100.0),
+    ("V/A", 1e4),
+    ("V/(A.s)", 1e7),
+    ("A.s/rad", 1e4),
+    ("A/rad", 1e6),
+];
+
+/// The physical limit of a unit (see `LIMITS`).
+pub fn limit(name: &str) -> f64 {
+    LIMITS.iter().find(|(n, _)| *n == name).map_or(1e6, |(_, l)| *l)
+}
 
 pub fn lookup(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.name == name)
+}
+
+#[cfg(test)]
+mod limit_tests {
+    use super::*;
+
+    #[test]
+    fn every_limited_unit_is_declared_once() {
+        for (i, (n, l)) in LIMITS.iter().enumerate() {
+            assert!(lookup(n).is_some(), "{n} is limited but not declared");
+            assert!(*l > 0.0 && LIMITS[i + 1..].iter().all(|(m, _)| m != n), "{n}");
+        }
+    }
 }
 
 #[cfg(test)]

@@ -60,6 +60,17 @@ impl EndStops {
         }
     }
 
+    /// The spring's part of `force`: the energy it stores is this force against the motion.
+    pub fn spring_force(&self, x: f64) -> f64 {
+        if x < 0.0 {
+            -self.stiffness * x
+        } else if x > self.stroke {
+            -self.stiffness * (x - self.stroke)
+        } else {
+            0.0
+        }
+    }
+
     /// Power the stops' damping dissipates, W (b v^2 in contact, else zero).
     pub fn damping_power(&self, x: f64, v: f64) -> f64 {
         if x < 0.0 || x > self.stroke {

@@ -5,6 +5,7 @@ pub mod accumulator;
 pub mod accumulator_stops;
 pub mod cylinder;
 pub mod drives;
+pub mod effects;
 pub mod fluid;
 pub mod friction;
 pub mod hydraulic_motor;

@@ -1,3 +1,6 @@
+//! Gas accumulators: on a node, adding the compliance of their gas (`accumulator`), or holding
+//! their node's pressure as the circuit's reservoir (`gas_reservoir`).
+//!
 //! Gas accumulator on a node. Its oil pressure is the node's pressure, so it adds no state: it
 //! adds the compliance dV_oil/dp of its gas to the node. Between empty (p <= precharge) and full
 //! (the gas margin left) the oil volume follows the polytropic law; outside it stays at the stop.
@@ -47,5 +50,39 @@ pub static ACCUMULATOR: ComponentType = ComponentType {
     outputs: &[signal("V_oil", "m3", "oil volume inside"), signal("p", "Pa", "oil (and gas) pressure")],
     check,
     eval,
+    ..ComponentType::DEFAULT
+};
+
+fn reservoir_pressure(p: &[f64], oil_volume: f64) -> f64 {
+    gas(p).pressure(oil_volume)
+}
+
+fn reservoir(c: &Ctx, o: &mut Out) {
+    o.y.copy_from_slice(&[c.s[0], c.port_p[0]]);
+}
+
+/// The reservoir of a closed circuit (SPEC's accumulator): its oil volume is the state, its node's
+/// pressure the polytropic gas's, p_pre (V_gas / max(V_gas - V_oil, 1e-3 V_gas))^n. It starts with
+/// the oil that its node's p0 implies.
+pub static GAS_RESERVOIR: ComponentType = ComponentType {
+    name: "gas_reservoir",
+    description: "gas-loaded accumulator as the circuit's reservoir: its oil volume is a state and sets its node's pressure (polytropic gas)",
+    ports: &[port("a", Domain::Hydraulic, "oil port: its node's pressure is the reservoir's")],
+    params: &[
+        required("V_gas", "m3", Bound::Positive, "gas volume at precharge (the accumulator's size)"),
+        required("p_pre", "Pa", Bound::Positive, "absolute precharge pressure"),
+        optional("n", "1", 1.4, Bound::Within(1.0, 1.67), "polytropic exponent of the gas"),
+    ],
+    outputs: &[signal("V_oil", "m3", "oil volume inside"), signal("p", "Pa", "oil (and gas) pressure")],
+    states: &[(signal("V_oil", "m3", "oil volume inside"), 1e-3)],
+    role: Role::Reservoir { pressure: reservoir_pressure },
+    initial: |c, s| s[0] = gas(c.p).oil_volume_at(c.port_p[0]),
+    check: |p, _| {
+        if p[1] <= 0.0 {
+            return Err(format!("p_pre = {} Pa must be positive", p[1]));
+        }
+        Ok(())
+    },
+    eval: reservoir,
     ..ComponentType::DEFAULT
 };

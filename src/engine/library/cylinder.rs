@@ -1,12 +1,11 @@
 //! Differential cylinder: two chambers whose volumes follow the rod, the pressure force, end
-//! stops, the external load as an input and optional friction and leakage terms.
+//! stops, the external load as an input and the effects of the library that act on a piston,
+//! a rod seal and a rod. End stops may also be a part of their own (`end_stops`), so that their
+//! loss is apart from the cylinder's.
 
-use super::terms::LINEAR;
 use super::*;
 use crate::physics::cylinder::{DifferentialCylinder, EndStops};
-
-/// Pressure outside the cylinder, on the rod's annulus balance, Pa.
-const P_ATM: f64 = 1e5;
+use crate::physics::effects::P_ATM;
 
 fn geometry(p: &[f64]) -> DifferentialCylinder {
     let mut c = DifferentialCylinder::from_diameters(p[0], p[1], p[2], p[3], p[4]);
@@ -15,24 +14,36 @@ fn geometry(p: &[f64]) -> DifferentialCylinder {
     c
 }
 
+const SITES: &[Site] = &[Site::PistonLeak, Site::RodSealLeak, Site::Rod];
+
 fn eval(c: &Ctx, o: &mut Out) {
     let cyl = geometry(c.p);
     let stops = EndStops { stiffness: c.p[7], damping: c.p[8], stroke: c.p[2] };
     let (p_a, p_b, x, v) = (c.port_p[0], c.port_p[1], c.port_x[2], c.port_w[2]);
-    let dp = p_a - p_b;
-    let at = TermPoint { dp, w: v, mu: c.fluid.viscosity, temperature: c.fluid.temperature };
-    let leak = sum_terms(c, o.term_y, LINEAR, TermKind::Leakage, &at);
-    let friction = sum_terms(c, o.term_y, LINEAR, TermKind::Friction, &at);
+    let at = Point {
+        dp: p_a - p_b,
+        w: v,
+        p_a,
+        p_b,
+        d: 0.0,
+        mu: c.fluid.viscosity,
+        temperature: c.fluid.temperature,
+    };
+    let leak = sum_terms(c, o.term_y, Kind::Leakage, &[Site::PistonLeak], &at);
+    let lost = sum_terms(c, o.term_y, Kind::Leakage, &[Site::RodSealLeak], &at);
+    let friction = sum_terms(c, o.term_y, Kind::Friction, &[Site::Rod], &at);
     let f_p = cyl.pressure_force(p_a, p_b, P_ATM);
     let f_end = stops.force(x, v);
     o.flow[0] = -cyl.area_a * v - leak;
-    o.flow[1] = cyl.area_b * v + leak;
+    o.flow[1] = cyl.area_b * v + leak - lost;
     o.volume[0] = cyl.volume_a(x);
     o.volume[1] = cyl.volume_b(x);
     o.effort[2] = f_p - friction + f_end - c.u[0];
     o.inertia[2] = c.p[5];
     o.y.copy_from_slice(&[x, v, f_p, friction, f_end, f_p * v]);
     o.power.delivered = c.u[0] * v;
+    // The stops' springs store what they take; only their damping is lost.
+    o.power.storing = -stops.spring_force(x) * v;
 }
 
 fn check(p: &[f64], _: &[usize]) -> Result<(), String> {
@@ -46,6 +57,16 @@ fn check(p: &[f64], _: &[usize]) -> Result<(), String> {
         return Err(format!("x0 = {} m must lie within the stroke [0, {}] m", p[6], p[2]));
     }
     Ok(())
+}
+
+/// With `start = "at_rest"`, chamber a starts at the pressure that holds the rod at rest against
+/// chamber b and the load: p_a A_a = p_b A_b + p_atm (A_a - A_b) + F_load (no friction at rest,
+/// no stop within the stroke).
+fn settle(c: &Ctx) -> Option<(usize, f64)> {
+    (c.options[0] == 1).then(|| {
+        let cyl = geometry(c.p);
+        (0, (c.port_p[1] * cyl.area_b + P_ATM * (cyl.area_a - cyl.area_b) + c.u[0]) / cyl.area_a)
+    })
 }
 
 pub static CYLINDER: ComponentType = ComponentType {
@@ -71,7 +92,7 @@ pub static CYLINDER: ComponentType = ComponentType {
         ),
         required("mass", "kg", Bound::Positive, "moving mass of piston, rod and the load carried by it"),
         optional("x0", "m", 0.0, Bound::NonNegative, "initial rod position"),
-        numerical("k_stop", "N/m", 1e8, Bound::Positive, "end-stop stiffness"),
+        numerical("k_stop", "N/m", 1e8, Bound::NonNegative, "end-stop stiffness (0: no stops, or an end_stops part)"),
         numerical("d_stop", "N.s/m", 1e5, Bound::NonNegative, "end-stop damping"),
         optional(
             "d_rod_a",
@@ -81,6 +102,12 @@ pub static CYLINDER: ComponentType = ComponentType {
             "diameter of a second rod through chamber A (0: single-rod cylinder)",
         ),
     ],
+    options: &[OptionDecl {
+        name: "start",
+        choices: &["given", "at_rest"],
+        description: "the initial pressure of chamber a: the node's p0, or the one that holds the rod at rest against chamber b and the load",
+        default: Some(0),
+    }],
     inputs: &[signal("load_force", "N", "external load on the rod, + opposing extension")],
     outputs: &[
         signal("x", "m", "rod position from the retracted stop"),
@@ -90,9 +117,39 @@ pub static CYLINDER: ComponentType = ComponentType {
         signal("F_end", "N", "end-stop force, + extending"),
         signal("P_cylinder", "W", "power of the chamber pressures on the piston, F_pressure v"),
     ],
-    terms: LINEAR,
+    sites: SITES,
     check,
+    settle,
     eval,
+    ..ComponentType::DEFAULT
+};
+
+fn end_stops(c: &Ctx, o: &mut Out) {
+    let stops = EndStops { stiffness: c.p[1], damping: c.p[2], stroke: c.p[0] };
+    let (x, v) = (c.port_x[0], c.port_w[0]);
+    let f = stops.force(x, v);
+    o.effort[0] = f;
+    o.y.copy_from_slice(&[f, stops.damping_power(x, v)]);
+    o.power.storing = -stops.spring_force(x) * v;
+}
+
+/// The stops at both ends of a stroke as a part of their own: a stiff spring and a damper outside
+/// [0, stroke]. Their damping heats the stops, not the oil.
+pub static END_STOPS: ComponentType = ComponentType {
+    name: "end_stops",
+    description: "end stops of a rod: spring and damper outside [0, stroke]; their loss heats the stops, not the oil",
+    ports: &[port("rod", Domain::Translational, "the rod (+ extending)")],
+    params: &[
+        required("stroke", "m", Bound::Positive, "stroke: the stops are at 0 and here"),
+        optional("k", "N/m", 1e8, Bound::Positive, "end-stop stiffness"),
+        optional("b", "N.s/m", 2e4, Bound::NonNegative, "end-stop damping"),
+    ],
+    outputs: &[
+        signal("F", "N", "end-stop force on the rod, + extending"),
+        signal("P_damping", "W", "power the damping dissipates"),
+    ],
+    heats_oil: false,
+    eval: end_stops,
     ..ComponentType::DEFAULT
 };
 

@@ -13,7 +13,7 @@ pub static SPEED_DRIVE: ComponentType = ComponentType {
         signal("P_shaft", "W", "mechanical power delivered"),
     ],
     // The network imposes the speed and writes the reaction torque into the outputs.
-    eval: |_, _| {},
+    role: Role::SpeedSource,
     ..ComponentType::DEFAULT
 };
 
@@ -72,6 +72,28 @@ pub static GEARBOX: ComponentType = ComponentType {
     description: "rigid ideal gearbox: w_out = ratio * w_in (the network joins both shafts into one body)",
     ports: &[port("in", Domain::Rotational, "input shaft"), port("out", Domain::Rotational, "output shaft")],
     params: &[required("ratio", "1", Bound::Positive, "speed ratio w_out / w_in")],
-    eval: |_, _| {},
+    role: Role::RigidLink,
+    ..ComponentType::DEFAULT
+};
+
+fn rotary_friction(c: &Ctx, o: &mut Out) {
+    let w = c.port_w[0];
+    let at = Point { w, mu: c.fluid.viscosity, temperature: c.fluid.temperature, ..Point::default() };
+    let t = sum_terms(c, o.term_y, Kind::Friction, &[Site::Rotary], &at);
+    o.effort[0] = -t;
+    o.y.copy_from_slice(&[t, t * w]);
+}
+
+/// The friction of what turns on a shaft besides its units' own: bearings, seals, couplings.
+pub static ROTARY_FRICTION: ComponentType = ComponentType {
+    name: "rotary_friction",
+    description: "friction torques on a shaft (bearings, seals, couplings): the rotary friction effects of the library",
+    ports: &[port("shaft", Domain::Rotational, "the shaft")],
+    outputs: &[
+        signal("torque", "N.m", "friction torque taken from the shaft"),
+        signal("P", "W", "power lost, torque times speed"),
+    ],
+    sites: &[Site::Rotary],
+    eval: rotary_friction,
     ..ComponentType::DEFAULT
 };

@@ -104,7 +104,7 @@ pub static PMSM_DRIVE: ComponentType = ComponentType {
         optional("p_load0", "Pa", 0.0, Bound::Any, "initial state of the pressure filter: the load pressure at the start"),
         optional("T0", "N.m", 0.0, Bound::Any, "torque the loops hold at the start (their integrators preset to it)"),
     ],
-    options: &[OptionDecl { name: "control", choices: CONTROL, description: "which set point is the input" }],
+    options: &[OptionDecl { name: "control", choices: CONTROL, description: "which set point is the input", default: None }],
     inputs: &[
         signal("torque_ref", "N.m", "torque command (control = torque)"),
         signal("speed_ref", "rad/s", "speed set point (control = speed)"),
@@ -138,7 +138,8 @@ pub static PMSM_DRIVE: ComponentType = ComponentType {
     },
     // Start in equilibrium with T0 at standstill: i_q = T0 / K_t, the current integrator holding
     // u_q = R_s i_q, the speed integrator holding i_q.
-    initial: |p, s| {
+    initial: |c, s| {
+        let p = c.p;
         let (m, current, speed, ..) = parts(p);
         let i_q = m.q_current_for_torque(p[22]);
         s.copy_from_slice(&[0.0, i_q, 0.0, m.r_s * i_q / current.k_i, i_q / speed.k_i, p[21]]);

@@ -58,6 +58,7 @@ pub static LOAD_HOLDING_VALVE: ComponentType = ComponentType {
         name: "rule",
         choices: &["command", "command_or_error"],
         description: "what opens the valve",
+        default: Some(0),
     }],
     inputs: &[
         signal("command", "1", "open command (> 0.5: open)"),

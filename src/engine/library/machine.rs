@@ -2,7 +2,6 @@
 //! goes from a to b at positive speed; the unit takes the torque D (p_b - p_a) plus its friction
 //! terms from the shaft, so as a motor (p_a > p_b) that torque is negative: it drives.
 
-use super::terms::ROTARY;
 use super::*;
 use std::f64::consts::PI;
 
@@ -22,21 +21,28 @@ const OUTPUTS: &[SignalDecl] = &[
     signal("speed", "rad/s", "shaft speed"),
     signal("P_hyd", "W", "hydraulic power q (p_b - p_a) delivered"),
     signal("P_shaft", "W", "mechanical power torque * speed taken from the shaft"),
+    signal("P_leak", "W", "power lost to leakage, q_leak (p_b - p_a)"),
+    signal("P_friction", "W", "power lost to the friction torques, their sum times the speed"),
 ];
+
+/// Where effects act on a pump or motor: its leakage, its pressure-dependent friction and the
+/// friction of its rotating group.
+const SITES: &[Site] = &[Site::UnitLeak, Site::UnitFriction, Site::Rotary];
+const FRICTION: &[Site] = &[Site::UnitFriction, Site::Rotary];
 
 fn eval(c: &Ctx, o: &mut Out) {
     let fraction = if c.u.is_empty() { 1.0 } else { c.u[0].clamp(-1.0, 1.0) };
     let d = fraction * c.p[0] / (2.0 * PI);
     let (p_a, p_b, w) = (c.port_p[0], c.port_p[1], c.port_w[2]);
     let dp = p_b - p_a;
-    let at = TermPoint { dp, w, mu: c.fluid.viscosity, temperature: c.fluid.temperature };
-    let leak = sum_terms(c, o.term_y, ROTARY, TermKind::Leakage, &at);
-    let friction = sum_terms(c, o.term_y, ROTARY, TermKind::Friction, &at);
+    let at = Point { dp, w, p_a, p_b, d: d.abs(), mu: c.fluid.viscosity, temperature: c.fluid.temperature };
+    let leak = sum_terms(c, o.term_y, Kind::Leakage, &[Site::UnitLeak], &at);
+    let friction = sum_terms(c, o.term_y, Kind::Friction, FRICTION, &at);
     let q = d * w - leak;
     let torque = d * dp + friction;
     through(o, q);
     o.effort[2] = -torque;
-    o.y.copy_from_slice(&[q, leak, torque, w, q * dp, torque * w]);
+    o.y.copy_from_slice(&[q, leak, torque, w, q * dp, torque * w, leak * dp, friction * w]);
 }
 
 pub static PUMP: ComponentType = ComponentType {
@@ -46,7 +52,7 @@ pub static PUMP: ComponentType = ComponentType {
     ports: PORTS,
     params: PARAMS,
     outputs: OUTPUTS,
-    terms: ROTARY,
+    sites: SITES,
     eval,
     ..ComponentType::DEFAULT
 };

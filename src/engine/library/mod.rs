@@ -1,9 +1,12 @@
 //! The component types a plant description may use. Each type is one file: its ports, its
-//! parameters, its optional loss terms (the "effects" of that component, each with a switch),
-//! its inputs, outputs and internal states, and the law that turns port values into flows,
-//! torques and forces. Adding a component type means adding a file and one line to `TYPES`.
+//! parameters, the sites where effects of the effect library may act (`physics::effects`), its
+//! inputs, outputs and internal states, and the law that turns port values into flows, torques and
+//! forces. A type's special part in the network (a boundary, a speed source, a rigid link, a
+//! reservoir that holds its node's pressure) is its `role`. Adding a component type means adding a
+//! file and one line to `TYPES`.
 
 use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::effects::{self, Kind, Point, Site, LIBRARY};
 
 mod accumulator;
 mod boom;
@@ -14,10 +17,7 @@ mod hose;
 mod load_holding;
 mod machine;
 mod servo;
-mod terms;
 mod valves;
-
-pub use terms::{TermDecl, TermKind, TermPoint};
 
 /// The physical domain of a port; ports of one connection share it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -63,12 +63,30 @@ pub struct ParamDecl {
 }
 
 /// A choice between alternatives, made in the description (it changes the equations and the
-/// variables, so it is not an FMU parameter).
+/// variables, so it is not an FMU parameter). Without a `default`, the description must choose.
 #[derive(Clone, Copy, Debug)]
 pub struct OptionDecl {
     pub name: &'static str,
     pub choices: &'static [&'static str],
     pub description: &'static str,
+    pub default: Option<usize>,
+}
+
+/// The part a component type plays in the network beyond its law.
+#[derive(Clone, Copy, Debug)]
+pub enum Role {
+    Plain,
+    /// Fixes the pressure of the node at its port 0 to its parameter 0 (the node has no state).
+    Tank,
+    /// Imposes the speed of the body at its port 0 (its input 0); the network writes its
+    /// outputs 0 and 1: the torque or force that holds the speed, and the power.
+    SpeedSource,
+    /// Joins the bodies at its ports 0 and 1 rigidly: w_1 = parameter 0 times w_0.
+    RigidLink,
+    /// Holds the pressure of the node at its port 0: its state 0 is the oil volume it holds,
+    /// which the node's net inflow fills; the pressure follows from the parameters and that
+    /// volume. The node then has no pressure state, and nothing else adds volume to it.
+    Reservoir { pressure: fn(&[f64], f64) -> f64 },
 }
 
 /// What a component sees at one instant.
@@ -86,7 +104,7 @@ pub struct Ctx<'a> {
     pub port_w: &'a [f64],
     pub port_x: &'a [f64],
     pub fluid: &'a FluidState,
-    /// The loss terms this component has (in the description's order), with their switches.
+    /// The effects this component has (in the description's order), with their switches.
     pub terms: &'a [TermSetting],
 }
 
@@ -99,15 +117,24 @@ pub struct FluidState {
     pub kinematic_viscosity: f64,
     /// Absolute temperature, K.
     pub temperature: f64,
+    /// mu_ref / mu: how much more freely the oil flows than at the fluid's reference temperature
+    /// (the temperature at which viscosity-dependent coefficients are given); 1 there.
+    pub fluidity: f64,
 }
 
-/// A loss term as configured: its declaration, its switch, its parameter values.
+/// An effect of the library as configured on a component: its switch and parameter values.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TermSetting {
-    /// Index into the component type's `terms`.
+    /// Index into `physics::effects::LIBRARY`.
     pub term: usize,
     pub enabled: bool,
     pub values: Vec<f64>,
+}
+
+impl TermSetting {
+    pub fn effect(&self) -> &'static effects::Effect {
+        LIBRARY[self.term]
+    }
 }
 
 /// What a component contributes. Every slice starts at zero.
@@ -124,7 +151,8 @@ pub struct Out<'a> {
     pub inertia: &'a mut [f64],
     pub ds: &'a mut [f64],
     pub y: &'a mut [f64],
-    /// The output of each configured term (its flow, torque or force; 0 when off).
+    /// Per configured effect: its output (its flow, torque or force; 0 when off) and the part of
+    /// it that the oil's viscosity change makes.
     pub term_y: &'a mut [f64],
     /// What the component exchanges with the world outside the network (0 by default).
     pub power: &'a mut Power,
@@ -138,7 +166,7 @@ pub struct Power {
     pub supplied: f64,
     /// From the plant to an external load (negative when the load drives the plant).
     pub delivered: f64,
-    /// Rate of energy the component keeps (a boom's height).
+    /// Rate of energy the component keeps (a boom's height, a spring).
     pub storing: f64,
 }
 
@@ -148,18 +176,25 @@ pub struct ComponentType {
     pub ports: &'static [PortDecl],
     pub params: &'static [ParamDecl],
     pub options: &'static [OptionDecl],
-    /// Inputs; `inputs_for` may drop some depending on the options.
+    /// Inputs; `has_input` may drop some depending on the options.
     pub inputs: &'static [SignalDecl],
     pub outputs: &'static [SignalDecl],
     /// Internal states with their nominal magnitudes (for the error tolerance).
     pub states: &'static [(SignalDecl, f64)],
-    pub terms: &'static [TermDecl],
+    /// Where effects of the library may act on this type.
+    pub sites: &'static [Site],
+    pub role: Role,
+    /// Whether its losses heat the oil (a thermal model sums them); end stops heat themselves.
+    pub heats_oil: bool,
     /// Whether input `i` exists for the chosen options.
     pub has_input: fn(&[usize], usize) -> bool,
     /// Checks relations between parameters; the message names them.
     pub check: fn(&[f64], &[usize]) -> Result<(), String>,
-    /// Initial internal states from the parameters.
-    pub initial: fn(&[f64], &mut [f64]),
+    /// Initial internal states, from the parameters, inputs and the ports' initial values.
+    pub initial: fn(&Ctx, &mut [f64]),
+    /// An initial pressure this component sets for the node at one of its ports, from the other
+    /// initial values (a cylinder at rest under its load): (port, pressure).
+    pub settle: fn(&Ctx) -> Option<(usize, f64)>,
     pub eval: fn(&Ctx, &mut Out),
 }
 
@@ -171,8 +206,12 @@ pub fn no_check(_: &[f64], _: &[usize]) -> Result<(), String> {
     Ok(())
 }
 
-pub fn zero_initial(_: &[f64], s: &mut [f64]) {
+pub fn zero_initial(_: &Ctx, s: &mut [f64]) {
     s.iter_mut().for_each(|x| *x = 0.0);
+}
+
+pub fn no_settle(_: &Ctx) -> Option<(usize, f64)> {
+    None
 }
 
 /// Shorthands for the parameter tables.
@@ -234,16 +273,19 @@ pub static TYPES: &[&ComponentType] = &[
     &valves::LAMINAR_LEAK,
     &hose::HOSE,
     &accumulator::ACCUMULATOR,
+    &accumulator::GAS_RESERVOIR,
     &machine::PUMP,
     &machine::MOTOR,
     &machine::VARIABLE_PUMP,
     &cylinder::CYLINDER,
+    &cylinder::END_STOPS,
     &cylinder::LUGRE_FRICTION,
     &boom::BOOM,
     &drives::SPEED_DRIVE,
     &drives::TORQUE_DRIVE,
     &drives::INERTIA,
     &drives::GEARBOX,
+    &drives::ROTARY_FRICTION,
     &servo::SERVO_MOTOR,
     &electric::PMSM_DRIVE,
     &load_holding::PILOT_CHECK_VALVE,
@@ -256,7 +298,8 @@ pub fn find(name: &str) -> Option<usize> {
 
 impl ComponentType {
     /// What a type has unless it says otherwise: no parameters, options, signals, states or
-    /// terms; every input present; no cross-parameter check; states starting at zero; no law.
+    /// sites; a plain role; its losses heat the oil; every input present; no cross-parameter
+    /// check; states starting at zero; no law.
     pub const DEFAULT: ComponentType = ComponentType {
         name: "",
         description: "",
@@ -266,10 +309,13 @@ impl ComponentType {
         inputs: &[],
         outputs: &[],
         states: &[],
-        terms: &[],
+        sites: &[],
+        role: Role::Plain,
+        heats_oil: true,
         has_input: all_inputs,
         check: no_check,
         initial: zero_initial,
+        settle: no_settle,
         eval: |_, _| {},
     };
 
@@ -281,12 +327,18 @@ impl ComponentType {
         self.params.iter().position(|p| p.spec.name == name)
     }
 
-    pub fn term(&self, name: &str) -> Option<usize> {
-        self.terms.iter().position(|t| t.name == name)
-    }
-
     pub fn option(&self, name: &str) -> Option<usize> {
         self.options.iter().position(|o| o.name == name)
+    }
+
+    /// The library's effects that may act on this type, by index into `LIBRARY`.
+    pub fn effects(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..LIBRARY.len()).filter(|&i| LIBRARY[i].applies_at(self.sites))
+    }
+
+    /// The effect `name` of the library, if it may act on this type.
+    pub fn effect(&self, name: &str) -> Option<usize> {
+        effects::find(name).filter(|&i| LIBRARY[i].applies_at(self.sites))
     }
 }
 
@@ -296,22 +348,19 @@ pub fn through(o: &mut Out, q: f64) {
     o.flow[1] = q;
 }
 
-/// Sums the enabled terms of one kind at an operating point, writing each term's own output.
-pub fn sum_terms(
-    ctx: &Ctx,
-    out_term_y: &mut [f64],
-    terms: &[TermDecl],
-    kind: TermKind,
-    at: &TermPoint,
-) -> f64 {
+/// Sums the enabled effects of `kind` that act at one of `sites` at point `at`, writing each
+/// one's output and viscosity share into `term_y`. Effects that are off give 0.
+#[inline]
+pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], kind: Kind, sites: &[Site], at: &Point) -> f64 {
     let mut total = 0.0;
     for (k, t) in ctx.terms.iter().enumerate() {
-        let decl = &terms[t.term];
-        if decl.kind != kind {
+        let e = LIBRARY[t.term];
+        if e.kind != kind || !e.applies_at(sites) {
             continue;
         }
-        let y = if t.enabled { (decl.law)(&t.values, at) } else { 0.0 };
-        out_term_y[k] = y;
+        let (y, visc) = if t.enabled { effects::evaluate(e, &t.values, at, ctx.fluid.fluidity) } else { (0.0, 0.0) };
+        term_y[2 * k] = y;
+        term_y[2 * k + 1] = visc;
         total += y;
     }
     total
@@ -343,8 +392,9 @@ mod tests {
             for s in t.inputs.iter().chain(t.outputs) {
                 assert!(row.contains(&format!("`{}`", s.name)), "README row of {} lacks {}", t.name, s.name);
             }
-            for term in t.terms {
-                assert!(readme.contains(&format!("`{}`", term.name)), "README lacks term {}", term.name);
+            for e in t.effects() {
+                let name = LIBRARY[e].name;
+                assert!(readme.contains(&format!("`{name}`")), "README lacks effect {name}");
             }
         }
     }
@@ -360,16 +410,14 @@ mod tests {
                     p.spec.name
                 );
                 assert!(
-                    p.required || p.spec.bound.admits(p.spec.default),
+                    p.required || p.spec.admits(p.spec.default),
                     "{}.{} default",
                     t.name,
                     p.spec.name
                 );
             }
-            for term in t.terms {
-                for p in term.params {
-                    assert!(p.bound.admits(p.default), "{}.{} default", term.name, p.name);
-                }
+            for o in t.options {
+                assert!(o.default.is_none_or(|d| d < o.choices.len()), "{}.{} default", t.name, o.name);
             }
         }
     }

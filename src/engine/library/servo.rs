@@ -46,7 +46,7 @@ pub static SERVO_MOTOR: ComponentType = ComponentType {
         optional("K_pw", "N.m.s/rad", 0.0, Bound::NonNegative, "speed loop proportional gain"),
         optional("K_iw", "N.m/rad", 0.0, Bound::NonNegative, "speed loop integral gain"),
     ],
-    options: &[OptionDecl { name: "control", choices: CONTROL, description: "which set point is the input" }],
+    options: &[OptionDecl { name: "control", choices: CONTROL, description: "which set point is the input", default: None }],
     inputs: &[
         signal("torque_ref", "N.m", "torque command (control = torque)"),
         signal("speed_ref", "rad/s", "speed set point (control = speed)"),

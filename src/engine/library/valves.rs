@@ -10,7 +10,7 @@ pub static TANK: ComponentType = ComponentType {
     description: "reservoir at a fixed absolute pressure: its node is a boundary, not a state",
     ports: &[port("a", Domain::Hydraulic, "the reservoir's port")],
     params: &[optional("p", "Pa", 1e5, Bound::Positive, "absolute pressure of the reservoir")],
-    eval: |_, _| {},
+    role: Role::Tank,
     ..ComponentType::DEFAULT
 };
 
@@ -110,7 +110,7 @@ pub static ON_OFF_VALVE: ComponentType = ComponentType {
     inputs: &[signal("command", "1", "opening command, 0 closed .. 1 open")],
     outputs: &[signal("q", "m3/s", "flow from a to b"), signal("opening", "1", "opening, 0 .. 1")],
     states: &[(signal("opening_state", "1", "opening"), 1.0)],
-    initial: |p, s| s[0] = p[2],
+    initial: |c, s| s[0] = c.p[2],
     eval: on_off_valve,
     ..ComponentType::DEFAULT
 };

@@ -1,0 +1,702 @@
+//! A plant assembled from components: hydraulic nodes (a pressure state each, unless a tank fixes
+//! it or a reservoir holds it), rigid bodies (a speed state per shaft unless a speed source
+//! imposes it, position and velocity per rod), the components' own states and the oil's
+//! temperature where the plant has one. It knows nothing of FMI or of the description file:
+//! `description` builds it, `crate::fmu` presents it.
+//!
+//! Evaluation is allocation-free: `Layout` resolves every port to its node or body once, and a
+//! `Scratch` sized for the network holds every array an evaluation fills.
+// `!(x > 0.0)` on purpose: it refuses NaN too.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use serde::{Deserialize, Serialize};
+
+use super::energy::Powers;
+use super::fluid::{self, Fluid};
+use super::library::{Ctx, Domain, FluidState, Out, Power, Role, TermSetting, TYPES};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::physics::effects::P_ATM;
+use crate::physics::viscosity::Walther;
+
+const fn thermal_param(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    bound: Bound,
+    description: &'static str,
+) -> ParamSpec {
+    ParamSpec { name, unit, default, bound, description, fit: Fit::Shape }
+}
+
+/// The optional lumped thermal model of the wheel-loader EHA (`[thermal]`): the oil and the
+/// steel share one temperature, heated by every component's loss, cooled through the four
+/// elements of that EHA (free convection and radiation, `physics::thermal`) or one constant
+/// resistance. `thermal.<name>`.
+pub const THERMAL: &[ParamSpec] = &[
+    thermal_param("oil_mass", "kg", 7.39, Bound::Within(0.01, 1e4), "oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))"),
+    thermal_param("steel_mass", "kg", 160.0, Bound::Within(0.0, 1e5), "steel mass that shares the oil's temperature"),
+    thermal_param("ambient", "K", 293.15, Bound::Within(200.0, 400.0), "surrounding air temperature"),
+    thermal_param("T0", "K", 293.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
+    thermal_param("convection_factor", "1", 1.0, Bound::Within(1e-3, 1e3), "scales every convection coefficient"),
+    thermal_param("R_th", "K/W", 0.0, Bound::Within(0.0, 1e4), "one constant thermal resistance to ambient; 0: the wheel-loader EHA's four elements (pump, hoses, cylinder, accumulator)"),
+];
+
+fn lumped(t: &[f64]) -> crate::physics::thermal::LumpedThermal {
+    use crate::physics::thermal::{HeatCapacity, LumpedThermal};
+    let mut l = LumpedThermal::wheel_loader_lift(HeatCapacity { oil_mass: t[0], steel_mass: t[1] });
+    l.ambient = t[2];
+    l.convection_factor = t[4];
+    l
+}
+
+/// Heat the `[thermal]` model sheds to the ambient at oil temperature `temp`, W.
+pub fn heat_rejected(t: &[f64], temp: f64) -> f64 {
+    if t[5] > 0.0 {
+        (temp - t[2]) / t[5]
+    } else {
+        lumped(t).heat_rejected(temp)
+    }
+}
+
+/// Where a component's port is attached.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Link {
+    Node(usize),
+    /// A rigid body and the port's speed per unit of the body's speed (gearboxes).
+    Body(usize, f64),
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Component {
+    pub name: String,
+    /// Index into `library::TYPES`.
+    pub ty: usize,
+    pub params: Vec<f64>,
+    pub options: Vec<usize>,
+    pub terms: Vec<TermSetting>,
+    /// Every input of the type (those the options drop stay at 0).
+    pub inputs: Vec<f64>,
+    pub links: Vec<Link>,
+}
+
+/// What sets a node's pressure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Holder {
+    /// Its own state, from the volumes and compliances on it.
+    State,
+    /// A tank component fixes it.
+    Tank(usize),
+    /// A reservoir component holds it through its oil volume.
+    Reservoir(usize),
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Node {
+    pub name: String,
+    /// Volume declared on the connection itself, m^3.
+    pub volume: f64,
+    /// Initial absolute pressure, Pa.
+    pub p0: f64,
+    pub holder: Holder,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Body {
+    pub name: String,
+    pub domain: Domain,
+    /// A speed source imposing the speed, with its port's factor.
+    pub speed_source: Option<(usize, f64)>,
+    pub x0: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    pub stop_time: f64,
+    pub step_size: f64,
+    pub tolerance: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Network {
+    pub name: String,
+    pub description: String,
+    pub fluid: Fluid,
+    pub components: Vec<Component>,
+    pub nodes: Vec<Node>,
+    pub bodies: Vec<Body>,
+    pub experiment: Experiment,
+    /// The `THERMAL` parameters when the plant has the wheel-loader thermal model.
+    pub thermal: Option<Vec<f64>>,
+    /// Whether the energy counters are integrated (`energy.enabled`).
+    pub energy: bool,
+}
+
+/// Offsets of everything in the state vector and in the evaluation's flat arrays.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Layout {
+    /// State index of each node's pressure (None for held nodes).
+    pub node_state: Vec<Option<usize>>,
+    /// State index of each body's speed (None when imposed) and, for rods, of its position.
+    pub body_speed: Vec<Option<usize>>,
+    pub body_position: Vec<Option<usize>>,
+    pub component_state: Vec<usize>,
+    pub component_output: Vec<usize>,
+    /// Offset of a component's effect outputs: two per configured effect (value, viscous part).
+    pub component_term: Vec<usize>,
+    pub component_port: Vec<usize>,
+    /// Index of the oil temperature (with a thermal model or the heating effect on).
+    pub temperature: Option<usize>,
+    pub n_states: usize,
+    pub n_outputs: usize,
+    /// Length of the effect outputs (twice the configured effects).
+    pub n_terms: usize,
+    pub n_ports: usize,
+}
+
+/// Everything the network computes at one instant.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Evaluation {
+    pub p: Vec<f64>,
+    pub w: Vec<f64>,
+    pub x: Vec<f64>,
+    /// Outputs of all components, at `Layout::component_output`.
+    pub y: Vec<f64>,
+    pub term_y: Vec<f64>,
+    pub derivative: Vec<f64>,
+    /// Net torque or force on each body, and its inertia or mass.
+    pub effort: Vec<f64>,
+    pub inertia: Vec<f64>,
+    /// Compliance V/beta + C of each node, m^3/Pa, and the oil's bulk modulus there, Pa.
+    pub compliance: Vec<f64>,
+    pub beta: Vec<f64>,
+    /// Per component: its loss and what it exchanges outside the network, W (only when the
+    /// evaluation was asked for powers).
+    pub loss: Vec<f64>,
+    pub power: Vec<Power>,
+    /// Heat the thermal model sheds to the surroundings, W (0 without one).
+    pub heat_rejected: f64,
+    /// The oil as the components saw it.
+    pub fluid: Option<FluidState>,
+}
+
+impl Evaluation {
+    /// Total power the drives supply, the loads take, the components dissipate, W.
+    pub fn totals(&self) -> Powers {
+        Powers {
+            supplied: self.power.iter().map(|p| p.supplied).sum(),
+            delivered: self.power.iter().map(|p| p.delivered).sum(),
+            loss: self.loss.iter().sum(),
+        }
+    }
+}
+
+/// What an evaluation fills and reuses: the evaluation, the per-port and per-node arrays it
+/// gathers the components' contributions in, and the fluid's viscosity law. Each simulation owns
+/// its own, so instances never share it.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    pub evaluation: Evaluation,
+    port_p: Vec<f64>,
+    port_w: Vec<f64>,
+    port_x: Vec<f64>,
+    flow: Vec<f64>,
+    volume: Vec<f64>,
+    compliance: Vec<f64>,
+    effort: Vec<f64>,
+    inertia: Vec<f64>,
+    node_flow: Vec<f64>,
+    node_volume: Vec<f64>,
+    fluid: FluidCache,
+}
+
+/// The viscosity law keyed by the bits of the fluid's parameters, and the last fluid state
+/// keyed by those and the temperature.
+#[derive(Clone, Copy, Debug, Default)]
+struct FluidCache {
+    walther: Option<([u64; 4], Walther)>,
+    state: Option<([u64; 9], FluidState)>,
+}
+
+impl Scratch {
+    /// Buffers sized for `layout` (evaluations then allocate nothing).
+    fn fit(&mut self, net: &Network, l: &Layout) {
+        let (nn, nb, nc) = (net.nodes.len(), net.bodies.len(), net.components.len());
+        let e = &mut self.evaluation;
+        for (v, n) in [
+            (&mut e.p, nn),
+            (&mut e.w, nb),
+            (&mut e.x, nb),
+            (&mut e.y, l.n_outputs),
+            (&mut e.term_y, l.n_terms),
+            (&mut e.derivative, l.n_states),
+            (&mut e.effort, nb),
+            (&mut e.inertia, nb),
+            (&mut e.compliance, nn),
+            (&mut e.beta, nn),
+            (&mut e.loss, nc),
+            (&mut self.port_p, l.n_ports),
+            (&mut self.port_w, l.n_ports),
+            (&mut self.port_x, l.n_ports),
+            (&mut self.flow, l.n_ports),
+            (&mut self.volume, l.n_ports),
+            (&mut self.compliance, l.n_ports),
+            (&mut self.effort, l.n_ports),
+            (&mut self.inertia, l.n_ports),
+            (&mut self.node_flow, nn),
+            (&mut self.node_volume, nn),
+        ] {
+            if v.len() != n {
+                v.clear();
+                v.resize(n, 0.0);
+            }
+        }
+        if e.power.len() != nc {
+            e.power.clear();
+            e.power.resize(nc, Power::default());
+        }
+    }
+}
+
+/// An error of a network that only its parameters or an evaluation show.
+pub type NetworkError = String;
+
+impl Network {
+    /// Where the oil's temperature comes from: the `[thermal]` model, or the heating effect.
+    pub fn has_temperature(&self) -> bool {
+        self.thermal.is_some() || self.fluid.heating().is_some()
+    }
+
+    pub fn layout(&self) -> Layout {
+        let mut l = Layout::default();
+        let mut n = 0;
+        for node in &self.nodes {
+            l.node_state.push((node.holder == Holder::State).then(|| {
+                n += 1;
+                n - 1
+            }));
+        }
+        for body in &self.bodies {
+            let (speed, position) = match (body.domain, body.speed_source) {
+                (Domain::Translational, _) => {
+                    n += 2;
+                    (Some(n - 1), Some(n - 2))
+                }
+                (_, Some(_)) => (None, None),
+                _ => {
+                    n += 1;
+                    (Some(n - 1), None)
+                }
+            };
+            l.body_speed.push(speed);
+            l.body_position.push(position);
+        }
+        let (mut y, mut t, mut p) = (0, 0, 0);
+        for c in &self.components {
+            let ty = TYPES[c.ty];
+            l.component_state.push(n);
+            l.component_output.push(y);
+            l.component_term.push(t);
+            l.component_port.push(p);
+            n += ty.states.len();
+            y += ty.outputs.len();
+            t += 2 * c.terms.len();
+            p += ty.ports.len();
+        }
+        if self.has_temperature() {
+            l.temperature = Some(n);
+            n += 1;
+        }
+        (l.n_states, l.n_outputs, l.n_terms, l.n_ports) = (n, y, t, p);
+        l
+    }
+
+    /// The oil at temperature `temp`, computed afresh (tools and tests; the evaluation caches).
+    pub fn fluid_state(&self, temp: f64) -> Result<FluidState, NetworkError> {
+        Ok(self.fluid.state_at(&self.fluid.walther()?, temp))
+    }
+
+    /// The oil's temperature at state `y`: the state, or the fluid's reference temperature.
+    pub fn temperature(&self, layout: &Layout, y: &[f64]) -> f64 {
+        layout.temperature.map_or(self.fluid.params[fluid::TEMPERATURE], |k| y[k])
+    }
+
+    /// `fluid_state` through `cache`: the viscosity law is refitted only when its four parameters
+    /// change, the state only when they, the density, the expansion, the reference or the
+    /// temperature do (compared bit for bit, so a parameter set by any path is seen).
+    fn fluid_state_cached(&self, cache: &mut FluidCache, temp: f64) -> FluidState {
+        let f = &self.fluid.params;
+        let key = [
+            f[fluid::NU_1],
+            f[fluid::T_1],
+            f[fluid::NU_2],
+            f[fluid::T_2],
+            f[fluid::DENSITY],
+            f[fluid::EXPANSION],
+            f[fluid::TEMPERATURE],
+            f[fluid::BETA_OIL],
+            temp,
+        ]
+        .map(f64::to_bits);
+        if let Some((k, s)) = cache.state {
+            if k == key {
+                return s;
+            }
+        }
+        let fit_key = [key[0], key[1], key[2], key[3]];
+        let walther = match cache.walther {
+            Some((k, w)) if k == fit_key => w,
+            _ => {
+                // The parameters' ranges keep the fit defined; ISO VG 46 is the fallback of last
+                // resort, so an evaluation never fails on it.
+                let w = self.fluid.walther().unwrap_or_else(|_| Walther::iso_vg46());
+                cache.walther = Some((fit_key, w));
+                w
+            }
+        };
+        let s = self.fluid.state_at(&walther, temp);
+        cache.state = Some((key, s));
+        s
+    }
+
+    /// The pressure of node `i` at state `y`.
+    #[inline]
+    fn node_pressure(&self, layout: &Layout, i: usize, y: &[f64]) -> f64 {
+        match self.nodes[i].holder {
+            Holder::State => y[layout.node_state[i].expect("a state node has a state")],
+            Holder::Tank(c) => self.components[c].params[0],
+            Holder::Reservoir(c) => match TYPES[self.components[c].ty].role {
+                Role::Reservoir { pressure } => {
+                    pressure(&self.components[c].params, y[layout.component_state[c]])
+                }
+                _ => unreachable!("a reservoir node is held by a reservoir"),
+            },
+        }
+    }
+
+    /// The initial state: node pressures from their p0 (chambers a component settles from the
+    /// others), bodies at their x0 and at rest, component states from their types, the oil at
+    /// its initial temperature.
+    pub fn initial_state(&self, layout: &Layout) -> Result<Vec<f64>, NetworkError> {
+        let mut y = vec![0.0; layout.n_states];
+        let mut p0: Vec<f64> = self.nodes.iter().map(|n| n.p0).collect();
+        for (i, node) in self.nodes.iter().enumerate() {
+            if let Holder::Tank(c) = node.holder {
+                p0[i] = self.components[c].params[0];
+            }
+        }
+        let temp = match (&self.thermal, self.fluid.heating()) {
+            (Some(t), _) => t[3],
+            (None, Some(h)) => h[fluid::T0],
+            (None, None) => self.fluid.params[fluid::TEMPERATURE],
+        };
+        let fluid = self.fluid_state(temp)?;
+        let max_ports = self.components.iter().map(|c| c.links.len()).max().unwrap_or(0);
+        let (mut pp, mut pw, mut px) = (vec![0.0; max_ports], vec![0.0; max_ports], vec![0.0; max_ports]);
+        let gather = |c: &Component, p0: &[f64], pp: &mut [f64], pw: &mut [f64], px: &mut [f64]| {
+            for (j, link) in c.links.iter().enumerate() {
+                match *link {
+                    Link::Node(n) => pp[j] = p0[n],
+                    Link::Body(b, f) => {
+                        pw[j] = 0.0;
+                        px[j] = f * self.bodies[b].x0;
+                    }
+                }
+            }
+        };
+        // Components that settle a node's pressure from the others' (a cylinder at rest).
+        for c in &self.components {
+            let ty = TYPES[c.ty];
+            let np = c.links.len();
+            gather(c, &p0, &mut pp, &mut pw, &mut px);
+            let ctx = Ctx {
+                p: &c.params,
+                options: &c.options,
+                u: &c.inputs,
+                s: &[],
+                port_p: &pp[..np],
+                port_w: &pw[..np],
+                port_x: &px[..np],
+                fluid: &fluid,
+                terms: &c.terms,
+            };
+            if let Some((port, p)) = (ty.settle)(&ctx) {
+                if let Link::Node(n) = c.links[port] {
+                    if self.nodes[n].holder == Holder::State {
+                        p0[n] = p;
+                    }
+                }
+            }
+        }
+        for (i, k) in layout.node_state.iter().enumerate() {
+            if let Some(k) = k {
+                y[*k] = p0[i];
+            }
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            if let Some(k) = layout.body_position[i] {
+                y[k] = body.x0;
+            }
+        }
+        for (i, c) in self.components.iter().enumerate() {
+            let ty = TYPES[c.ty];
+            let np = c.links.len();
+            gather(c, &p0, &mut pp, &mut pw, &mut px);
+            let ctx = Ctx {
+                p: &c.params,
+                options: &c.options,
+                u: &c.inputs,
+                s: &[],
+                port_p: &pp[..np],
+                port_w: &pw[..np],
+                port_x: &px[..np],
+                fluid: &fluid,
+                terms: &c.terms,
+            };
+            let k = layout.component_state[i];
+            (ty.initial)(&ctx, &mut y[k..k + ty.states.len()]);
+        }
+        if let Some(k) = layout.temperature {
+            y[k] = temp;
+        }
+        Ok(y)
+    }
+
+    /// Nominal magnitude of each state, for the absolute error tolerance.
+    pub fn nominal(&self, layout: &Layout) -> Vec<f64> {
+        let mut n = vec![1.0; layout.n_states];
+        for k in layout.node_state.iter().flatten() {
+            n[*k] = 1e6;
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            if let Some(k) = layout.body_speed[i] {
+                n[k] = if body.domain == Domain::Translational { 1e-2 } else { 100.0 };
+            }
+            if let Some(k) = layout.body_position[i] {
+                n[k] = 0.1;
+            }
+        }
+        for (i, c) in self.components.iter().enumerate() {
+            for (j, (_, nominal)) in TYPES[c.ty].states.iter().enumerate() {
+                n[layout.component_state[i] + j] = *nominal;
+            }
+        }
+        if let Some(k) = layout.temperature {
+            n[k] = 100.0;
+        }
+        n
+    }
+
+    /// A scratch sized for this network's `layout`.
+    pub fn scratch(&self, layout: &Layout) -> Scratch {
+        let mut s = Scratch::default();
+        s.fit(self, layout);
+        s
+    }
+
+    /// Evaluates the network at state `y` into `scratch`; with `powers`, also each component's
+    /// loss and power exchange (the energy counters and thermal models need them, the plain
+    /// right-hand side does not). The same arithmetic in the same order every time.
+    pub fn evaluate<'s>(&self, layout: &Layout, y: &[f64], scratch: &'s mut Scratch, powers: bool) -> &'s Evaluation {
+        scratch.fit(self, layout);
+        let powers = powers || layout.temperature.is_some();
+        let Scratch {
+            evaluation: e,
+            port_p,
+            port_w,
+            port_x,
+            flow,
+            volume,
+            compliance,
+            effort,
+            inertia,
+            node_flow,
+            node_volume,
+            fluid: fluid_cache,
+        } = scratch;
+        for v in [&mut **flow, &mut **volume, &mut **compliance, &mut **effort, &mut **inertia, &mut **node_flow] {
+            v.fill(0.0);
+        }
+        for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.loss, &mut e.derivative] {
+            v.fill(0.0);
+        }
+        if powers {
+            e.power.fill(Power::default());
+        }
+        e.heat_rejected = 0.0;
+        for (i, node) in self.nodes.iter().enumerate() {
+            node_volume[i] = node.volume;
+            e.p[i] = self.node_pressure(layout, i, y);
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            e.w[i] = match (body.speed_source, layout.body_speed[i]) {
+                (Some((c, factor)), _) => self.components[c].inputs[0] / factor,
+                (None, Some(k)) => y[k],
+                (None, None) => 0.0,
+            };
+            e.x[i] = layout.body_position[i].map_or(0.0, |k| y[k]);
+        }
+        let fluid = self.fluid_state_cached(fluid_cache, self.temperature(layout, y));
+        e.fluid = Some(fluid);
+        let mut oil_loss = 0.0;
+        for (i, c) in self.components.iter().enumerate() {
+            let ty = TYPES[c.ty];
+            let p0 = layout.component_port[i];
+            let np = c.links.len();
+            for (j, link) in c.links.iter().enumerate() {
+                match *link {
+                    Link::Node(n) => port_p[p0 + j] = e.p[n],
+                    Link::Body(b, f) => {
+                        port_w[p0 + j] = f * e.w[b];
+                        port_x[p0 + j] = f * e.x[b];
+                    }
+                }
+            }
+            let s0 = layout.component_state[i];
+            let ns = ty.states.len();
+            let (y0, ny) = (layout.component_output[i], ty.outputs.len());
+            let t0 = layout.component_term[i];
+            let ctx = Ctx {
+                p: &c.params,
+                options: &c.options,
+                u: &c.inputs,
+                s: &y[s0..s0 + ns],
+                port_p: &port_p[p0..p0 + np],
+                port_w: &port_w[p0..p0 + np],
+                port_x: &port_x[p0..p0 + np],
+                fluid: &fluid,
+                terms: &c.terms,
+            };
+            let mut sink = Power::default();
+            let mut out = Out {
+                flow: &mut flow[p0..p0 + np],
+                volume: &mut volume[p0..p0 + np],
+                compliance: &mut compliance[p0..p0 + np],
+                effort: &mut effort[p0..p0 + np],
+                inertia: &mut inertia[p0..p0 + np],
+                ds: &mut e.derivative[s0..s0 + ns],
+                y: &mut e.y[y0..y0 + ny],
+                term_y: &mut e.term_y[t0..t0 + 2 * c.terms.len()],
+                power: if powers { &mut e.power[i] } else { &mut sink },
+            };
+            (ty.eval)(&ctx, &mut out);
+            for (j, link) in c.links.iter().enumerate() {
+                match *link {
+                    Link::Node(n) => {
+                        node_flow[n] += flow[p0 + j];
+                        node_volume[n] += volume[p0 + j];
+                        e.compliance[n] += compliance[p0 + j];
+                    }
+                    Link::Body(b, f) => {
+                        e.effort[b] += f * effort[p0 + j];
+                        e.inertia[b] += f * f * inertia[p0 + j];
+                    }
+                }
+            }
+            if powers {
+                // What the ports take in: p q from each node (gauge), -T w from each body.
+                let mut taken = 0.0;
+                for (j, link) in c.links.iter().enumerate() {
+                    taken += match link {
+                        Link::Node(_) => -(port_p[p0 + j] - P_ATM) * flow[p0 + j],
+                        Link::Body(..) => -effort[p0 + j] * port_w[p0 + j],
+                    };
+                }
+                let pw = e.power[i];
+                e.loss[i] = taken + pw.supplied - pw.delivered - pw.storing;
+                if ty.heats_oil {
+                    oil_loss += e.loss[i];
+                }
+            }
+        }
+        for (i, node) in self.nodes.iter().enumerate() {
+            e.beta[i] = self.fluid.bulk_modulus(e.p[i]);
+            e.compliance[i] += node_volume[i] / e.beta[i];
+            match node.holder {
+                Holder::State => {
+                    let k = layout.node_state[i].expect("a state node has a state");
+                    e.derivative[k] = node_flow[i] / e.compliance[i];
+                }
+                Holder::Reservoir(c) => {
+                    // The reservoir takes what flows into its node; its gas stores the work that
+                    // flow brings, so it loses nothing.
+                    e.derivative[layout.component_state[c]] = node_flow[i];
+                }
+                Holder::Tank(_) => {}
+            }
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            if let Some(k) = layout.body_speed[i] {
+                e.derivative[k] = e.effort[i] / e.inertia[i];
+            }
+            if let Some(k) = layout.body_position[i] {
+                e.derivative[k] = e.w[i];
+            }
+            // A speed source delivers whatever torque holds its speed (held inputs: no acceleration).
+            if let Some((c, factor)) = body.speed_source {
+                let y0 = layout.component_output[c];
+                let t = -e.effort[i] / factor;
+                e.y[y0] = t;
+                e.y[y0 + 1] = t * e.w[i] * factor;
+                if powers {
+                    e.power[c].supplied = t * e.w[i] * factor;
+                }
+            }
+        }
+        if let Some(k) = layout.temperature {
+            let temp = y[k];
+            if let Some(t) = &self.thermal {
+                e.heat_rejected = heat_rejected(t, temp);
+                let c = crate::physics::thermal::HeatCapacity { oil_mass: t[0], steel_mass: t[1] }.at(temp);
+                e.derivative[k] = (oil_loss - e.heat_rejected) / c;
+            } else if let Some(h) = self.fluid.heating() {
+                e.heat_rejected = fluid::heat_shed(h, temp);
+                e.derivative[k] = fluid::heating_rate(h, temp, oil_loss);
+            }
+        }
+        e
+    }
+
+    /// Checks what only an evaluation shows: every pressure state has a compliance and every
+    /// body that is not driven by a speed has an inertia. Messages name the node or body.
+    pub fn check_evaluation(&self, layout: &Layout, e: &Evaluation) -> Result<(), NetworkError> {
+        for (i, node) in self.nodes.iter().enumerate() {
+            if let Holder::Reservoir(c) = node.holder {
+                if e.compliance[i] > 0.0 {
+                    return Err(format!(
+                        "node `{}` is held by the reservoir `{}`: nothing else may add volume or compliance to it (its pressure is the reservoir's alone)",
+                        node.name, self.components[c].name
+                    ));
+                }
+            }
+            if layout.node_state[i].is_some() && !(e.compliance[i] > 0.0) {
+                return Err(format!(
+                    "node `{}` has no volume: give the connection a `volume`, or connect a volume, hose or cylinder chamber to it",
+                    node.name
+                ));
+            }
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            if layout.body_speed[i].is_some() && !(e.inertia[i] > 0.0) {
+                return Err(format!(
+                    "`{}` has neither an inertia nor a speed drive: connect a speed_drive, torque_drive, inertia, servo_motor or a mass",
+                    body.name
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks every component's parameters against each other (the single bounds are checked
+    /// where values are set); messages name the component.
+    pub fn check_parameters(&self) -> Result<(), NetworkError> {
+        for c in &self.components {
+            let ty = TYPES[c.ty];
+            (ty.check)(&c.params, &c.options).map_err(|m| format!("{}: {m}", c.name))?;
+        }
+        self.fluid.walther().map(|_| ())?;
+        if self.thermal.is_some() && self.fluid.heating().is_some() {
+            return Err("the plant has a [thermal] model: the fluid's heating effect cannot be on as well".into());
+        }
+        Ok(())
+    }
+}

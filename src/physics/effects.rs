@@ -1,0 +1,513 @@
+//! The effect library: every loss law a component may carry (leakage across a gap, friction of a
+//! sliding or rotating part), each declared once with its parameters. A component type offers
+//! sites (`Site`); a law applies at the sites it names. A description lists the effects a
+//! component has, each with a switch; the FMU exposes the switch and the parameters, and the
+//! effect's own output (its flow, force or torque).
+//!
+//! Adding an effect is one law (a function of the `Point` it sees) and one entry in `LIBRARY`.
+
+use super::friction::{smooth_sign, stribeck};
+use super::pump_losses::{leak_turbulent, LeakageRegression};
+use crate::meta::params::{Bound, Fit, ParamSpec};
+
+/// Atmospheric pressure, Pa: where oil lost to the outside ends up.
+pub const P_ATM: f64 = 1e5;
+
+/// Whether a law is a flow or a force/torque.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A flow, m^3/s, in the site's positive direction.
+    Leakage,
+    /// A force (N) or torque (N m) opposing the motion.
+    Friction,
+}
+
+/// Where in a component a law acts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Site {
+    /// Leakage of a pump or motor from its high port to its low one (`dp` = p_b - p_a).
+    UnitLeak,
+    /// Friction torque of a pump or motor that depends on its pressures (needs `d`, `dp`).
+    UnitFriction,
+    /// Friction torque of anything that rotates (needs the speed only).
+    Rotary,
+    /// Leakage across a piston, chamber a to chamber b (`dp` = p_a - p_b).
+    PistonLeak,
+    /// Leakage past a rod seal, from chamber b to the outside.
+    RodSealLeak,
+    /// Friction force on a rod (needs the speed and the chamber pressures).
+    Rod,
+}
+
+/// How a law depends on the oil's viscosity: its coefficients hold at the fluid's reference
+/// temperature, and the law is scaled by mu_ref/mu (laminar flow) or mu/mu_ref (viscous drag) when
+/// the oil's temperature moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Viscous {
+    No,
+    /// Flow through a laminar gap: proportional to 1/mu.
+    Laminar,
+    /// Viscous drag: proportional to mu.
+    Drag,
+}
+
+/// What a law sees. Pressures absolute, Pa; speeds rad/s or m/s.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Point {
+    /// The pressure difference that drives the site's flow (see `Site`).
+    pub dp: f64,
+    /// Speed of the rotating or sliding part.
+    pub w: f64,
+    /// Port pressures (a cylinder's chambers, a unit's ports).
+    pub p_a: f64,
+    pub p_b: f64,
+    /// A unit's displacement per radian, m^3/rad (0 for a rod).
+    pub d: f64,
+    /// Dynamic viscosity, Pa s, and absolute temperature, K, of the oil.
+    pub mu: f64,
+    pub temperature: f64,
+}
+
+pub struct Effect {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub kind: Kind,
+    pub sites: &'static [Site],
+    pub params: &'static [ParamSpec],
+    /// Unit and name of the output (its flow, force or torque).
+    pub unit: &'static str,
+    pub output: &'static str,
+    pub viscous: Viscous,
+    pub law: fn(&[f64], &Point) -> f64,
+}
+
+impl Effect {
+    pub fn applies_at(&self, sites: &[Site]) -> bool {
+        self.sites.iter().any(|s| sites.contains(s))
+    }
+
+    /// The parameter that sizes the effect (zero: absent).
+    pub fn magnitude(&self) -> &ParamSpec {
+        self.params.iter().find(|p| p.fit == Fit::Magnitude).unwrap_or(&self.params[0])
+    }
+}
+
+const fn magnitude(name: &'static str, unit: &'static str, default: f64, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit, default, bound: Bound::NonNegative, description, fit: Fit::Magnitude }
+}
+
+const fn shape(name: &'static str, unit: &'static str, default: f64, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit, default, bound: Bound::Positive, description, fit: Fit::Shape }
+}
+
+const fn smoothing(name: &'static str, unit: &'static str, default: f64, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit, default, bound: Bound::Positive, description, fit: Fit::Fixed }
+}
+
+const fn any(name: &'static str, unit: &'static str, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit, default: 0.0, bound: Bound::Any, description, fit: Fit::Shape }
+}
+
+fn laminar(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.dp
+}
+
+fn laminar_mu(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.dp / at.mu
+}
+
+fn turbulent(p: &[f64], at: &Point) -> f64 {
+    leak_turbulent(p[0], at.dp, p[1])
+}
+
+fn speed_dependent(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.w.abs() * at.dp
+}
+
+fn regression(p: &[f64], at: &Point) -> f64 {
+    let r = LeakageRegression { alpha0: p[0], beta1: p[1], beta2: p[2], beta3: p[3] };
+    r.flow(at.dp, at.temperature, p[4])
+}
+
+fn rod_seal(p: &[f64], at: &Point) -> f64 {
+    p[0] * (at.p_b - P_ATM)
+}
+
+fn viscous(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.w
+}
+
+fn viscous_mu(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.mu * at.w
+}
+
+fn coulomb(p: &[f64], at: &Point) -> f64 {
+    p[0] * smooth_sign(at.w, p[1])
+}
+
+fn stribeck_excess(p: &[f64], at: &Point) -> f64 {
+    stribeck(p[0], at.w, p[1], p[2])
+}
+
+/// A fraction c_p of the unit's ideal torque D |dp|: the load on bearings and port plate.
+fn pressure_torque(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.d * at.dp.abs() * smooth_sign(at.w, p[1])
+}
+
+fn pressure_torque_abs(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.dp.abs() * smooth_sign(at.w, p[1])
+}
+
+fn hydrodynamic(p: &[f64], at: &Point) -> f64 {
+    p[0] * at.w * at.w.abs()
+}
+
+/// Seal friction growing with the chamber pressures above the atmosphere.
+fn pressure_friction(p: &[f64], at: &Point) -> f64 {
+    p[0] * ((at.p_a - P_ATM) + (at.p_b - P_ATM)) * smooth_sign(at.w, p[1])
+}
+
+const ROTATING: &[Site] = &[Site::Rotary];
+
+pub static LEAK_LAMINAR: Effect = Effect {
+    name: "leak_laminar",
+    description: "laminar leakage K dp across the unit",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[magnitude("K", "m3/(s.Pa)", 0.0, "laminar leakage coefficient")],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::Laminar,
+    law: laminar,
+};
+
+pub static LEAK_LAMINAR_MU: Effect = Effect {
+    name: "leak_laminar_mu",
+    description: "laminar leakage K_mu dp / mu, growing as the oil thins with temperature",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[magnitude("K_mu", "m3", 0.0, "leakage coefficient times the dynamic viscosity")],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: laminar_mu,
+};
+
+pub static LEAK_TURBULENT: Effect = Effect {
+    name: "leak_turbulent",
+    description: "turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[
+        magnitude("K_t", "m3/(s.Pa0.5)", 0.0, "turbulent leakage coefficient"),
+        smoothing("dp_s", "Pa", 1e4, "pressure below which the square root becomes linear"),
+    ],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: turbulent,
+};
+
+pub static LEAK_SPEED: Effect = Effect {
+    name: "leak_speed",
+    description: "speed-dependent leakage C |w| dp across the unit",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[magnitude("C", "m3/(s.Pa.rad/s)", 0.0, "leakage coefficient per unit of shaft speed")],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: speed_dependent,
+};
+
+pub static LEAK_REGRESSION: Effect = Effect {
+    name: "leak_regression",
+    description: "the thesis's regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[
+        any("alpha0", "m3/s", "intercept"),
+        any("beta1", "m3/(s.Pa)", "coefficient of |dp|"),
+        any("beta2", "m3/(s.Pa0.5)", "coefficient of sqrt(|dp|)"),
+        any("beta3", "m3/s", "coefficient of ln(T / 1 K)"),
+        smoothing("dp_s", "Pa", 1e4, "pressure over which the leakage changes direction"),
+    ],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: regression,
+};
+
+pub static TORQUE_VISCOUS: Effect = Effect {
+    name: "torque_viscous",
+    description: "viscous friction torque B w",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &[magnitude("B", "N.m.s/rad", 0.0, "viscous friction coefficient")],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::Drag,
+    law: viscous,
+};
+
+pub static TORQUE_VISCOUS_MU: Effect = Effect {
+    name: "torque_viscous_mu",
+    description: "viscous friction torque K_v mu w, proportional to the oil's dynamic viscosity",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &[magnitude("K_v", "m3", 0.0, "viscous loss per viscosity (torque / (mu w))")],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: viscous_mu,
+};
+
+pub static TORQUE_COULOMB: Effect = Effect {
+    name: "torque_coulomb",
+    description: "Coulomb friction torque T_c tanh(w / w_c)",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &[
+        magnitude("T_c", "N.m", 0.0, "Coulomb friction torque"),
+        smoothing("w_c", "rad/s", 1.0, "speed that smooths the sign"),
+    ],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: coulomb,
+};
+
+pub static TORQUE_STRIBECK: Effect = Effect {
+    name: "torque_stribeck",
+    description: "Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &[
+        magnitude("T_s", "N.m", 0.0, "breakaway torque above Coulomb"),
+        shape("w_s", "rad/s", 5.0, "Stribeck speed"),
+        smoothing("w_c", "rad/s", 0.5, "speed that smooths the sign"),
+    ],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: stribeck_excess,
+};
+
+pub static TORQUE_PRESSURE: Effect = Effect {
+    name: "torque_pressure",
+    description: "friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit's ideal torque",
+    kind: Kind::Friction,
+    sites: &[Site::UnitFriction],
+    params: &[
+        magnitude("c_p", "1", 0.0, "friction torque as a fraction of the ideal torque D |dp|"),
+        smoothing("w_c", "rad/s", 1.0, "speed that smooths the sign"),
+    ],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: pressure_torque,
+};
+
+pub static TORQUE_PRESSURE_ABS: Effect = Effect {
+    name: "torque_pressure_abs",
+    description: "friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)",
+    kind: Kind::Friction,
+    sites: &[Site::UnitFriction],
+    params: &[
+        magnitude("K_m", "m3/rad", 0.0, "torque per pressure difference"),
+        smoothing("w_c", "rad/s", 1.0, "speed that smooths the sign"),
+    ],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: pressure_torque_abs,
+};
+
+pub static TORQUE_HYDRODYNAMIC: Effect = Effect {
+    name: "torque_hydrodynamic",
+    description: "hydrodynamic (churning) torque K_h w |w|",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &[magnitude("K_h", "N.m.s2/rad2", 0.0, "torque per speed squared")],
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: hydrodynamic,
+};
+
+pub static LEAK_INTERNAL: Effect = Effect {
+    name: "leak_internal",
+    description: "laminar leakage K (p_a - p_b) across the piston",
+    kind: Kind::Leakage,
+    sites: &[Site::PistonLeak],
+    params: &[magnitude("K", "m3/(s.Pa)", 0.0, "laminar leakage coefficient across the piston")],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::Laminar,
+    law: laminar,
+};
+
+pub static LEAK_ROD_SEAL: Effect = Effect {
+    name: "leak_rod_seal",
+    description: "laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside",
+    kind: Kind::Leakage,
+    sites: &[Site::RodSealLeak],
+    params: &[magnitude("K", "m3/(s.Pa)", 0.0, "laminar leakage coefficient of the rod seal")],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::Laminar,
+    law: rod_seal,
+};
+
+pub static FRICTION_VISCOUS: Effect = Effect {
+    name: "friction_viscous",
+    description: "viscous friction force b v",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &[magnitude("b", "N.s/m", 0.0, "viscous friction coefficient")],
+    unit: "N",
+    output: "F",
+    viscous: Viscous::Drag,
+    law: viscous,
+};
+
+pub static FRICTION_COULOMB: Effect = Effect {
+    name: "friction_coulomb",
+    description: "Coulomb friction force F_c tanh(v / v_c)",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &[
+        magnitude("F_c", "N", 0.0, "Coulomb friction force"),
+        smoothing("v_c", "m/s", 1e-3, "velocity that smooths the sign"),
+    ],
+    unit: "N",
+    output: "F",
+    viscous: Viscous::No,
+    law: coulomb,
+};
+
+pub static FRICTION_STRIBECK: Effect = Effect {
+    name: "friction_stribeck",
+    description: "Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &[
+        magnitude("F_s", "N", 0.0, "breakaway force above Coulomb"),
+        shape("v_s", "m/s", 5e-3, "Stribeck velocity, over which the excess decays"),
+        smoothing("v_c", "m/s", 1e-3, "velocity that smooths the sign"),
+    ],
+    unit: "N",
+    output: "F",
+    viscous: Viscous::No,
+    law: stribeck_excess,
+};
+
+pub static FRICTION_PRESSURE: Effect = Effect {
+    name: "friction_pressure",
+    description: "seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &[
+        magnitude("k_pf", "N/Pa", 0.0, "friction force per pascal of gauge chamber pressure"),
+        smoothing("v_c", "m/s", 1e-3, "velocity that smooths the sign"),
+    ],
+    unit: "N",
+    output: "F",
+    viscous: Viscous::No,
+    law: pressure_friction,
+};
+
+/// Every effect, in a fixed order (it orders the FMU's variables of a component's effects).
+pub static LIBRARY: &[&Effect] = &[
+    &LEAK_LAMINAR,
+    &LEAK_LAMINAR_MU,
+    &LEAK_TURBULENT,
+    &LEAK_SPEED,
+    &LEAK_REGRESSION,
+    &TORQUE_VISCOUS,
+    &TORQUE_VISCOUS_MU,
+    &TORQUE_COULOMB,
+    &TORQUE_STRIBECK,
+    &TORQUE_PRESSURE,
+    &TORQUE_PRESSURE_ABS,
+    &TORQUE_HYDRODYNAMIC,
+    &LEAK_INTERNAL,
+    &LEAK_ROD_SEAL,
+    &FRICTION_VISCOUS,
+    &FRICTION_COULOMB,
+    &FRICTION_STRIBECK,
+    &FRICTION_PRESSURE,
+];
+
+/// The effect of that name, by its index in `LIBRARY`.
+pub fn find(name: &str) -> Option<usize> {
+    LIBRARY.iter().position(|e| e.name == name)
+}
+
+/// The value of effect `e` at `at` with parameters `p`, scaled to the oil's viscosity:
+/// `fluidity` is mu_ref / mu (1 at the reference temperature). Returns (value, the part of it
+/// that the viscosity change makes).
+#[inline]
+pub fn evaluate(e: &Effect, p: &[f64], at: &Point, fluidity: f64) -> (f64, f64) {
+    let y = (e.law)(p, at);
+    if fluidity == 1.0 {
+        return (y, 0.0);
+    }
+    let scaled = match e.viscous {
+        Viscous::No => y,
+        Viscous::Laminar => y * fluidity,
+        Viscous::Drag => y / fluidity,
+    };
+    (scaled, scaled - y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point() -> Point {
+        Point { dp: 34e5, w: 0.05, p_a: 40e5, p_b: 7e5, d: 13.03e-6 / (2.0 * std::f64::consts::PI), mu: 0.04, temperature: 313.15 }
+    }
+
+    #[test]
+    fn names_are_unique_and_defaults_admissible() {
+        for (i, e) in LIBRARY.iter().enumerate() {
+            assert_eq!(find(e.name), Some(i), "{} twice", e.name);
+            assert!(!e.sites.is_empty() && !e.params.is_empty(), "{}", e.name);
+            for p in e.params {
+                assert!(p.admits(p.default), "{}.{} default", e.name, p.name);
+                assert!(!p.unit.is_empty() && !p.description.is_empty(), "{}.{}", e.name, p.name);
+            }
+        }
+    }
+
+    #[test]
+    fn spec_forms() {
+        // SPEC.md's effect table, at the trace values.
+        let at = point();
+        let f = |e: &Effect, p: &[f64]| (e.law)(p, &at);
+        assert_eq!(f(&FRICTION_COULOMB, &[300.0, 1e-3]), 300.0 * 50.0f64.tanh());
+        let s = f(&FRICTION_STRIBECK, &[200.0, 5e-3, 1e-3]);
+        assert!((s - 200.0 * (-100.0f64).exp() * 50.0f64.tanh()).abs() < 1e-40);
+        let pf = f(&FRICTION_PRESSURE, &[1e-4, 1e-3]);
+        assert!((pf - 1e-4 * (39e5 + 6e5) * 50.0f64.tanh()).abs() < 1e-9);
+        assert_eq!(f(&LEAK_INTERNAL, &[2e-12]), 2e-12 * 34e5);
+        assert!((f(&LEAK_ROD_SEAL, &[5e-13]) - 5e-13 * 6e5).abs() < 1e-20);
+        let t = f(&LEAK_TURBULENT, &[1.5e-9, 1e4]);
+        assert!((t - 1.5e-9 * 34e5 / (34e5f64 + 1e4).sqrt()).abs() < 1e-18);
+        assert_eq!(f(&LEAK_SPEED, &[5e-15]), 5e-15 * 0.05 * 34e5);
+        let pt = f(&TORQUE_PRESSURE, &[0.05, 1.0]);
+        assert!((pt - 0.05 * at.d * 34e5 * 0.05f64.tanh()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn viscosity_scaling() {
+        let at = point();
+        // Oil twice as fluid: a laminar leak doubles, a viscous drag halves, others keep.
+        assert_eq!(evaluate(&LEAK_LAMINAR, &[1e-12], &at, 2.0), (2.0 * 1e-12 * 34e5, 1e-12 * 34e5));
+        assert_eq!(evaluate(&FRICTION_VISCOUS, &[3000.0], &at, 2.0), (75.0, -75.0));
+        let c = evaluate(&FRICTION_COULOMB, &[300.0, 1e-3], &at, 2.0);
+        assert_eq!(c.1, 0.0);
+        assert_eq!(evaluate(&LEAK_LAMINAR, &[1e-12], &at, 1.0), (1e-12 * 34e5, 0.0));
+    }
+}
