@@ -64,7 +64,13 @@ fn trace(file: &str) -> Table {
 }
 
 /// SPEC's base cycle (or its first `seconds`) on `config`, with the reference trace's outputs.
-fn base_cycle(name: &'static str, target: f64, config: Config, resource: Option<String>, seconds: f64) -> Cycle {
+fn base_cycle(
+    name: &'static str,
+    target: f64,
+    config: Config,
+    resource: Option<String>,
+    seconds: f64,
+) -> Cycle {
     let t = trace("base_cycle.csv.gz");
     let n = ((seconds / H).round() as usize + 1).min(t.rows.len());
     let cols: Vec<usize> = ["motor_speed", "load_force"].iter().map(|c| t.column(c).unwrap()).collect();
@@ -76,10 +82,19 @@ fn base_cycle(name: &'static str, target: f64, config: Config, resource: Option<
         target,
         config,
         resource,
-        inputs: vec![("motor_speed", ("drive", "speed")), ("load_force", ("cylinder", "load_force"))],
+        inputs: if contract {
+            vec![("motor_speed", ("drive", "speed")), ("load_force", ("cylinder", "load_force"))]
+        } else {
+            vec![("drive.speed", ("drive", "speed")), ("cylinder.load_force", ("cylinder", "load_force"))]
+        },
         rows: t.rows[..n].iter().map(|r| cols.iter().map(|&c| r[c]).collect()).collect(),
-        outputs: if contract { outs.to_vec() } else { vec!["cylinder.x", "cylinder.v", "A.p", "B.p", "R.p", "drive.torque"] },
-        reference: contract.then(|| t.rows[..n].iter().map(|r| ocols.iter().map(|&c| r[c]).collect()).collect()),
+        outputs: if contract {
+            outs.to_vec()
+        } else {
+            vec!["cylinder.x", "cylinder.v", "A.p", "B.p", "R.p", "drive.torque"]
+        },
+        reference: contract
+            .then(|| t.rows[..n].iter().map(|r| ocols.iter().map(|&c| r[c]).collect()).collect()),
     }
 }
 
@@ -157,13 +172,15 @@ fn loader_lift() -> Cycle {
 /// The contract plant with `n` hoses (0.25 m, 12 mm) in series between pump A and chamber A.
 fn hoses(n: usize) -> (Config, String) {
     let text = include_str!("../presets/eha_crane.toml");
-    let text = &text[..text.find("[interface]").unwrap()];
+    let text = &text[..text.find("\n[interface]\n").unwrap()];
     let mut s = text.replacen("name = \"eha_crane\"", &format!("name = \"eha_crane_hoses{n}\""), 1);
     s = s.replace("ports = [\"pump_A.b\", \"cylinder.a\", ", "ports = [\"pump_A.b\", \"hose_1.a\", ");
     for i in 1..=n {
         s += &format!("\n[components.hose_{i}]\ntype = \"hose\"\nlength = 0.25\ndiameter = 0.012\n");
         let next = if i == n { "cylinder.a".to_string() } else { format!("hose_{}.a", i + 1) };
-        s += &format!("\n[[connect]]\nname = \"H{i}\"\nports = [\"hose_{i}.b\", \"{next}\"]\np0 = 1182355.3\n");
+        s += &format!(
+            "\n[[connect]]\nname = \"H{i}\"\nports = [\"hose_{i}.b\", \"{next}\"]\np0 = 1182355.3\n"
+        );
     }
     (Config::parse("hoses.toml", &s).unwrap_or_else(|e| panic!("{e}")), s)
 }
@@ -196,8 +213,15 @@ fn run_fmi(c: &Cycle, dir: &Path) -> Run {
     let rhs;
     unsafe {
         let location = if c.resource.is_some() { uri.as_ptr() } else { std::ptr::null() };
-        let inst =
-            fmi2Instantiate(name.as_ptr(), sys::fmi2Type_fmi2CoSimulation, g.as_ptr(), location, &callbacks, 0, 0);
+        let inst = fmi2Instantiate(
+            name.as_ptr(),
+            sys::fmi2Type_fmi2CoSimulation,
+            g.as_ptr(),
+            location,
+            &callbacks,
+            0,
+            0,
+        );
         assert!(!inst.is_null(), "{}: instantiation failed", c.name);
         assert_eq!(fmi2SetupExperiment(inst, 1, 1e-6, 0.0, 0, 0.0), ok);
         assert_eq!(fmi2EnterInitializationMode(inst), ok);
@@ -218,7 +242,11 @@ fn run_fmi(c: &Cycle, dir: &Path) -> Run {
         fmi2Terminate(inst);
         fmi2FreeInstance(inst);
     }
-    Run { wall: start.elapsed().as_secs_f64(), rhs_per_step: rhs as f64 / (c.rows.len() - 1) as f64, outputs: rows }
+    Run {
+        wall: start.elapsed().as_secs_f64(),
+        rhs_per_step: rhs as f64 / (c.rows.len() - 1) as f64,
+        outputs: rows,
+    }
 }
 
 /// The baseline: the same cycle on the engine's simulation, without the FMI layer.
@@ -287,7 +315,8 @@ fn main() {
             let mut worst = Vec::new();
             for (j, name) in c.outputs.iter().enumerate() {
                 let col: Vec<f64> = reference.iter().map(|row| row[j]).collect();
-                let range = col.iter().cloned().fold(f64::MIN, f64::max) - col.iter().cloned().fold(f64::MAX, f64::min);
+                let range = col.iter().cloned().fold(f64::MIN, f64::max)
+                    - col.iter().cloned().fold(f64::MAX, f64::min);
                 let e = col.iter().zip(&r.outputs).map(|(a, y)| (a - y[j]).abs() / range).fold(0.0, f64::max);
                 worst.push(format!("{name} {e:.2e}"));
             }

@@ -520,8 +520,9 @@ fn loader_lift_cycle_and_energy() {
 fn thermal_model_heats_the_oil_and_the_leakage_grows() {
     use eha::physics::viscosity::Walther;
     let path = format!("{}/tests/data/plants/heated_pump.toml", env!("CARGO_MANIFEST_DIR"));
-    let net =
-        engine::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}")).network;
+    let net = engine::parse(&path, &std::fs::read_to_string(&path).unwrap())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .network;
     let mut sim = Simulation::new(net);
     sim.initialize(0.0).unwrap();
     sim.step(1e-3).unwrap();
@@ -554,8 +555,9 @@ fn thermal_model_heats_the_oil_and_the_leakage_grows() {
 #[test]
 fn fluid_parameters_changed_between_steps_take_effect() {
     let path = format!("{}/tests/data/plants/heated_pump.toml", env!("CARGO_MANIFEST_DIR"));
-    let net =
-        engine::parse(&path, &std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{e}")).network;
+    let net = engine::parse(&path, &std::fs::read_to_string(&path).unwrap())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .network;
     let mut sim = Simulation::new(net);
     sim.initialize(0.0).unwrap();
     run(&mut sim, 0.5, 0.05);

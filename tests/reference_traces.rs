@@ -69,9 +69,15 @@ fn check(file: &str) {
     let mut p = Plant::new(if torque { "eha_crane_torque" } else { "eha_crane" });
     configure(&mut p, &t.comments[0].text);
     let inputs: Vec<(usize, &str)> = if torque {
-        vec![(t.column("motor_torque").unwrap(), "motor_torque"), (t.column("load_force").unwrap(), "load_force")]
+        vec![
+            (t.column("motor_torque").unwrap(), "motor_torque"),
+            (t.column("load_force").unwrap(), "load_force"),
+        ]
     } else {
-        vec![(t.column("motor_speed").unwrap(), "motor_speed"), (t.column("load_force").unwrap(), "load_force")]
+        vec![
+            (t.column("motor_speed").unwrap(), "motor_speed"),
+            (t.column("load_force").unwrap(), "load_force"),
+        ]
     };
     let shaft = if torque { "motor_speed" } else { "motor_torque" };
     let outputs: Vec<(usize, &str)> = ["x_rod", "v_rod", "p_A", "p_B", "p_R", shaft]
@@ -154,7 +160,8 @@ fn stribeck_region_amplifies_perturbations() {
             p.model.do_step(t.rows[k][0] - p.model.time()).unwrap();
             if k == 13_900 {
                 let sim = p.model.simulation_mut();
-                let v = sim.state_names().iter().position(|n| n == "cylinder.rod.v").expect("the rod's speed");
+                let v =
+                    sim.state_names().iter().position(|n| n == "cylinder.rod.v").expect("the rod's speed");
                 sim.state[v] += perturbation;
             }
             if k > 13_900 {

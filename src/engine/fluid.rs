@@ -10,11 +10,23 @@ use crate::meta::params::{Bound, Fit, ParamSpec};
 use crate::physics::fluid::nykanen_bulk_modulus;
 use crate::physics::viscosity::{OilDensity, Walther};
 
-const fn param(name: &'static str, unit: &'static str, default: f64, bound: Bound, description: &'static str) -> ParamSpec {
+const fn param(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    bound: Bound,
+    description: &'static str,
+) -> ParamSpec {
     ParamSpec { name, unit, default, bound, description, fit: Fit::Shape }
 }
 
-const fn fixed(name: &'static str, unit: &'static str, default: f64, bound: Bound, description: &'static str) -> ParamSpec {
+const fn fixed(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    bound: Bound,
+    description: &'static str,
+) -> ParamSpec {
     ParamSpec { name, unit, default, bound, description, fit: Fit::Fixed }
 }
 
@@ -83,7 +95,8 @@ pub static FLUID_EFFECTS: &[FluidEffect] = &[
     },
     FluidEffect {
         name: "heating",
-        description: "oil heated by the plant's losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)",
+        description:
+            "oil heated by the plant's losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)",
         params: &[
             // 200 J/K is an accelerated test (a tenth of a litre of oil, no housing): the
             // temperature moves within a minute. A unit with its housing is nearer 5 kJ/K.
@@ -92,11 +105,18 @@ pub static FLUID_EFFECTS: &[FluidEffect] = &[
                 unit: "K/J",
                 default: 5e-3,
                 bound: Bound::Within(0.0, 1.0),
-                description: "inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)",
+                description:
+                    "inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)",
                 fit: Fit::Magnitude,
             },
             // Not estimated by default: a run shorter than R_th C hardly shows it.
-            fixed("R_th", "K/W", 1.0, Bound::Within(1e-4, 1e4), "thermal resistance from the oil to the surroundings"),
+            fixed(
+                "R_th",
+                "K/W",
+                1.0,
+                Bound::Within(1e-4, 1e4),
+                "thermal resistance from the oil to the surroundings",
+            ),
             fixed("T_sur", "K", 313.15, Bound::Within(200.0, 500.0), "temperature of the surroundings"),
             fixed("T0", "K", 313.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
         ],
@@ -142,7 +162,8 @@ impl Fluid {
     /// The viscosity law, ASTM D341 through the two datasheet points.
     pub fn walther(&self) -> Result<Walther, String> {
         let f = &self.params;
-        Walther::from_two_points(f[T_1], f[NU_1], f[T_2], f[NU_2]).map_err(|e| format!("fluid viscosity: {e}"))
+        Walther::from_two_points(f[T_1], f[NU_1], f[T_2], f[NU_2])
+            .map_err(|e| format!("fluid viscosity: {e}"))
     }
 
     fn density_law(&self) -> OilDensity {

@@ -47,9 +47,13 @@ pub enum Access {
     Input,
     Output,
     /// A Real parameter; tunable ones may change between steps.
-    Parameter { tunable: bool },
+    Parameter {
+        tunable: bool,
+    },
     /// A Boolean parameter.
-    Switch { tunable: bool },
+    Switch {
+        tunable: bool,
+    },
 }
 
 /// A quantity as it is published.
@@ -129,7 +133,9 @@ pub fn quantities(net: &Network) -> Vec<Quantity> {
         }
     }
     q.extend(
-        (0..net.nodes.len()).filter(|&n| !matches!(net.nodes[n].holder, Holder::Tank(_))).map(InitialPressure),
+        (0..net.nodes.len())
+            .filter(|&n| !matches!(net.nodes[n].holder, Holder::Tank(_)))
+            .map(InitialPressure),
     );
     q.extend((0..FLUID.len()).map(Fluid));
     for (e, fx) in FLUID_EFFECTS.iter().enumerate() {
@@ -493,7 +499,10 @@ pub fn declared(
         };
         // Several parameters set together are tunable only if each one is.
         let tunable = targets.iter().all(|(_, q)| {
-            matches!(describe(net, *q).access, Access::Parameter { tunable: true } | Access::Switch { tunable: true })
+            matches!(
+                describe(net, *q).access,
+                Access::Parameter { tunable: true } | Access::Switch { tunable: true }
+            )
         });
         info.access = match info.access {
             Access::Parameter { .. } => Access::Parameter { tunable },

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::energy::Powers;
 use super::fluid::{self, Fluid};
-use super::library::{Ctx, Domain, FluidState, Out, Power, Role, TermSetting, TYPES};
+use super::library::{Ctx, Domain, FluidState, Out, PortIn, PortOut, Power, Role, TermSetting, TYPES};
 use crate::meta::params::{Bound, Fit, ParamSpec};
 use crate::physics::effects::P_ATM;
 use crate::physics::viscosity::Walther;
@@ -144,6 +144,16 @@ pub struct Layout {
     /// Offset of a component's effect outputs: two per configured effect (value, viscous part).
     pub component_term: Vec<usize>,
     pub component_port: Vec<usize>,
+    /// Where each port (numbered as `component_port`) is attached.
+    pub port_link: Vec<Link>,
+    /// The same, split by kind for the hot loops: (port, node) and (port, body, factor).
+    pub node_ports: Vec<(usize, usize)>,
+    pub body_ports: Vec<(usize, usize, f64)>,
+    /// (node, state) of the nodes whose pressure is a state.
+    pub state_nodes: Vec<(usize, usize)>,
+    /// For each state, the states whose derivatives it may change (the Jacobian's pattern, by
+    /// columns), from which components read it and what they write.
+    pub pattern: Vec<Vec<usize>>,
     /// Index of the oil temperature (with a thermal model or the heating effect on).
     pub temperature: Option<usize>,
     pub n_states: usize,
@@ -196,14 +206,8 @@ impl Evaluation {
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub evaluation: Evaluation,
-    port_p: Vec<f64>,
-    port_w: Vec<f64>,
-    port_x: Vec<f64>,
-    flow: Vec<f64>,
-    volume: Vec<f64>,
-    compliance: Vec<f64>,
-    effort: Vec<f64>,
-    inertia: Vec<f64>,
+    ports_in: Vec<PortIn>,
+    ports_out: Vec<PortOut>,
     node_flow: Vec<f64>,
     node_volume: Vec<f64>,
     fluid: FluidCache,
@@ -234,14 +238,6 @@ impl Scratch {
             (&mut e.compliance, nn),
             (&mut e.beta, nn),
             (&mut e.loss, nc),
-            (&mut self.port_p, l.n_ports),
-            (&mut self.port_w, l.n_ports),
-            (&mut self.port_x, l.n_ports),
-            (&mut self.flow, l.n_ports),
-            (&mut self.volume, l.n_ports),
-            (&mut self.compliance, l.n_ports),
-            (&mut self.effort, l.n_ports),
-            (&mut self.inertia, l.n_ports),
             (&mut self.node_flow, nn),
             (&mut self.node_volume, nn),
         ] {
@@ -254,6 +250,8 @@ impl Scratch {
             e.power.clear();
             e.power.resize(nc, Power::default());
         }
+        self.ports_in.resize(l.n_ports, PortIn::default());
+        self.ports_out.resize(l.n_ports, PortOut::default());
     }
 }
 
@@ -301,13 +299,109 @@ impl Network {
             y += ty.outputs.len();
             t += 2 * c.terms.len();
             p += ty.ports.len();
+            l.port_link.extend_from_slice(&c.links);
         }
         if self.has_temperature() {
             l.temperature = Some(n);
             n += 1;
         }
         (l.n_states, l.n_outputs, l.n_terms, l.n_ports) = (n, y, t, p);
+        for (port, link) in l.port_link.iter().enumerate() {
+            match *link {
+                Link::Node(node) => l.node_ports.push((port, node)),
+                Link::Body(b, f) => l.body_ports.push((port, b, f)),
+            }
+        }
+        l.state_nodes = l.node_state.iter().enumerate().filter_map(|(i, k)| k.map(|k| (i, k))).collect();
+        l.pattern = self.pattern(&l);
         l
+    }
+
+    /// The Jacobian's structure: state j changes the derivatives that the components reading it
+    /// write (their nodes' pressures or reservoirs, their bodies' speeds, their own states), and
+    /// its own (a node's compliance follows its pressure, a position follows its speed, the
+    /// temperature sheds heat). The temperature's row holds only its own entry: the losses heat
+    /// the oil at joules per kelvin, so their slopes are left out (an approximate Jacobian only
+    /// slows the simplified Newton iteration).
+    fn pattern(&self, l: &Layout) -> Vec<Vec<usize>> {
+        let mut readers: Vec<Vec<usize>> = vec![Vec::new(); l.n_states];
+        let node_readers = |n: usize| -> Vec<usize> {
+            (0..self.components.len())
+                .filter(|&c| self.components[c].links.contains(&Link::Node(n)))
+                .collect()
+        };
+        let body_readers = |b: usize| -> Vec<usize> {
+            (0..self.components.len())
+                .filter(|&c| {
+                    self.components[c].links.iter().any(|k| matches!(k, Link::Body(x, _) if *x == b))
+                })
+                .collect()
+        };
+        for (n, node) in self.nodes.iter().enumerate() {
+            match node.holder {
+                Holder::State => readers[l.node_state[n].expect("a state node")] = node_readers(n),
+                Holder::Reservoir(c) => {
+                    let mut r = node_readers(n);
+                    r.push(c);
+                    readers[l.component_state[c]].extend(r);
+                }
+                Holder::Tank(_) => {}
+            }
+        }
+        for b in 0..self.bodies.len() {
+            for k in [l.body_speed[b], l.body_position[b]].into_iter().flatten() {
+                readers[k].extend(body_readers(b));
+            }
+        }
+        for (c, comp) in self.components.iter().enumerate() {
+            for j in 0..TYPES[comp.ty].states.len() {
+                readers[l.component_state[c] + j].push(c);
+            }
+        }
+        if let Some(k) = l.temperature {
+            readers[k] = (0..self.components.len()).collect();
+        }
+        let writes = |c: usize| -> Vec<usize> {
+            let comp = &self.components[c];
+            let mut w = Vec::new();
+            for link in &comp.links {
+                match *link {
+                    Link::Node(n) => match self.nodes[n].holder {
+                        Holder::State => w.extend(l.node_state[n]),
+                        Holder::Reservoir(r) => w.push(l.component_state[r]),
+                        Holder::Tank(_) => {}
+                    },
+                    Link::Body(b, _) => w.extend(l.body_speed[b]),
+                }
+            }
+            w.extend(l.component_state[c]..l.component_state[c] + TYPES[comp.ty].states.len());
+            w
+        };
+        let mut pattern: Vec<Vec<usize>> = vec![Vec::new(); l.n_states];
+        for j in 0..l.n_states {
+            let rows = &mut pattern[j];
+            rows.push(j);
+            for &c in &readers[j] {
+                rows.extend(writes(c));
+            }
+        }
+        for (b, _) in self.bodies.iter().enumerate() {
+            if let (Some(v), Some(x)) = (l.body_speed[b], l.body_position[b]) {
+                pattern[v].push(x);
+            }
+        }
+        for rows in &mut pattern {
+            rows.sort_unstable();
+            rows.dedup();
+            if let Some(k) = l.temperature {
+                rows.retain(|&i| i != k);
+            }
+        }
+        if let Some(k) = l.temperature {
+            pattern[k].push(k);
+            pattern[k].sort_unstable();
+        }
+        pattern
     }
 
     /// The oil at temperature `temp`, computed afresh (tools and tests; the evaluation caches).
@@ -390,32 +484,25 @@ impl Network {
             (None, None) => self.fluid.params[fluid::TEMPERATURE],
         };
         let fluid = self.fluid_state(temp)?;
-        let max_ports = self.components.iter().map(|c| c.links.len()).max().unwrap_or(0);
-        let (mut pp, mut pw, mut px) = (vec![0.0; max_ports], vec![0.0; max_ports], vec![0.0; max_ports]);
-        let gather = |c: &Component, p0: &[f64], pp: &mut [f64], pw: &mut [f64], px: &mut [f64]| {
-            for (j, link) in c.links.iter().enumerate() {
-                match *link {
-                    Link::Node(n) => pp[j] = p0[n],
-                    Link::Body(b, f) => {
-                        pw[j] = 0.0;
-                        px[j] = f * self.bodies[b].x0;
-                    }
-                }
-            }
+        let gather = |c: &Component, p0: &[f64]| -> Vec<PortIn> {
+            c.links
+                .iter()
+                .map(|link| match *link {
+                    Link::Node(n) => PortIn { p: p0[n], ..PortIn::default() },
+                    Link::Body(b, f) => PortIn { x: f * self.bodies[b].x0, ..PortIn::default() },
+                })
+                .collect()
         };
         // Components that settle a node's pressure from the others' (a cylinder at rest).
         for c in &self.components {
             let ty = TYPES[c.ty];
-            let np = c.links.len();
-            gather(c, &p0, &mut pp, &mut pw, &mut px);
+            let ports = gather(c, &p0);
             let ctx = Ctx {
                 p: &c.params,
                 options: &c.options,
                 u: &c.inputs,
                 s: &[],
-                port_p: &pp[..np],
-                port_w: &pw[..np],
-                port_x: &px[..np],
+                ports: &ports,
                 fluid: &fluid,
                 terms: &c.terms,
             };
@@ -439,16 +526,13 @@ impl Network {
         }
         for (i, c) in self.components.iter().enumerate() {
             let ty = TYPES[c.ty];
-            let np = c.links.len();
-            gather(c, &p0, &mut pp, &mut pw, &mut px);
+            let ports = gather(c, &p0);
             let ctx = Ctx {
                 p: &c.params,
                 options: &c.options,
                 u: &c.inputs,
                 s: &[],
-                port_p: &pp[..np],
-                port_w: &pw[..np],
-                port_x: &px[..np],
+                ports: &ports,
                 fluid: &fluid,
                 terms: &c.terms,
             };
@@ -496,36 +580,35 @@ impl Network {
     /// Evaluates the network at state `y` into `scratch`; with `powers`, also each component's
     /// loss and power exchange (the energy counters and thermal models need them, the plain
     /// right-hand side does not). The same arithmetic in the same order every time.
-    pub fn evaluate<'s>(&self, layout: &Layout, y: &[f64], scratch: &'s mut Scratch, powers: bool) -> &'s Evaluation {
-        scratch.fit(self, layout);
-        let powers = powers || layout.temperature.is_some();
-        let Scratch {
-            evaluation: e,
-            port_p,
-            port_w,
-            port_x,
-            flow,
-            volume,
-            compliance,
-            effort,
-            inertia,
-            node_flow,
-            node_volume,
-            fluid: fluid_cache,
-        } = scratch;
-        for v in [&mut **flow, &mut **volume, &mut **compliance, &mut **effort, &mut **inertia, &mut **node_flow] {
-            v.fill(0.0);
+    pub fn evaluate<'s>(
+        &self,
+        layout: &Layout,
+        y: &[f64],
+        scratch: &'s mut Scratch,
+        powers: bool,
+    ) -> &'s Evaluation {
+        if scratch.ports_out.len() != layout.n_ports || scratch.evaluation.derivative.len() != layout.n_states
+        {
+            scratch.fit(self, layout);
         }
-        for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.loss, &mut e.derivative] {
+        let powers = powers || layout.temperature.is_some();
+        let Scratch { evaluation: e, ports_in, ports_out, node_flow, node_volume, fluid: fluid_cache } =
+            scratch;
+        ports_out.fill(PortOut::default());
+        node_flow.fill(0.0);
+        for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.derivative] {
             v.fill(0.0);
         }
         if powers {
             e.power.fill(Power::default());
+            e.loss.fill(0.0);
         }
         e.heat_rejected = 0.0;
-        for (i, node) in self.nodes.iter().enumerate() {
-            node_volume[i] = node.volume;
-            e.p[i] = self.node_pressure(layout, i, y);
+        for ((p, v), (i, node)) in
+            e.p.iter_mut().zip(node_volume.iter_mut()).zip(self.nodes.iter().enumerate())
+        {
+            *v = node.volume;
+            *p = self.node_pressure(layout, i, y);
         }
         for (i, body) in self.bodies.iter().enumerate() {
             e.w[i] = match (body.speed_source, layout.body_speed[i]) {
@@ -535,78 +618,84 @@ impl Network {
             };
             e.x[i] = layout.body_position[i].map_or(0.0, |k| y[k]);
         }
+        for &(port, n) in &layout.node_ports {
+            ports_in[port].p = e.p[n];
+        }
+        for &(port, b, f) in &layout.body_ports {
+            ports_in[port].w = f * e.w[b];
+            ports_in[port].x = f * e.x[b];
+        }
         let fluid = self.fluid_state_cached(fluid_cache, self.temperature(layout, y));
         e.fluid = Some(fluid);
         let mut oil_loss = 0.0;
-        for (i, c) in self.components.iter().enumerate() {
+        // Each component's share of the flat arrays, carved off their fronts in order (the
+        // layout numbers ports, states, outputs and effect outputs component by component).
+        let first_state = layout.component_state.first().copied().unwrap_or(layout.n_states);
+        let (mut pin, mut pout) = (&ports_in[..], &mut ports_out[..]);
+        let (mut states, mut ds) = (&y[first_state..], &mut e.derivative[first_state..]);
+        let (mut ys, mut terms) = (&mut e.y[..], &mut e.term_y[..]);
+        let mut links = &layout.port_link[..];
+        for ((c, power), loss) in self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()) {
             let ty = TYPES[c.ty];
-            let p0 = layout.component_port[i];
-            let np = c.links.len();
-            for (j, link) in c.links.iter().enumerate() {
-                match *link {
-                    Link::Node(n) => port_p[p0 + j] = e.p[n],
-                    Link::Body(b, f) => {
-                        port_w[p0 + j] = f * e.w[b];
-                        port_x[p0 + j] = f * e.x[b];
-                    }
-                }
-            }
-            let s0 = layout.component_state[i];
-            let ns = ty.states.len();
-            let (y0, ny) = (layout.component_output[i], ty.outputs.len());
-            let t0 = layout.component_term[i];
+            let (np, ns) = (c.links.len(), ty.states.len());
+            let (my_in, rest) = pin.split_at(np);
+            pin = rest;
+            let (my_out, rest) = std::mem::take(&mut pout).split_at_mut(np);
+            pout = rest;
+            let (my_links, rest) = links.split_at(np);
+            links = rest;
+            let (my_s, rest) = states.split_at(ns);
+            states = rest;
+            let (my_ds, rest) = std::mem::take(&mut ds).split_at_mut(ns);
+            ds = rest;
+            let (my_y, rest) = std::mem::take(&mut ys).split_at_mut(ty.outputs.len());
+            ys = rest;
+            let (my_terms, rest) = std::mem::take(&mut terms).split_at_mut(2 * c.terms.len());
+            terms = rest;
             let ctx = Ctx {
                 p: &c.params,
                 options: &c.options,
                 u: &c.inputs,
-                s: &y[s0..s0 + ns],
-                port_p: &port_p[p0..p0 + np],
-                port_w: &port_w[p0..p0 + np],
-                port_x: &port_x[p0..p0 + np],
+                s: my_s,
+                ports: my_in,
                 fluid: &fluid,
                 terms: &c.terms,
             };
             let mut sink = Power::default();
             let mut out = Out {
-                flow: &mut flow[p0..p0 + np],
-                volume: &mut volume[p0..p0 + np],
-                compliance: &mut compliance[p0..p0 + np],
-                effort: &mut effort[p0..p0 + np],
-                inertia: &mut inertia[p0..p0 + np],
-                ds: &mut e.derivative[s0..s0 + ns],
-                y: &mut e.y[y0..y0 + ny],
-                term_y: &mut e.term_y[t0..t0 + 2 * c.terms.len()],
-                power: if powers { &mut e.power[i] } else { &mut sink },
+                ports: my_out,
+                ds: my_ds,
+                y: my_y,
+                term_y: my_terms,
+                power: if powers { power } else { &mut sink },
             };
             (ty.eval)(&ctx, &mut out);
-            for (j, link) in c.links.iter().enumerate() {
-                match *link {
-                    Link::Node(n) => {
-                        node_flow[n] += flow[p0 + j];
-                        node_volume[n] += volume[p0 + j];
-                        e.compliance[n] += compliance[p0 + j];
-                    }
-                    Link::Body(b, f) => {
-                        e.effort[b] += f * effort[p0 + j];
-                        e.inertia[b] += f * f * inertia[p0 + j];
-                    }
-                }
-            }
             if powers {
                 // What the ports take in: p q from each node (gauge), -T w from each body.
                 let mut taken = 0.0;
-                for (j, link) in c.links.iter().enumerate() {
+                for ((pi, po), link) in my_in.iter().zip(out.ports.iter()).zip(my_links) {
                     taken += match link {
-                        Link::Node(_) => -(port_p[p0 + j] - P_ATM) * flow[p0 + j],
-                        Link::Body(..) => -effort[p0 + j] * port_w[p0 + j],
+                        Link::Node(_) => -(pi.p - P_ATM) * po.flow,
+                        Link::Body(..) => -po.effort * pi.w,
                     };
                 }
-                let pw = e.power[i];
-                e.loss[i] = taken + pw.supplied - pw.delivered - pw.storing;
+                let pw = *out.power;
+                *loss = taken + pw.supplied - pw.delivered - pw.storing;
                 if ty.heats_oil {
-                    oil_loss += e.loss[i];
+                    oil_loss += *loss;
                 }
             }
+        }
+        for &(port, n) in &layout.node_ports {
+            let o = &ports_out[port];
+            node_flow[n] += o.flow;
+            node_volume[n] += o.volume;
+            e.compliance[n] += o.compliance;
+        }
+        for &(port, b, f) in &layout.body_ports {
+            let o = &ports_out[port];
+            e.effort[b] += f * o.effort;
+            e.inertia[b] += f * f * o.inertia;
         }
         for (i, node) in self.nodes.iter().enumerate() {
             e.beta[i] = self.fluid.bulk_modulus(e.p[i]);
@@ -695,7 +784,9 @@ impl Network {
         }
         self.fluid.walther().map(|_| ())?;
         if self.thermal.is_some() && self.fluid.heating().is_some() {
-            return Err("the plant has a [thermal] model: the fluid's heating effect cannot be on as well".into());
+            return Err(
+                "the plant has a [thermal] model: the fluid's heating effect cannot be on as well".into()
+            );
         }
         Ok(())
     }

@@ -52,7 +52,11 @@ impl TryFrom<Saved> for Simulation {
         let layout = s.network.layout();
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if s.state.len() != layout.n_states || s.integrator.dim() != layout.n_states {
-            return Err(format!("the state has {} values; the plant has {} states", s.state.len(), layout.n_states));
+            return Err(format!(
+                "the state has {} values; the plant has {} states",
+                s.state.len(),
+                layout.n_states
+            ));
         }
         if !(finite(&s.state) && finite(&s.energy) && s.time.is_finite() && s.rtol > 0.0 && s.rtol < 1.0) {
             return Err("the state holds a non-finite value".into());
@@ -90,6 +94,14 @@ impl OdeSystem for HeldInputs<'_> {
         let mut scratch = self.scratch.borrow_mut();
         let e = self.network.evaluate(self.layout, y, &mut scratch, false);
         dydt.copy_from_slice(&e.derivative);
+    }
+
+    fn autonomous(&self) -> bool {
+        true
+    }
+
+    fn jacobian_pattern(&self) -> Option<&[Vec<usize>]> {
+        Some(&self.layout.pattern)
     }
 
     fn quadratures(&self) -> usize {
@@ -186,8 +198,14 @@ impl Simulation {
         };
         let t1 = self.time + h;
         let energy = if self.network.energy { &mut self.energy[..] } else { &mut [] };
-        let result =
-            self.integrator.advance_with_quadratures(&ode, self.time, t1, &mut self.state, energy, &self.tolerance);
+        let result = self.integrator.advance_with_quadratures(
+            &ode,
+            self.time,
+            t1,
+            &mut self.state,
+            energy,
+            &self.tolerance,
+        );
         match &result {
             Ok(()) => self.time = t1,
             Err(e) => self.time = e.t,
@@ -264,7 +282,10 @@ impl Simulation {
                 if (lo..=hi).contains(&value) {
                     Ok(())
                 } else {
-                    Err(format!("{value} is not admissible: must be within [{lo}, {hi}] {} ({})", s.unit, s.description))
+                    Err(format!(
+                        "{value} is not admissible: must be within [{lo}, {hi}] {} ({})",
+                        s.unit, s.description
+                    ))
                 }
             }
             _ => match spec_of(&self.network, q) {
@@ -309,7 +330,9 @@ impl Simulation {
                 self.network.fluid.effects[x].enabled = on;
                 if x == HEATING && self.network.thermal.is_some() && on {
                     self.network.fluid.effects[x].enabled = false;
-                    return Err("the plant has a [thermal] model: its heating effect cannot be on as well".into());
+                    return Err(
+                        "the plant has a [thermal] model: its heating effect cannot be on as well".into()
+                    );
                 }
                 if self.network.has_temperature() != was {
                     if on {

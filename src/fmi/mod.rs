@@ -11,5 +11,6 @@ pub mod model_description;
 pub mod serialize;
 
 pub use model::{
-    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant, DEFAULT_EXPERIMENT,
+    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant,
+    DEFAULT_EXPERIMENT,
 };

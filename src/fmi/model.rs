@@ -4,7 +4,6 @@
 
 use serde::{de::DeserializeOwned, Serialize};
 
-
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
@@ -158,7 +157,11 @@ pub(crate) mod tests {
             vec![0, 1]
         }
         fn variant(c: &usize) -> Variant {
-            Variant { model_identifier: format!("toy{c}"), model_name: "toy".into(), description: "a decay".into() }
+            Variant {
+                model_identifier: format!("toy{c}"),
+                model_name: "toy".into(),
+                description: "a decay".into(),
+            }
         }
         fn new(_: &usize) -> Self {
             Toy { x: 1.0, gain: 2.0, t: 0.0 }

@@ -5,7 +5,9 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-use super::model::{Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant};
+use super::model::{
+    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant,
+};
 use crate::meta::units;
 
 /// Log categories the FMU declares and honors.

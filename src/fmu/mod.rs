@@ -16,7 +16,9 @@ use crate::engine::interface::{Access, Interface, Quantity};
 use crate::engine::network::Scratch;
 use crate::engine::simulation::Simulation;
 use crate::engine::Description;
-use crate::fmi::{Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant};
+use crate::fmi::{
+    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant,
+};
 
 /// The file in an FMU's resources that describes its plant.
 pub const PLANT_FILE: &str = "plant.toml";
@@ -78,12 +80,16 @@ fn variable(b: &crate::engine::interface::Published) -> Variable {
     let (causality, variability, var_type) = match info.access {
         Access::Input => (Causality::Input, Variability::Continuous, VarType::Real),
         Access::Output => (Causality::Output, Variability::Continuous, VarType::Real),
-        Access::Parameter { tunable } => {
-            (Causality::Parameter, if tunable { Variability::Tunable } else { Variability::Fixed }, VarType::Real)
-        }
-        Access::Switch { tunable } => {
-            (Causality::Parameter, if tunable { Variability::Tunable } else { Variability::Fixed }, VarType::Boolean)
-        }
+        Access::Parameter { tunable } => (
+            Causality::Parameter,
+            if tunable { Variability::Tunable } else { Variability::Fixed },
+            VarType::Real,
+        ),
+        Access::Switch { tunable } => (
+            Causality::Parameter,
+            if tunable { Variability::Tunable } else { Variability::Fixed },
+            VarType::Boolean,
+        ),
     };
     let (min, max) = info.range.map_or((None, None), |(lo, hi)| (Some(lo), Some(hi)));
     Variable {
@@ -150,7 +156,9 @@ impl FmuModel for Model {
     fn builtin() -> Vec<Config> {
         BUILTIN
             .iter()
-            .map(|(file, text)| Config::parse(file, text).expect("the built-in descriptions parse (a unit test checks)"))
+            .map(|(file, text)| {
+                Config::parse(file, text).expect("the built-in descriptions parse (a unit test checks)")
+            })
             .collect()
     }
 
@@ -178,7 +186,11 @@ impl FmuModel for Model {
                 .interface()
                 .variables
                 .iter()
-                .map(|v| Binding { name: v.info.name.clone(), access: v.info.access, targets: v.targets.clone() })
+                .map(|v| Binding {
+                    name: v.info.name.clone(),
+                    access: v.info.access,
+                    targets: v.targets.clone(),
+                })
                 .collect(),
             rtol: net.experiment.tolerance,
             sim: Simulation::new(net.clone()),
@@ -354,7 +366,12 @@ mod tests {
                     Some(u) => assert!(units::lookup(u).is_some(), "{}: unit {u} undeclared", v.name),
                     None => assert_eq!(v.var_type, VarType::Boolean, "{}", v.name),
                 }
-                assert!(vars[i + 1..].iter().all(|w| w.name != v.name), "{}: {} twice", config.0.network.name, v.name);
+                assert!(
+                    vars[i + 1..].iter().all(|w| w.name != v.name),
+                    "{}: {} twice",
+                    config.0.network.name,
+                    v.name
+                );
             }
         }
     }

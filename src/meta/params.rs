@@ -1,7 +1,6 @@
 //! Parameter metadata shared by components, effects and the plant: a name, an SI unit, a default,
 //! the physically admissible range and a description, declared once next to the field it describes.
 
-
 /// The admissible range of a parameter; anything outside is non-physical and rejected. Besides
 /// the sign, `Any`, `Positive` and `NonNegative` keep a value within the physical limit of its
 /// unit (`units::limit`); `Within` is the range itself.

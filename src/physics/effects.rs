@@ -23,7 +23,7 @@ pub enum Kind {
 }
 
 /// Where in a component a law acts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Site {
     /// Leakage of a pump or motor from its high port to its low one (`dp` = p_b - p_a).
     UnitLeak,
@@ -81,9 +81,17 @@ pub struct Effect {
     pub law: fn(&[f64], &Point) -> f64,
 }
 
+/// How many sites there are (`Site as usize` indexes per-site sums).
+pub const SITES: usize = 6;
+
 impl Effect {
     pub fn applies_at(&self, sites: &[Site]) -> bool {
         self.sites.iter().any(|s| sites.contains(s))
+    }
+
+    /// The first of `sites` (a component type's) where the effect acts.
+    pub fn site_in(&self, sites: &[Site]) -> Option<Site> {
+        self.sites.iter().copied().find(|s| sites.contains(s))
     }
 
     /// The parameter that sizes the effect (zero: absent).
@@ -92,7 +100,12 @@ impl Effect {
     }
 }
 
-const fn magnitude(name: &'static str, unit: &'static str, default: f64, description: &'static str) -> ParamSpec {
+const fn magnitude(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    description: &'static str,
+) -> ParamSpec {
     ParamSpec { name, unit, default, bound: Bound::NonNegative, description, fit: Fit::Magnitude }
 }
 
@@ -100,7 +113,12 @@ const fn shape(name: &'static str, unit: &'static str, default: f64, description
     ParamSpec { name, unit, default, bound: Bound::Positive, description, fit: Fit::Shape }
 }
 
-const fn smoothing(name: &'static str, unit: &'static str, default: f64, description: &'static str) -> ParamSpec {
+const fn smoothing(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    description: &'static str,
+) -> ParamSpec {
     ParamSpec { name, unit, default, bound: Bound::Positive, description, fit: Fit::Fixed }
 }
 
@@ -310,7 +328,8 @@ pub static TORQUE_PRESSURE: Effect = Effect {
 
 pub static TORQUE_PRESSURE_ABS: Effect = Effect {
     name: "torque_pressure_abs",
-    description: "friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)",
+    description:
+        "friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)",
     kind: Kind::Friction,
     sites: &[Site::UnitFriction],
     params: &[
@@ -404,7 +423,8 @@ pub static FRICTION_STRIBECK: Effect = Effect {
 
 pub static FRICTION_PRESSURE: Effect = Effect {
     name: "friction_pressure",
-    description: "seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)",
+    description:
+        "seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)",
     kind: Kind::Friction,
     sites: &[Site::Rod],
     params: &[
@@ -466,7 +486,15 @@ mod tests {
     use super::*;
 
     fn point() -> Point {
-        Point { dp: 34e5, w: 0.05, p_a: 40e5, p_b: 7e5, d: 13.03e-6 / (2.0 * std::f64::consts::PI), mu: 0.04, temperature: 313.15 }
+        Point {
+            dp: 34e5,
+            w: 0.05,
+            p_a: 40e5,
+            p_b: 7e5,
+            d: 13.03e-6 / (2.0 * std::f64::consts::PI),
+            mu: 0.04,
+            temperature: 313.15,
+        }
     }
 
     #[test]

@@ -1,13 +1,21 @@
 //! Hydraulic lines: the pressure drop along a hose (Hagen-Poiseuille when laminar, Blasius when
-//! turbulent, blended smoothly around Re = 2300) and the capacitance of its volume, with the
-//! compliance of the wall if it has one.
+//! turbulent, blended smoothly between Re = 2000 and 2600) and the capacitance of its volume,
+//! with the compliance of the wall if it has one. The blend has compact support, so that the
+//! flow for a given drop has a closed form outside the transition band.
 
 use std::f64::consts::PI;
 
-/// Reynolds number at the middle of the laminar-turbulent blend.
-pub const RE_CRITICAL: f64 = 2300.0;
-/// Width of the blend in Re: the turbulent weight goes from 1 % to 99 % over 2300 -/+ 230.
-pub const RE_BLEND_WIDTH: f64 = 100.0;
+/// The laminar-turbulent blend: purely laminar below, purely turbulent above (Re).
+pub const RE_LAMINAR: f64 = 2000.0;
+pub const RE_TURBULENT: f64 = 2600.0;
+
+/// The turbulent weight at Reynolds number `re`: 0 below RE_LAMINAR, 1 above RE_TURBULENT, a
+/// smoothstep (C1) between; and its derivative in Re.
+pub fn turbulent_weight(re: f64) -> (f64, f64) {
+    let width = RE_TURBULENT - RE_LAMINAR;
+    let s = ((re - RE_LAMINAR) / width).clamp(0.0, 1.0);
+    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s) / width)
+}
 
 /// A straight hose or pipe of circular bore.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,11 +54,55 @@ impl Hose {
         0.5 * 0.3164 * rho * self.length * nu.powf(0.25) * self.diameter.powf(-1.25) * v * v.abs().powf(0.75)
     }
 
-    /// The two laws blended by the turbulent weight (1 + tanh((Re - 2300) / 100)) / 2. Odd in q and
-    /// monotone: around Re = 2300 Blasius exceeds Hagen-Poiseuille, and the weight only grows.
+    /// The two laws blended by the turbulent weight (`turbulent_weight`). Odd in q and monotone:
+    /// above Re = 1189 Blasius exceeds Hagen-Poiseuille, and the weight only grows.
     pub fn pressure_drop(&self, q: f64, rho: f64, nu: f64) -> f64 {
-        let w = 0.5 * (1.0 + ((self.reynolds(q, nu) - RE_CRITICAL) / RE_BLEND_WIDTH).tanh());
+        let (w, _) = turbulent_weight(self.reynolds(q, nu));
+        if w == 0.0 {
+            return self.dp_laminar(q, rho, nu);
+        }
         (1.0 - w) * self.dp_laminar(q, rho, nu) + w * self.dp_turbulent(q, rho, nu)
+    }
+
+    /// The flow that makes the pressure drop `dp` (the inverse of `pressure_drop`): closed forms
+    /// where the flow is laminar or turbulent, Newton's method with a bracket in the band between.
+    pub fn flow(&self, dp: f64, rho: f64, nu: f64) -> f64 {
+        if dp == 0.0 {
+            return 0.0;
+        }
+        let target = dp.abs();
+        let per_re = PI * self.diameter * nu / 4.0;
+        let q_lam = target / self.dp_laminar(1.0, rho, nu);
+        let q_lo = RE_LAMINAR * per_re;
+        if q_lam <= q_lo {
+            return q_lam * dp.signum();
+        }
+        // dp_turbulent(q) = c q^1.75.
+        let q_turb = (target / self.dp_turbulent(1.0, rho, nu)).powf(1.0 / 1.75);
+        let q_hi = RE_TURBULENT * per_re;
+        if q_turb >= q_hi {
+            return q_turb * dp.signum();
+        }
+        // In the band: the drop grows with q, from its value at q_lo to that at q_hi.
+        let (mut lo, mut hi) = (q_lo, q_hi);
+        let mut q = 0.5 * (lo + hi);
+        for _ in 0..50 {
+            let (w, dw) = turbulent_weight(q / per_re);
+            let (dl, dt) = (self.dp_laminar(q, rho, nu), self.dp_turbulent(q, rho, nu));
+            let f = (1.0 - w) * dl + w * dt - target;
+            if f.abs() <= 1e-13 * target || hi - lo <= 1e-15 * hi {
+                break;
+            }
+            if f > 0.0 {
+                hi = q;
+            } else {
+                lo = q;
+            }
+            let slope = (1.0 - w) * dl / q + w * 1.75 * dt / q + dw / per_re * (dt - dl);
+            let next = q - f / slope;
+            q = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+        }
+        q * dp.signum()
     }
 
     /// Hydraulic capacitance C = V / beta_eff, 1/beta_eff = 1/beta_oil + 1/beta_wall (m^3/Pa).
@@ -105,6 +157,19 @@ mod tests {
     }
 
     #[test]
+    fn flow_inverts_the_drop_in_every_regime() {
+        for re in [10.0, 1500.0, 1999.0, 2000.0, 2001.0, 2300.0, 2599.0, 2600.0, 2601.0, 1e4, 1e5] {
+            for sign in [1.0, -1.0] {
+                let q = sign * q_at(re);
+                let dp = HOSE.pressure_drop(q, RHO, NU);
+                let back = HOSE.flow(dp, RHO, NU);
+                assert!((back / q - 1.0).abs() < 1e-10, "Re {re}: q {q} -> dp {dp} -> {back}");
+            }
+        }
+        assert_eq!(HOSE.flow(0.0, RHO, NU), 0.0);
+    }
+
+    #[test]
     fn pressure_drop_is_odd_continuous_and_monotone() {
         assert_eq!(HOSE.pressure_drop(-q_at(3000.0), RHO, NU), -HOSE.pressure_drop(q_at(3000.0), RHO, NU));
         assert_eq!(HOSE.pressure_drop(0.0, RHO, NU), 0.0);
@@ -112,6 +177,11 @@ mod tests {
         assert!(dp.windows(2).all(|w| w[1] > w[0]));
         // No step across the blend: neighbouring Re steps of 1 change dp by < 1 %.
         assert!(dp.windows(2).skip(1000).all(|w| w[1] / w[0] - 1.0 < 0.01));
+        // Laminar below the band, turbulent above it.
+        let q = q_at(1999.0);
+        assert_eq!(HOSE.pressure_drop(q, RHO, NU), HOSE.dp_laminar(q, RHO, NU));
+        let q = q_at(2601.0);
+        assert_eq!(HOSE.pressure_drop(q, RHO, NU), HOSE.dp_turbulent(q, RHO, NU));
     }
 
     #[test]

@@ -53,149 +53,71 @@
 // Index loops over several parallel per-component arrays read more clearly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+mod error;
+mod esdirk;
+mod linalg;
+mod problem;
+mod rosenbrock;
+mod stats;
 mod tableau;
 #[cfg(test)]
 mod tests;
 
-use nalgebra::{linalg::LU, DMatrix, Dyn};
 use serde::{Deserialize, Serialize};
-use std::fmt;
+
+pub use error::{SolverError, SolverFailure};
+use linalg::{all_finite, wrms, Factored};
+pub use problem::{OdeSystem, Tolerance};
+use rosenbrock::{RosTableau, ROS34PW2};
+pub use stats::Stats;
 use tableau::{Tableau, ESDIRK32, MAX_STAGES, TRBDF2};
 
-/// A system dy/dt = f(t, y). Inputs are held constant by the caller during a call to advance.
-pub trait OdeSystem {
-    /// Number of states.
-    fn dim(&self) -> usize;
-    /// Writes f(t, y) into dydt (len dim). May produce non-finite values where the model is
-    /// undefined; the solver then rejects/shrinks the step and never accepts a non-finite state.
-    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]);
-    /// Number of quadratures: integrals `dq/dt = g(t, y)` that ride along with the states (energy
-    /// counters, say) without entering the Newton iteration or the error test.
-    fn quadratures(&self) -> usize {
-        0
-    }
-    /// f(t, y) into dydt and g(t, y) into dq (len `quadratures()`): one evaluation for both.
-    fn rhs_with_quadratures(&self, t: f64, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
-        debug_assert!(dq.is_empty());
-        self.rhs(t, y, dydt)
-    }
-}
-
-/// Error tolerance: component `i` is accurate enough when its local error is below
-/// `atol[i] + rtol * |y_i|` (in the RMS sense over all components).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Tolerance {
-    pub rtol: f64,
-    /// Per-component absolute tolerance (len dim, each > 0).
-    pub atol: Vec<f64>,
-}
-
-impl Tolerance {
-    /// The same absolute tolerance for every component.
-    pub fn uniform(rtol: f64, atol: f64, dim: usize) -> Self {
-        Tolerance { rtol, atol: vec![atol; dim] }
-    }
-}
-
-/// Cumulative work counters (kept across [`Integrator::reset`]).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Stats {
-    /// Accepted steps.
-    pub steps: u64,
-    /// Rejected step attempts (error test, Newton failure or non-finite values).
-    pub rejected: u64,
-    /// Calls of [`OdeSystem::rhs`], including those for Jacobians and the starting step.
-    pub rhs_evals: u64,
-    /// Finite-difference Jacobians.
-    pub jacobians: u64,
-    /// LU factorizations of `I - gamma h J`.
-    pub factorizations: u64,
-}
-
-impl Stats {
-    /// One line of solver work at time `t`, for the FMU's solver log category.
-    pub fn summary(&self, t: f64) -> String {
-        format!(
-            "t = {} s: {} steps, {} rejected, {} rhs evaluations, {} Jacobians, {} LU factorizations",
-            t, self.steps, self.rejected, self.rhs_evals, self.jacobians, self.factorizations
-        )
-    }
-}
-
-/// Which ESDIRK tableau to run.
+/// Which method to run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Method {
-    /// Kennedy & Carpenter `ESDIRK3(2)4L[2]SA`: order 3, 3 implicit stages per step. The default:
-    /// at rtol 1e-6..1e-8 it needs fewer rhs evaluations than TR-BDF2 for the same accuracy.
+    /// Kennedy & Carpenter `ESDIRK3(2)4L[2]SA`: order 3, 3 implicit stages per step by
+    /// simplified Newton. The default: on the reference plant's base cycle at rtol 1e-6 it takes
+    /// 1.24 steps and 5.8 evaluations of f per millisecond, ROS34PW2 2.6 steps and 11
+    /// (its embedded estimate asks for shorter steps).
     #[default]
     Esdirk32,
     /// TR-BDF2 (Hosea & Shampine): order 2, 2 implicit stages per step; cheaper per step,
     /// competitive only at loose tolerances.
     TrBdf2,
+    /// Rang & Angermann's Rosenbrock-W `ROS34PW2`: order 3, 4 linearly implicit stages, one f
+    /// evaluation and one linear solve each, no Newton iteration.
+    Ros34Pw2,
+}
+
+/// A method's tableau.
+enum Scheme {
+    Esdirk(&'static Tableau),
+    Rosenbrock(&'static RosTableau),
 }
 
 impl Method {
-    fn tableau(self) -> &'static Tableau {
+    fn scheme(self) -> Scheme {
         match self {
-            Method::Esdirk32 => &ESDIRK32,
-            Method::TrBdf2 => &TRBDF2,
+            Method::Esdirk32 => Scheme::Esdirk(&ESDIRK32),
+            Method::TrBdf2 => Scheme::Esdirk(&TRBDF2),
+            Method::Ros34Pw2 => Scheme::Rosenbrock(&ROS34PW2),
+        }
+    }
+
+    fn gamma(self) -> f64 {
+        match self.scheme() {
+            Scheme::Esdirk(t) => t.gamma,
+            Scheme::Rosenbrock(t) => t.gamma,
+        }
+    }
+
+    fn err_exp(self) -> f64 {
+        match self.scheme() {
+            Scheme::Esdirk(t) => t.err_exp,
+            Scheme::Rosenbrock(t) => t.err_exp,
         }
     }
 }
-
-/// Why [`Integrator::advance`] gave up.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SolverFailure {
-    /// The step size fell below `1e-14 * max(1, |t|)`: the model is undefined or not smooth
-    /// enough to continue (e.g. it returns NaN ahead of the state).
-    StepSizeTooSmall,
-    /// More step attempts in one call than [`Integrator::set_max_steps`] allows.
-    TooManySteps,
-    /// The initial state, or f at an accepted state, is not finite: nothing to integrate from.
-    NonFiniteState,
-    /// Finite differences gave a non-finite Jacobian at an accepted state (f is undefined on both
-    /// sides of it).
-    JacobianFailure,
-    /// The arguments are inconsistent (dimensions, time interval, tolerances).
-    InvalidArgument(&'static str),
-}
-
-impl fmt::Display for SolverFailure {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SolverFailure::StepSizeTooSmall => write!(f, "step size too small"),
-            SolverFailure::TooManySteps => write!(f, "too many steps"),
-            SolverFailure::NonFiniteState => write!(f, "non-finite state or derivative"),
-            SolverFailure::JacobianFailure => write!(f, "non-finite Jacobian"),
-            SolverFailure::InvalidArgument(why) => write!(f, "invalid argument ({why})"),
-        }
-    }
-}
-
-/// A failed [`Integrator::advance`]: `y` (and the caller's state) is the last accepted state, at
-/// time `t`; `h` is the step size being tried.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SolverError {
-    pub t: f64,
-    pub h: f64,
-    pub kind: SolverFailure,
-    pub y: Vec<f64>,
-}
-
-impl fmt::Display for SolverError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "ODE solver failed: {} at t = {} with h = {:e}; state y = [", self.kind, self.t, self.h)?;
-        for (i, v) in self.y.iter().enumerate() {
-            if i > 0 {
-                write!(f, ", ")?;
-            }
-            write!(f, "{v:e}")?;
-        }
-        write!(f, "]")
-    }
-}
-
-impl std::error::Error for SolverError {}
 
 // ---- tuning constants (measured on stiff linear, Robertson, Van der Pol and a piecewise-smooth
 // ---- stiff actuator-like test system; see the benchmarks in tests.rs) ----
@@ -281,19 +203,13 @@ struct Work {
     wt: Vec<f64>,
     ytmp: Vec<f64>,
     ftmp: Vec<f64>,
-    /// Last LU factorization (kept to recycle its storage).
-    lu: Option<LU<f64, Dyn, Dyn>>,
-    /// Inverse of the equilibrated matrix, as computed from the LU.
-    inv: DMatrix<f64>,
-    /// Row and column equilibration factors (powers of two, so scaling is exact).
-    rs: Vec<f64>,
-    cs: Vec<f64>,
-    /// `(I - lu_gh * jac)^-1`, column-major.
-    minv: Vec<f64>,
-    /// `minv` is valid for the current serialized `jac` and `lu_gh`...
-    minv_valid: bool,
-    /// ...and the matrix was not singular.
-    minv_ok: bool,
+    /// The Rosenbrock stages' transformed increments, stage `j` at `u[j*n..(j+1)*n]`, and their
+    /// quadratures' (`uq[j*nq..]`), with one stage's worth of scratch for the latter.
+    u: Vec<f64>,
+    uq: Vec<f64>,
+    qtmp: Vec<f64>,
+    /// `I - lu_gh * jac` factored (valid for the current serialized `jac` and `lu_gh`).
+    lin: Factored,
 }
 
 impl Work {
@@ -311,13 +227,10 @@ impl Work {
             wt: vec![0.0; n],
             ytmp: vec![0.0; n],
             ftmp: vec![0.0; n],
-            lu: None,
-            inv: DMatrix::zeros(n, n),
-            rs: vec![1.0; n],
-            cs: vec![1.0; n],
-            minv: vec![0.0; n * n],
-            minv_valid: false,
-            minv_ok: false,
+            u: vec![0.0; MAX_STAGES * n],
+            uq: vec![0.0; MAX_STAGES * nq],
+            qtmp: vec![0.0; nq],
+            lin: Factored::new(n),
         }
     }
 }
@@ -338,45 +251,27 @@ struct StepOutcome {
     theta: f64,
 }
 
-/// `out += m x` for a column-major `m` of `out.len()` rows and `x.len()` columns.
-fn mat_vec_add(m: &[f64], x: &[f64], out: &mut [f64]) {
-    let rows = out.len();
-    for (col, &xj) in m[..rows * x.len()].chunks_exact(rows).zip(x) {
-        for (o, &mij) in out.iter_mut().zip(col) {
-            *o += mij * xj;
+/// Groups of columns that share no row of `pattern` (greedy, in column order), when that saves
+/// evaluations: None when the groups would be nearly as many as the columns.
+fn colouring(pattern: &[Vec<usize>], n: usize) -> Option<Vec<Vec<usize>>> {
+    if pattern.len() != n || pattern.iter().flatten().any(|&i| i >= n) {
+        return None;
+    }
+    let mut groups: Vec<(Vec<usize>, Vec<bool>)> = Vec::new();
+    for (j, rows) in pattern.iter().enumerate() {
+        match groups.iter_mut().find(|(_, used)| rows.iter().all(|&i| !used[i])) {
+            Some((cols, used)) => {
+                cols.push(j);
+                rows.iter().for_each(|&i| used[i] = true);
+            }
+            None => {
+                let mut used = vec![false; n];
+                rows.iter().for_each(|&i| used[i] = true);
+                groups.push((vec![j], used));
+            }
         }
     }
-}
-
-/// `out = m x` for a column-major square `m`.
-fn mat_vec(m: &[f64], x: &[f64], out: &mut [f64]) {
-    let n = x.len();
-    out.fill(0.0);
-    for (col, &xj) in m.chunks_exact(n).zip(x) {
-        for (o, &mij) in out.iter_mut().zip(col) {
-            *o += mij * xj;
-        }
-    }
-}
-
-/// The power of two nearest below `1/x` (exact scaling factor); 1 for 0 or non-finite `x`.
-fn pow2_recip(x: f64) -> f64 {
-    if !(x > 0.0 && x.is_finite()) {
-        return 1.0;
-    }
-    let e = ((x.to_bits() >> 52) & 0x7ff) as i64 - 1023; // floor(log2 x) for normal x
-    let e = e.clamp(-1000, 1000);
-    f64::from_bits(((1023 - e) as u64) << 52)
-}
-
-fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
-}
-
-/// RMS of `v[i] * w[i]`.
-fn wrms(v: &[f64], w: &[f64]) -> f64 {
-    let s: f64 = v.iter().zip(w).map(|(a, b)| (a * b) * (a * b)).sum();
-    (s / v.len() as f64).sqrt()
+    (2 * groups.len() <= n).then(|| groups.into_iter().map(|(c, _)| c).collect())
 }
 
 impl Integrator {
@@ -420,7 +315,7 @@ impl Integrator {
         self.h_acc = 0.0;
         self.err_acc = 0.0;
         if let Some(w) = self.work.as_mut() {
-            w.minv_valid = false;
+            w.lin.valid = false;
         }
     }
 
@@ -558,8 +453,8 @@ impl Integrator {
     ) -> Result<(), SolverError> {
         let n = self.dim;
         let nq = q.len();
-        let tab = self.method.tableau();
-        let s = tab.s;
+        let scheme = self.method.scheme();
+        let (gamma, err_exp) = (self.method.gamma(), self.method.err_exp());
         if !all_finite(y) {
             return Err(self.fail(SolverFailure::NonFiniteState, t0, 0.0, y));
         }
@@ -604,7 +499,18 @@ impl Integrator {
             let nsub = (rem / h - stretch).ceil().max(1.0);
             let (h_step, last) = if nsub <= 1.0 { (rem, true) } else { (rem / nsub, false) };
 
-            if self.jac.len() != n * n || self.jac_q.len() != nq * n || self.jac_refresh {
+            let rosenbrock = matches!(scheme, Scheme::Rosenbrock(_));
+            let jac_needed = self.jac.len() != n * n || self.jac_q.len() != nq * n || self.jac_refresh;
+            // A Rosenbrock stage starts from f(y) itself: it has no last stage to carry over.
+            if (jac_needed || rosenbrock) && !k1_exact {
+                sys.rhs_with_quadratures(t, y, &mut w.k[..n], &mut w.g[..nq]);
+                self.stats.rhs_evals += 1;
+                if !all_finite(&w.k[..n]) {
+                    return Err(self.fail(SolverFailure::NonFiniteState, t, h, y));
+                }
+                k1_exact = true;
+            }
+            if jac_needed {
                 if !k1_exact {
                     sys.rhs_with_quadratures(t, y, &mut w.k[..n], &mut w.g[..nq]);
                     self.stats.rhs_evals += 1;
@@ -617,32 +523,47 @@ impl Integrator {
                     return Err(self.fail(SolverFailure::JacobianFailure, t, h, y));
                 }
             }
-            self.ensure_lu(w, tab.gamma * h_step);
+            self.ensure_lu(w, gamma * h_step);
 
-            match self.try_step(w, tab, sys, t, h_step, y, tol, NEWTON_KAPPA) {
+            let attempt = match scheme {
+                Scheme::Esdirk(tab) => self.try_step(w, tab, sys, t, h_step, y, tol, NEWTON_KAPPA),
+                Scheme::Rosenbrock(tab) => self.try_step_rosenbrock(w, tab, sys, t, h_step, y, tol),
+            };
+            match attempt {
                 Ok(out) if out.err <= 1.0 => {
-                    // Accept: y_{n+1} is the last stage value (stiffly accurate).
+                    // Accept: y_{n+1} is in w.z (for ESDIRK the last stage value, stiffly accurate).
                     y.copy_from_slice(&w.z);
-                    // Quadratures with the same weights (stiffly accurate: b = last row of A).
-                    if nq > 0 {
-                        for (gj, bj) in w.g.chunks_exact(nq).zip(&tab.a[s - 1][..s]) {
-                            for (qc, gc) in q.iter_mut().zip(gj) {
-                                *qc += h_step * bj * gc;
+                    match scheme {
+                        Scheme::Esdirk(tab) => {
+                            let s = tab.s;
+                            // Quadratures with the same weights (stiffly accurate: b = last row of A).
+                            if nq > 0 {
+                                for (gj, bj) in w.g.chunks_exact(nq).zip(&tab.a[s - 1][..s]) {
+                                    for (qc, gc) in q.iter_mut().zip(gj) {
+                                        *qc += h_step * bj * gc;
+                                    }
+                                }
+                                w.g.copy_within((s - 1) * nq..s * nq, 0);
+                            }
+                            // FSAL: the last stage derivative is f(t_{n+1}, y_{n+1}) up to the
+                            // Newton tolerance, so the next step needs no evaluation for its
+                            // explicit stage.
+                            w.k.copy_within((s - 1) * n..s * n, 0);
+                        }
+                        Scheme::Rosenbrock(_) => {
+                            for (qc, dq) in q.iter_mut().zip(&w.gz[..nq]) {
+                                *qc += dq;
                             }
                         }
-                        w.g.copy_within((s - 1) * nq..s * nq, 0);
                     }
                     t = if last { t1 } else { t + h_step };
                     self.stats.steps += 1;
-                    // FSAL: the last stage derivative is f(t_{n+1}, y_{n+1}) up to the Newton
-                    // tolerance, so the next step needs no evaluation for its explicit stage.
-                    w.k.copy_within((s - 1) * n..s * n, 0);
                     k1_exact = false;
                     self.jac_fresh = false;
                     if out.theta > THETA_REFRESH {
                         self.jac_refresh = true;
                     }
-                    h = self.propose(tab, h, h_step, out.err, rejected);
+                    h = self.propose(err_exp, h, h_step, out.err, rejected);
                     rejected = false;
                     if last {
                         self.h_next = h;
@@ -650,18 +571,25 @@ impl Integrator {
                     }
                 }
                 Ok(out) => {
-                    // Error test failed; the Jacobian is not to blame.
                     self.stats.rejected += 1;
                     rejected = true;
-                    let fac = if out.err.is_finite() {
-                        (SAFETY * out.err.powf(-tab.err_exp)).clamp(FAC_MIN, 0.9)
+                    if rosenbrock && !self.jac_fresh {
+                        // A W-method's order holds with any matrix, but a stale one may misjudge
+                        // stiff parts that changed (a valve opening): retry with a fresh one.
+                        self.jac_refresh = true;
                     } else {
-                        0.25
-                    };
-                    h = h_step * fac;
+                        // For ESDIRK the Jacobian is not to blame (Newton converged).
+                        let fac = if out.err.is_finite() {
+                            (SAFETY * out.err.powf(-err_exp)).clamp(FAC_MIN, 0.9)
+                        } else {
+                            0.25
+                        };
+                        h = h_step * fac;
+                    }
                 }
                 Err(StepFail::Newton) => {
                     self.stats.rejected += 1;
+                    self.stats.newton_failures += 1;
                     rejected = true;
                     if self.jac_fresh {
                         h = h_step * 0.5;
@@ -680,13 +608,13 @@ impl Integrator {
     }
 
     /// Next step size after an accepted step of size `h_step` (planned: `h_plan`).
-    fn propose(&mut self, tab: &Tableau, h_plan: f64, h_step: f64, err: f64, rejected: bool) -> f64 {
+    fn propose(&mut self, err_exp: f64, h_plan: f64, h_step: f64, err: f64, rejected: bool) -> f64 {
         let e = err.max(ERR_FLOOR);
-        let mut fac = SAFETY * e.powf(-tab.err_exp);
+        let mut fac = SAFETY * e.powf(-err_exp);
         if self.h_acc > 0.0 {
             // Predictive controller (Gustafsson, as in RADAU5): take the smaller proposal; it
             // anticipates a growing error and so avoids rejections on stiff problems.
-            let fac_g = fac * (h_step / self.h_acc) * (self.err_acc / e).powf(tab.err_exp);
+            let fac_g = fac * (h_step / self.h_acc) * (self.err_acc / e).powf(err_exp);
             fac = fac.min(fac_g);
         }
         self.h_acc = h_step;
@@ -738,8 +666,7 @@ impl Integrator {
             return h0;
         }
         let dm = d1.max(d2);
-        let h1 =
-            if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf(self.method.tableau().err_exp) };
+        let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf(self.method.err_exp()) };
         (100.0 * h0).min(h1)
     }
 
@@ -755,51 +682,97 @@ impl Integrator {
     ) -> bool {
         let n = self.dim;
         let nq = w.nq;
-        let sqrt_eps = f64::EPSILON.sqrt();
+        self.jac.clear();
         self.jac.resize(n * n, 0.0);
+        self.jac_q.clear();
         self.jac_q.resize(nq * n, 0.0);
-        w.ytmp.copy_from_slice(y);
-        for j in 0..n {
-            let yj = y[j];
-            // Scaled increment: relative to |y_j|, but not below the size at which y_j is
-            // resolved by the tolerance (atol/rtol), so tiny components get sensible increments.
-            let floor = if tol.rtol > 0.0 { tol.atol[j] / tol.rtol } else { tol.atol[j] };
-            let mut del = sqrt_eps * yj.abs().max(floor);
-            if !(del > 0.0 && del.is_finite()) {
-                del = sqrt_eps;
-            }
-            let mut ok = false;
-            for sign in [1.0, -1.0] {
-                w.ytmp[j] = yj + sign * del;
-                let d = w.ytmp[j] - yj; // the increment actually representable
-                sys.rhs_with_quadratures(t, &w.ytmp, &mut w.ftmp, &mut w.gz);
-                self.stats.rhs_evals += 1;
-                if d != 0.0 && all_finite(&w.ftmp) {
-                    let col = &mut self.jac[j * n..(j + 1) * n];
-                    for i in 0..n {
-                        col[i] = (w.ftmp[i] - w.k[i]) / d;
-                    }
-                    ok = all_finite(col);
-                    let col_q = &mut self.jac_q[j * nq..(j + 1) * nq];
-                    for i in 0..nq {
-                        col_q[i] = (w.gz[i] - w.g[i]) / d;
-                    }
-                    ok &= all_finite(col_q);
-                    if ok {
-                        break;
-                    }
-                }
-            }
-            w.ytmp[j] = yj;
-            if !ok {
-                self.jac.clear();
-                return false;
-            }
+        let colours = sys.jacobian_pattern().and_then(|p| colouring(p, n));
+        let ok = match (colours, sys.jacobian_pattern()) {
+            (Some(groups), Some(pattern)) => self.coloured_jacobian(w, sys, t, y, tol, &groups, pattern),
+            _ => (0..n).all(|j| self.coloured_jacobian(w, sys, t, y, tol, &[vec![j]], &[])),
+        };
+        if !ok {
+            self.jac.clear();
+            return false;
         }
         self.stats.jacobians += 1;
         self.jac_fresh = true;
         self.jac_refresh = false;
         self.lu_stale = true;
+        true
+    }
+
+    /// Forward differences for the columns of each group at once (one evaluation of f per group);
+    /// with an empty `pattern` each group is one column, taken whole. Quadrature rows are taken
+    /// only for single columns (perturbed together, columns mix in them): with a colouring the
+    /// quadratures' integrand is then carried to the stage values without its slope.
+    #[allow(clippy::too_many_arguments)]
+    fn coloured_jacobian<S: OdeSystem>(
+        &mut self,
+        w: &mut Work,
+        sys: &S,
+        t: f64,
+        y: &[f64],
+        tol: &Tolerance,
+        groups: &[Vec<usize>],
+        pattern: &[Vec<usize>],
+    ) -> bool {
+        let n = self.dim;
+        let nq = w.nq;
+        let sqrt_eps = f64::EPSILON.sqrt();
+        let mut del = vec![0.0; n];
+        w.ytmp.copy_from_slice(y);
+        for group in groups {
+            let mut ok = false;
+            for sign in [1.0, -1.0] {
+                for &j in group {
+                    let yj = y[j];
+                    // Scaled increment: relative to |y_j|, but not below the size at which y_j is
+                    // resolved by the tolerance (atol/rtol), so tiny components get sensible ones.
+                    let floor = if tol.rtol > 0.0 { tol.atol[j] / tol.rtol } else { tol.atol[j] };
+                    let mut d = sqrt_eps * yj.abs().max(floor);
+                    if !(d > 0.0 && d.is_finite()) {
+                        d = sqrt_eps;
+                    }
+                    w.ytmp[j] = yj + sign * d;
+                    del[j] = w.ytmp[j] - yj; // the increment actually representable
+                }
+                sys.rhs_with_quadratures(t, &w.ytmp, &mut w.ftmp, &mut w.gz);
+                self.stats.rhs_evals += 1;
+                if group.iter().all(|&j| del[j] != 0.0) && all_finite(&w.ftmp) {
+                    ok = true;
+                    for &j in group {
+                        let col = &mut self.jac[j * n..(j + 1) * n];
+                        if pattern.is_empty() {
+                            for i in 0..n {
+                                col[i] = (w.ftmp[i] - w.k[i]) / del[j];
+                            }
+                        } else {
+                            for &i in &pattern[j] {
+                                col[i] = (w.ftmp[i] - w.k[i]) / del[j];
+                            }
+                        }
+                        ok &= all_finite(col);
+                        if group.len() == 1 {
+                            let col_q = &mut self.jac_q[j * nq..(j + 1) * nq];
+                            for i in 0..nq {
+                                col_q[i] = (w.gz[i] - w.g[i]) / del[j];
+                            }
+                            ok &= all_finite(col_q);
+                        }
+                    }
+                    if ok {
+                        break;
+                    }
+                }
+            }
+            for &j in group {
+                w.ytmp[j] = y[j];
+            }
+            if !ok {
+                return false;
+            }
+        }
         true
     }
 
@@ -813,226 +786,9 @@ impl Integrator {
             self.lu_gh = gh;
             self.lu_stale = false;
             self.stats.factorizations += 1;
-        } else if w.minv_valid {
+        } else if w.lin.valid {
             return;
         }
-        self.factor(w);
-    }
-
-    /// Factor the equilibrated `R (I - lu_gh J) C` with nalgebra's LU and store
-    /// `C (R M C)^-1 R = M^-1`. Equilibration keeps partial pivoting meaningful for badly scaled
-    /// units (pressures of 1e7 next to positions of 1e-3); the explicit inverse makes each Newton
-    /// solve a mat-vec, several times faster than triangular solves at this size.
-    fn factor(&self, w: &mut Work) {
-        let n = self.dim;
-        let gh = self.lu_gh;
-        // Recycle the previous factor's storage (l_unpack keeps the buffer).
-        let mut m = match w.lu.take() {
-            Some(lu) => lu.l_unpack(),
-            None => DMatrix::zeros(n, n),
-        };
-        let ms = m.as_mut_slice();
-        for (idx, (mv, jv)) in ms.iter_mut().zip(&self.jac).enumerate() {
-            let diag = if idx % (n + 1) == 0 { 1.0 } else { 0.0 };
-            *mv = diag - gh * jv;
-        }
-        for i in 0..n {
-            let mx = (0..n).map(|j| ms[j * n + i].abs()).fold(0.0, f64::max);
-            w.rs[i] = pow2_recip(mx);
-        }
-        for j in 0..n {
-            let col = &mut ms[j * n..(j + 1) * n];
-            let mut mx: f64 = 0.0;
-            for i in 0..n {
-                col[i] *= w.rs[i];
-                mx = mx.max(col[i].abs());
-            }
-            w.cs[j] = pow2_recip(mx);
-            for v in col.iter_mut() {
-                *v *= w.cs[j];
-            }
-        }
-        let lu = LU::new(m);
-        let mut ok = lu.try_inverse_to(&mut w.inv);
-        if ok {
-            let inv = w.inv.as_slice();
-            for j in 0..n {
-                for i in 0..n {
-                    let v = w.cs[i] * inv[j * n + i] * w.rs[j];
-                    ok &= v.is_finite();
-                    w.minv[j * n + i] = v;
-                }
-            }
-        }
-        w.lu = Some(lu);
-        w.minv_valid = true;
-        w.minv_ok = ok;
-    }
-
-    /// One ESDIRK step of size h from (t, y) with `w.k[..n] = f(t, y)`; on success `w.z` holds
-    /// y_{n+1} and `w.k` the stage derivatives. Requires `w.lu` for `gamma h`.
-    #[allow(clippy::too_many_arguments)]
-    fn try_step<S: OdeSystem>(
-        &mut self,
-        w: &mut Work,
-        tab: &Tableau,
-        sys: &S,
-        t: f64,
-        h: f64,
-        y: &[f64],
-        tol: &Tolerance,
-        kappa: f64,
-    ) -> Result<StepOutcome, StepFail> {
-        let n = self.dim;
-        let s = tab.s;
-        let gh = tab.gamma * h;
-        let inv_gh = 1.0 / gh;
-        if !w.minv_ok {
-            return Err(StepFail::Newton);
-        }
-        let Work { k, z, psi, fz, dz, wt, ytmp: r, minv, nq, g, gz, .. } = w;
-        let nq = *nq;
-        for i in 0..n {
-            wt[i] = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs());
-        }
-        // Contraction estimate from earlier steps, relaxed towards 1 so that fast convergence
-        // has to be re-confirmed by a second iteration every few steps.
-        let mut eta = self.eta.max(f64::EPSILON).powf(0.8);
-        let mut theta_max: f64 = 0.0;
-        let mut result = Ok(());
-
-        'stages: for i in 1..s {
-            let ai = &tab.a[i];
-            // psi = y + h sum_{j<i} a_ij k_j. Predictor z = psi + gh k_pred, with k_pred the
-            // linear extrapolation in c of the last two stage derivatives (k_1 for stage 2).
-            // Measured: 25-35% fewer Newton iterations than k_pred = k_{i-1} on Robertson and
-            // Van der Pol, 9% on a 6-state actuator-like system; a quadratic gains only 1-4%.
-            let ext = if i >= 2 { (tab.c[i] - tab.c[i - 1]) / (tab.c[i - 1] - tab.c[i - 2]) } else { 0.0 };
-            for c in 0..n {
-                let mut acc = 0.0;
-                for j in 0..i {
-                    acc += ai[j] * k[j * n + c];
-                }
-                psi[c] = y[c] + h * acc;
-                let kb = k[(i - 1) * n + c];
-                let k_pred = if i >= 2 { kb + (kb - k[(i - 2) * n + c]) * ext } else { kb };
-                z[c] = psi[c] + gh * k_pred;
-            }
-            let ti = t + tab.c[i] * h;
-            let mut nrm_old = 0.0;
-            let mut converged = false;
-            for it in 0..NEWTON_MAX_ITER {
-                sys.rhs_with_quadratures(ti, z, fz, gz);
-                self.stats.rhs_evals += 1;
-                let mut finite = true;
-                for c in 0..n {
-                    let v = psi[c] + gh * fz[c] - z[c];
-                    finite &= v.is_finite();
-                    r[c] = v;
-                }
-                if !finite {
-                    result = Err(StepFail::NonFinite);
-                    break 'stages;
-                }
-                mat_vec(minv, r, dz);
-                let nrm = wrms(dz, wt);
-                if !nrm.is_finite() {
-                    result = Err(StepFail::Newton);
-                    break 'stages;
-                }
-                for c in 0..n {
-                    z[c] += dz[c];
-                }
-                if it > 0 {
-                    let theta = nrm / nrm_old;
-                    theta_max = theta_max.max(theta);
-                    if theta >= 0.99 {
-                        result = Err(StepFail::Newton);
-                        break 'stages;
-                    }
-                    eta = theta / (1.0 - theta);
-                    // Give up early if the remaining iterations cannot reach the tolerance.
-                    let left = (NEWTON_MAX_ITER - 1 - it) as i32;
-                    if eta * theta.powi(left) * nrm > kappa {
-                        result = Err(StepFail::Newton);
-                        break 'stages;
-                    }
-                }
-                if eta * nrm <= kappa {
-                    converged = true;
-                    break;
-                }
-                nrm_old = nrm.max(f64::EPSILON);
-            }
-            if !converged {
-                result = Err(StepFail::Newton);
-                break 'stages;
-            }
-            // The quadratures' integrand at the stage value: g at the last iterate, carried
-            // through the last Newton correction linearly (often the only iterate is the
-            // predictor, too far from the stage value for g there to be accurate).
-            if nq > 0 {
-                let gi = &mut g[i * nq..(i + 1) * nq];
-                gi.copy_from_slice(gz);
-                mat_vec_add(&self.jac_q, &dz[..n], gi);
-            }
-            // Stage derivative from the stage equation (no extra f evaluation).
-            let ki = &mut k[i * n..(i + 1) * n];
-            for c in 0..n {
-                ki[c] = (z[c] - psi[c]) * inv_gh;
-            }
-        }
-        self.eta = eta;
-        result?;
-
-        // Embedded estimate h sum e_j k_j, filtered by (I - gamma h J)^-1 (Shampine; Hairer &
-        // Wanner IV.8) so that it stays bounded for stiff components instead of rejecting
-        // steps the L-stable solution handles well.
-        for c in 0..n {
-            let mut acc = 0.0;
-            for j in 0..s {
-                acc += tab.e[j] * k[j * n + c];
-            }
-            r[c] = h * acc;
-        }
-        mat_vec(minv, r, dz);
-        let mut sum = 0.0;
-        for c in 0..n {
-            let sc = tol.atol[c] + tol.rtol * y[c].abs().max(z[c].abs());
-            let q = dz[c] / sc;
-            sum += q * q;
-        }
-        let err = (sum / n as f64).sqrt();
-        Ok(StepOutcome { err: if err.is_finite() { err } else { f64::INFINITY }, theta: theta_max })
-    }
-
-    /// Test-only fixed-step integration (no error control, fresh Jacobian and tight Newton
-    /// tolerance every step) to measure the order of the method itself.
-    #[cfg(test)]
-    fn integrate_fixed<S: OdeSystem>(
-        &mut self,
-        sys: &S,
-        t0: f64,
-        t1: f64,
-        nsteps: usize,
-        y: &mut [f64],
-        tol: &Tolerance,
-    ) {
-        let n = self.dim;
-        let tab = self.method.tableau();
-        let mut w = self.take_work(0);
-        let h = (t1 - t0) / nsteps as f64;
-        for i in 0..nsteps {
-            let t = t0 + i as f64 * h;
-            sys.rhs(t, y, &mut w.k[..n]);
-            assert!(self.compute_jacobian(&mut w, sys, t, y, tol));
-            self.ensure_lu(&mut w, tab.gamma * h);
-            self.eta = 1.0;
-            match self.try_step(&mut w, tab, sys, t, h, y, tol, 1e-6) {
-                Ok(_) => y.copy_from_slice(&w.z),
-                Err(_) => panic!("Newton failed in fixed-step test path"),
-            }
-        }
-        self.work = Some(w);
+        w.lin.factor(&self.jac, self.lu_gh);
     }
 }

@@ -281,6 +281,12 @@ fn order_of_accuracy_esdirk32_is_3() {
 }
 
 #[test]
+fn order_of_accuracy_ros34pw2_is_3() {
+    let orders = observed_orders(Method::Ros34Pw2);
+    assert!(orders.iter().all(|o| (o - 3.0).abs() < 0.3), "observed orders {orders:?}");
+}
+
+#[test]
 fn order_of_accuracy_trbdf2_is_2() {
     let orders = observed_orders(Method::TrBdf2);
     for p in &orders {
@@ -312,7 +318,7 @@ fn adaptive_error_tracks_tolerance() {
 
 #[test]
 fn robertson_to_40() {
-    for method in [Method::Esdirk32, Method::TrBdf2] {
+    for method in [Method::Esdirk32, Method::TrBdf2, Method::Ros34Pw2] {
         let tol = Tolerance { rtol: 1e-6, atol: vec![1e-10, 1e-12, 1e-10] };
         let mut it = Integrator::with_method(3, method);
         let mut y = [1.0, 0.0, 0.0];
@@ -360,7 +366,7 @@ fn van_der_pol_mu_1000_one_period() {
 fn stiff_linear_against_exact() {
     // Local error control does not bound the global error: through the fast transient the
     // order-2 TR-BDF2 accumulates ~100 local errors of the tolerance's size.
-    for (method, allowed) in [(Method::Esdirk32, 50.0), (Method::TrBdf2, 300.0)] {
+    for (method, allowed) in [(Method::Esdirk32, 50.0), (Method::TrBdf2, 300.0), (Method::Ros34Pw2, 50.0)] {
         let tol = Tolerance::uniform(1e-7, 1e-9, 2);
         let mut it = Integrator::with_method(2, method);
         let mut y = [2.0, 1.0];

@@ -20,7 +20,11 @@ pub fn read(
     for (k, v) in ctable.iter() {
         let cname = k.get_ref().to_string();
         if !is_identifier(&cname) {
-            return Err(src.error(k.span(), &cname, "a component name must be an identifier (letters, digits, _)"));
+            return Err(src.error(
+                k.span(),
+                &cname,
+                "a component name must be an identifier (letters, digits, _)",
+            ));
         }
         let t = table(src, v, &cname)?;
         let (_, tv) = t
@@ -65,7 +69,9 @@ pub fn read(
                         let spec = crate::physics::effects::LIBRARY[term].params;
                         let (enabled, values) =
                             effect_table(src, table(src, tv, &tkey)?, spec, &format!("{tkey}."), tk.span())?;
-                        terms.push(TermSetting { term, enabled, values });
+                        terms.push(
+                            TermSetting::new(decl, term, enabled, values).expect("the effect applies here"),
+                        );
                     }
                 }
                 o if decl.option(o).is_some() => {

@@ -21,10 +21,9 @@ pub fn read(src: &Source, t: &DeTable, net: &Network) -> Result<Interface, Descr
             "model_name" => model_name = string(src, v, &key)?.to_string(),
             "description" => description = string(src, v, &key)?.to_string(),
             "variables" => {
-                let items = v
-                    .get_ref()
-                    .as_array()
-                    .ok_or_else(|| src.error(v.span(), &key, "expected a list of { name = ..., of = ... }"))?;
+                let items = v.get_ref().as_array().ok_or_else(|| {
+                    src.error(v.span(), &key, "expected a list of { name = ..., of = ... }")
+                })?;
                 for (i, item) in items.iter().enumerate() {
                     let ikey = format!("{key}[{}]", i + 1);
                     declared.push(entry(src, table(src, item, &ikey)?, &ikey, item.span())?);
@@ -32,7 +31,11 @@ pub fn read(src: &Source, t: &DeTable, net: &Network) -> Result<Interface, Descr
                 }
             }
             _ => {
-                return Err(src.error(k.span(), &key, "unknown key (known: model_name, description, variables)"));
+                return Err(src.error(
+                    k.span(),
+                    &key,
+                    "unknown key (known: model_name, description, variables)",
+                ));
             }
         }
     }
@@ -65,7 +68,9 @@ fn entry(
             _ => return Err(src.error(k.span(), &kkey, "unknown key (known: name, of, description, fixed)")),
         }
     }
-    let name = name.ok_or_else(|| src.error(span.clone(), &format!("{key}.name"), "missing the variable's name"))?;
-    let of = of.ok_or_else(|| src.error(span, &format!("{key}.of"), "missing what the variable stands for"))?;
+    let name =
+        name.ok_or_else(|| src.error(span.clone(), &format!("{key}.name"), "missing the variable's name"))?;
+    let of =
+        of.ok_or_else(|| src.error(span, &format!("{key}.of"), "missing what the variable stands for"))?;
     Ok(Declared { name, of, description, fixed })
 }

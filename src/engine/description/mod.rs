@@ -57,7 +57,8 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
         }
     }
     let whole = 0..0;
-    let plant = plant.ok_or_else(|| src.error(whole.clone(), "plant", "missing section [plant] (its name)"))?;
+    let plant =
+        plant.ok_or_else(|| src.error(whole.clone(), "plant", "missing section [plant] (its name)"))?;
     let (name, description, experiment, energy) = read_plant(&src, plant)?;
     let fluid = match fluid {
         Some((t, span)) => read_fluid(&src, t, span)?,
@@ -134,14 +135,20 @@ fn read_plant(src: &Source, plant: &DeTable) -> Result<(String, String, Experime
 /// `[fluid]`: the oil's parameters, and its effects as sub-tables (`[fluid.entrained_air]`).
 fn read_fluid(src: &Source, t: &DeTable, span: Range<usize>) -> Result<Fluid, DescriptionError> {
     let mut numbers = Vec::new();
-    let mut effects: Vec<FluidEffectSetting> = FLUID_EFFECTS.iter().map(FluidEffectSetting::defaults).collect();
+    let mut effects: Vec<FluidEffectSetting> =
+        FLUID_EFFECTS.iter().map(FluidEffectSetting::defaults).collect();
     for entry in t.iter() {
         let (k, v) = entry;
         let name = k.get_ref().as_ref();
         if let Some(e) = FLUID_EFFECTS.iter().position(|e| e.name == name) {
             let key = format!("fluid.{name}");
-            let (enabled, values) =
-                effect_table(src, table(src, v, &key)?, FLUID_EFFECTS[e].params, &format!("{key}."), k.span())?;
+            let (enabled, values) = effect_table(
+                src,
+                table(src, v, &key)?,
+                FLUID_EFFECTS[e].params,
+                &format!("{key}."),
+                k.span(),
+            )?;
             effects[e] = FluidEffectSetting { enabled, values };
         } else if ["X0", "n_air", "p_ref"].contains(&name) {
             return Err(src.error(

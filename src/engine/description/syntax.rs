@@ -72,7 +72,11 @@ pub fn boolean(src: &Source, value: &Spanned<DeValue>, key: &str) -> Result<bool
     value.get_ref().as_bool().ok_or_else(|| src.error(value.span(), key, "expected true or false"))
 }
 
-pub fn string<'i>(src: &Source, value: &'i Spanned<DeValue<'i>>, key: &str) -> Result<&'i str, DescriptionError> {
+pub fn string<'i>(
+    src: &Source,
+    value: &'i Spanned<DeValue<'i>>,
+    key: &str,
+) -> Result<&'i str, DescriptionError> {
     value.get_ref().as_str().ok_or_else(|| {
         src.error(value.span(), key, format!("expected a string, found a {}", value.get_ref().type_str()))
     })

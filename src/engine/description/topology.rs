@@ -92,7 +92,9 @@ fn connections(
                     if !is_identifier(s) {
                         return Err(src.error(v.span(), &kkey, "a node name must be an identifier"));
                     }
-                    if comps.iter().any(|c| c.name == s) || groups.iter().any(|g| g.name.as_deref() == Some(s)) {
+                    if comps.iter().any(|c| c.name == s)
+                        || groups.iter().any(|g| g.name.as_deref() == Some(s))
+                    {
                         return Err(src.error(v.span(), &kkey, format!("the name `{s}` is already taken")));
                     }
                     gname = Some(s.to_string());
@@ -100,7 +102,11 @@ fn connections(
                 "volume" => {
                     volume = number(src, v, &kkey)?;
                     if !(0.0..=1.0).contains(&volume) {
-                        return Err(src.error(v.span(), &kkey, "non-physical value: a volume must lie in [0, 1] m3"));
+                        return Err(src.error(
+                            v.span(),
+                            &kkey,
+                            "non-physical value: a volume must lie in [0, 1] m3",
+                        ));
                     }
                 }
                 "p0" => {
@@ -118,7 +124,8 @@ fn connections(
                 _ => return Err(src.error(k.span(), &kkey, "unknown key (known: name, ports, volume, p0)")),
             }
         }
-        let pv = ports.ok_or_else(|| src.error(c.span(), &format!("{key}.ports"), "missing the list of ports"))?;
+        let pv =
+            ports.ok_or_else(|| src.error(c.span(), &format!("{key}.ports"), "missing the list of ports"))?;
         let arr = pv.get_ref().as_array().ok_or_else(|| {
             src.error(pv.span(), &format!("{key}.ports"), "expected a list of \"component.port\" strings")
         })?;
@@ -127,7 +134,11 @@ fn connections(
         for item in arr.iter() {
             let s = string(src, item, &format!("{key}.ports"))?;
             let (cn, pn) = s.split_once('.').ok_or_else(|| {
-                src.error(item.span(), &format!("{key}.ports"), format!("`{s}` is not of the form component.port"))
+                src.error(
+                    item.span(),
+                    &format!("{key}.ports"),
+                    format!("`{s}` is not of the form component.port"),
+                )
             })?;
             let ci = comps.iter().position(|c| c.name == cn).ok_or_else(|| {
                 src.error(item.span(), &format!("{key}.ports"), format!("unknown component `{cn}`"))
@@ -154,7 +165,11 @@ fn connections(
                     return Err(src.error(
                         item.span(),
                         &format!("{key}.ports"),
-                        format!("port `{s}` is {}, the connection's first port is {}", d.name(), Domain::name(d0)),
+                        format!(
+                            "port `{s}` is {}, the connection's first port is {}",
+                            d.name(),
+                            Domain::name(d0)
+                        ),
                     ));
                 }
             }
@@ -162,8 +177,8 @@ fn connections(
             port_of.insert((ci, pi), g);
             uses.push(PortUse { component: ci, port: pi, span: item.span() });
         }
-        let domain =
-            domain.ok_or_else(|| src.error(pv.span(), &format!("{key}.ports"), "a connection needs ports"))?;
+        let domain = domain
+            .ok_or_else(|| src.error(pv.span(), &format!("{key}.ports"), "a connection needs ports"))?;
         if domain == Domain::Hydraulic && gname.is_none() {
             return Err(src.error(
                 c.span(),
@@ -205,7 +220,12 @@ fn nodes(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec<
             }
             holder = held;
         }
-        nodes.push(Node { name: name.clone().unwrap_or_default(), volume: *volume, p0: p0.unwrap_or(1e5), holder });
+        nodes.push(Node {
+            name: name.clone().unwrap_or_default(),
+            volume: *volume,
+            p0: p0.unwrap_or(1e5),
+            holder,
+        });
     }
     Ok(nodes)
 }
@@ -241,7 +261,8 @@ fn bodies(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec
                     continue;
                 }
                 // w_1 = ratio w_0.
-                let (other_port, factor) = if u.port == 0 { (1, f * c.params[0]) } else { (0, f / c.params[0]) };
+                let (other_port, factor) =
+                    if u.port == 0 { (1, f * c.params[0]) } else { (0, f / c.params[0]) };
                 let o = shaft_of(u.component, other_port);
                 match body_of[o] {
                     None => {
@@ -249,7 +270,11 @@ fn bodies(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec
                         stack.push(o);
                     }
                     Some((_, f0)) if (f0 - factor).abs() > 1e-12 * factor.abs() => {
-                        return Err(src.error(u.span.clone(), &c.name, "gearboxes form a loop with inconsistent ratios"));
+                        return Err(src.error(
+                            u.span.clone(),
+                            &c.name,
+                            "gearboxes form a loop with inconsistent ratios",
+                        ));
                     }
                     Some(_) => {}
                 }

@@ -19,14 +19,14 @@ fn step(x: f64, width: f64) -> f64 {
 
 fn eval(c: &Ctx, o: &mut Out) {
     let acc = gas(c.p);
-    let p = c.port_p[0];
+    let p = c.ports[0].p;
     let v_max = c.p[0] * (1.0 - c.p[3]);
     let p_full = acc.pressure(v_max);
     let width = 0.01 * c.p[1];
     let v = acc.oil_volume_at(p.max(c.p[1])).min(v_max);
     // dV/dp of p V_gas^n = const: V_gas / (n p).
     let dv_dp = (c.p[0] - v) / (c.p[2] * p.max(c.p[1]));
-    o.compliance[0] = dv_dp * step(p - c.p[1], width) * step(p_full - p, width);
+    o.ports[0].compliance = dv_dp * step(p - c.p[1], width) * step(p_full - p, width);
     o.y.copy_from_slice(&[v, p]);
 }
 
@@ -58,7 +58,7 @@ fn reservoir_pressure(p: &[f64], oil_volume: f64) -> f64 {
 }
 
 fn reservoir(c: &Ctx, o: &mut Out) {
-    o.y.copy_from_slice(&[c.s[0], c.port_p[0]]);
+    o.y.copy_from_slice(&[c.s[0], c.ports[0].p]);
 }
 
 /// The reservoir of a closed circuit (SPEC's accumulator): its oil volume is the state, its node's
@@ -76,7 +76,7 @@ pub static GAS_RESERVOIR: ComponentType = ComponentType {
     outputs: &[signal("V_oil", "m3", "oil volume inside"), signal("p", "Pa", "oil (and gas) pressure")],
     states: &[(signal("V_oil", "m3", "oil volume inside"), 1e-3)],
     role: Role::Reservoir { pressure: reservoir_pressure },
-    initial: |c, s| s[0] = gas(c.p).oil_volume_at(c.port_p[0]),
+    initial: |c, s| s[0] = gas(c.p).oil_volume_at(c.ports[0].p),
     check: |p, _| {
         if p[1] <= 0.0 {
             return Err(format!("p_pre = {} Pa must be positive", p[1]));

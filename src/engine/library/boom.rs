@@ -17,13 +17,13 @@ fn boom(p: &[f64]) -> Boom {
 
 fn eval(c: &Ctx, o: &mut Out) {
     let b = boom(c.p);
-    let theta = b.geometry.boom_angle(c.p[4] + c.port_x[0]);
+    let theta = b.geometry.boom_angle(c.p[4] + c.ports[0].x);
     let f = b.load_force(theta);
-    o.effort[0] = -f;
-    o.inertia[0] = b.effective_mass(theta);
+    o.ports[0].effort = -f;
+    o.ports[0].inertia = b.effective_mass(theta);
     o.y.copy_from_slice(&[theta, f]);
     // Gravity's share: the rod's work lifts the masses (their inertia is the rod's kinetic energy).
-    o.power.storing = f * c.port_w[0];
+    o.power.storing = f * c.ports[0].w;
 }
 
 pub static BOOM: ComponentType = ComponentType {

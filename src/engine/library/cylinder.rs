@@ -19,7 +19,7 @@ const SITES: &[Site] = &[Site::PistonLeak, Site::RodSealLeak, Site::Rod];
 fn eval(c: &Ctx, o: &mut Out) {
     let cyl = geometry(c.p);
     let stops = EndStops { stiffness: c.p[7], damping: c.p[8], stroke: c.p[2] };
-    let (p_a, p_b, x, v) = (c.port_p[0], c.port_p[1], c.port_x[2], c.port_w[2]);
+    let (p_a, p_b, x, v) = (c.ports[0].p, c.ports[1].p, c.ports[2].x, c.ports[2].w);
     let at = Point {
         dp: p_a - p_b,
         w: v,
@@ -29,17 +29,17 @@ fn eval(c: &Ctx, o: &mut Out) {
         mu: c.fluid.viscosity,
         temperature: c.fluid.temperature,
     };
-    let leak = sum_terms(c, o.term_y, Kind::Leakage, &[Site::PistonLeak], &at);
-    let lost = sum_terms(c, o.term_y, Kind::Leakage, &[Site::RodSealLeak], &at);
-    let friction = sum_terms(c, o.term_y, Kind::Friction, &[Site::Rod], &at);
+    let s = sum_terms(c, o.term_y, &at);
+    let (leak, lost, friction) =
+        (s[Site::PistonLeak as usize], s[Site::RodSealLeak as usize], s[Site::Rod as usize]);
     let f_p = cyl.pressure_force(p_a, p_b, P_ATM);
     let f_end = stops.force(x, v);
-    o.flow[0] = -cyl.area_a * v - leak;
-    o.flow[1] = cyl.area_b * v + leak - lost;
-    o.volume[0] = cyl.volume_a(x);
-    o.volume[1] = cyl.volume_b(x);
-    o.effort[2] = f_p - friction + f_end - c.u[0];
-    o.inertia[2] = c.p[5];
+    o.ports[0].flow = -cyl.area_a * v - leak;
+    o.ports[1].flow = cyl.area_b * v + leak - lost;
+    o.ports[0].volume = cyl.volume_a(x);
+    o.ports[1].volume = cyl.volume_b(x);
+    o.ports[2].effort = f_p - friction + f_end - c.u[0];
+    o.ports[2].inertia = c.p[5];
     o.y.copy_from_slice(&[x, v, f_p, friction, f_end, f_p * v]);
     o.power.delivered = c.u[0] * v;
     // The stops' springs store what they take; only their damping is lost.
@@ -65,7 +65,7 @@ fn check(p: &[f64], _: &[usize]) -> Result<(), String> {
 fn settle(c: &Ctx) -> Option<(usize, f64)> {
     (c.options[0] == 1).then(|| {
         let cyl = geometry(c.p);
-        (0, (c.port_p[1] * cyl.area_b + P_ATM * (cyl.area_a - cyl.area_b) + c.u[0]) / cyl.area_a)
+        (0, (c.ports[1].p * cyl.area_b + P_ATM * (cyl.area_a - cyl.area_b) + c.u[0]) / cyl.area_a)
     })
 }
 
@@ -126,9 +126,9 @@ pub static CYLINDER: ComponentType = ComponentType {
 
 fn end_stops(c: &Ctx, o: &mut Out) {
     let stops = EndStops { stiffness: c.p[1], damping: c.p[2], stroke: c.p[0] };
-    let (x, v) = (c.port_x[0], c.port_w[0]);
+    let (x, v) = (c.ports[0].x, c.ports[0].w);
     let f = stops.force(x, v);
-    o.effort[0] = f;
+    o.ports[0].effort = f;
     o.y.copy_from_slice(&[f, stops.damping_power(x, v)]);
     o.power.storing = -stops.spring_force(x) * v;
 }
@@ -137,7 +137,8 @@ fn end_stops(c: &Ctx, o: &mut Out) {
 /// [0, stroke]. Their damping heats the stops, not the oil.
 pub static END_STOPS: ComponentType = ComponentType {
     name: "end_stops",
-    description: "end stops of a rod: spring and damper outside [0, stroke]; their loss heats the stops, not the oil",
+    description:
+        "end stops of a rod: spring and damper outside [0, stroke]; their loss heats the stops, not the oil",
     ports: &[port("rod", Domain::Translational, "the rod (+ extending)")],
     params: &[
         required("stroke", "m", Bound::Positive, "stroke: the stops are at 0 and here"),
@@ -159,10 +160,10 @@ fn lugre(p: &[f64]) -> crate::physics::lugre::LuGre {
 
 fn lugre_eval(c: &Ctx, o: &mut Out) {
     let l = lugre(c.p);
-    let (z, v) = (c.s[0], c.port_w[0]);
+    let (z, v) = (c.s[0], c.ports[0].w);
     let f = l.force(z, v);
     o.ds[0] = l.z_rate(z, v);
-    o.effort[0] = -f;
+    o.ports[0].effort = -f;
     o.y[0] = f;
 }
 

@@ -18,10 +18,10 @@ pub static SPEED_DRIVE: ComponentType = ComponentType {
 };
 
 fn torque_drive(c: &Ctx, o: &mut Out) {
-    let w = c.port_w[0];
+    let w = c.ports[0].w;
     let t = c.u[0] - c.p[1] * w;
-    o.effort[0] = t;
-    o.inertia[0] = c.p[0];
+    o.ports[0].effort = t;
+    o.ports[0].inertia = c.p[0];
     o.y.copy_from_slice(&[w, c.u[0], c.u[0] * w]);
     o.power.supplied = c.u[0] * w;
 }
@@ -46,9 +46,9 @@ pub static TORQUE_DRIVE: ComponentType = ComponentType {
 };
 
 fn inertia(c: &Ctx, o: &mut Out) {
-    let w = c.port_w[0];
-    o.effort[0] = -c.u[0] - c.p[1] * w;
-    o.inertia[0] = c.p[0];
+    let w = c.ports[0].w;
+    o.ports[0].effort = -c.u[0] - c.p[1] * w;
+    o.ports[0].inertia = c.p[0];
     o.y[0] = w;
     o.power.delivered = c.u[0] * w;
 }
@@ -77,17 +77,18 @@ pub static GEARBOX: ComponentType = ComponentType {
 };
 
 fn rotary_friction(c: &Ctx, o: &mut Out) {
-    let w = c.port_w[0];
+    let w = c.ports[0].w;
     let at = Point { w, mu: c.fluid.viscosity, temperature: c.fluid.temperature, ..Point::default() };
-    let t = sum_terms(c, o.term_y, Kind::Friction, &[Site::Rotary], &at);
-    o.effort[0] = -t;
+    let t = sum_terms(c, o.term_y, &at)[Site::Rotary as usize];
+    o.ports[0].effort = -t;
     o.y.copy_from_slice(&[t, t * w]);
 }
 
 /// The friction of what turns on a shaft besides its units' own: bearings, seals, couplings.
 pub static ROTARY_FRICTION: ComponentType = ComponentType {
     name: "rotary_friction",
-    description: "friction torques on a shaft (bearings, seals, couplings): the rotary friction effects of the library",
+    description:
+        "friction torques on a shaft (bearings, seals, couplings): the rotary friction effects of the library",
     ports: &[port("shaft", Domain::Rotational, "the shaft")],
     outputs: &[
         signal("torque", "N.m", "friction torque taken from the shaft"),

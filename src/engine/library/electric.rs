@@ -21,9 +21,9 @@ fn parts(p: &[f64]) -> (Pmsm, CurrentLoop, SpeedLoop, Inverter, IronLoss, Positi
 
 fn eval(c: &Ctx, o: &mut Out) {
     let (m, current, speed, inverter, iron, position) = parts(c.p);
-    let (w, x) = (c.port_w[0], c.port_x[3]);
+    let (w, x) = (c.ports[0].w, c.ports[3].x);
     let (d_pump, a_a, a_b) = (c.p[18], c.p[19], c.p[20]);
-    let p_load = (c.port_p[1] - 1e5) - (c.port_p[2] - 1e5) * a_b / a_a;
+    let p_load = (c.ports[1].p - 1e5) - (c.ports[2].p - 1e5) * a_b / a_a;
     let s = c.s;
     let (i, z) = ([s[0], s[1]], [s[2], s[3]]);
     let mode = c.options[0];
@@ -49,8 +49,8 @@ fn eval(c: &Ctx, o: &mut Out) {
     // (and its slope too) at standstill, where the loss itself vanishes.
     let p_iron = iron.power(m.pole_pairs, w);
     let t_iron = p_iron * w / (w * w + 1.0);
-    o.effort[0] = t_em - t_iron;
-    o.inertia[0] = c.p[4];
+    o.ports[0].effort = t_em - t_iron;
+    o.ports[0].inertia = c.p[4];
     let p_el = pmsm::electrical_power(u[0], u[1], i[0], i[1]);
     let p_dc = inverter.dc_power(p_el);
     o.power.supplied = p_dc;

@@ -12,10 +12,10 @@ fn pilot_check(c: &Ctx, o: &mut Out) {
     let v = pocv(c.p);
     let opening = c.s[0].clamp(0.0, 1.0);
     // The pilot acts as a gauge pressure: its piston's back side is drained.
-    let p_pilot = c.port_p[2] - 1e5;
-    let q = v.flow(opening, c.port_p[0], c.port_p[1], c.fluid.density, c.fluid.kinematic_viscosity);
+    let p_pilot = c.ports[2].p - 1e5;
+    let q = v.flow(opening, c.ports[0].p, c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
-    o.ds[0] = v.opening_rate(c.s[0], c.port_p[0], c.port_p[1], p_pilot);
+    o.ds[0] = v.opening_rate(c.s[0], c.ports[0].p, c.ports[1].p, p_pilot);
     o.y.copy_from_slice(&[q, opening]);
 }
 
@@ -37,12 +37,12 @@ pub static PILOT_CHECK_VALVE: ComponentType = ComponentType {
 fn lhv(c: &Ctx, o: &mut Out) {
     let v = LoadHoldingValve { max_area: c.p[0], ..LoadHoldingValve::WHEEL_LOADER };
     let opening = c.s[0].clamp(0.0, 1.0);
-    let error = if c.options[0] == 1 { c.u[1] - c.port_x[2] } else { 0.0 };
+    let error = if c.options[0] == 1 { c.u[1] - c.ports[2].x } else { 0.0 };
     let open = v.rule(c.u[0] > 0.5, error);
-    let q = v.flow(opening, c.port_p[0] - c.port_p[1], c.fluid.density, c.fluid.kinematic_viscosity);
+    let q = v.flow(opening, c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
     o.ds[0] = v.opening_rate(c.s[0], open);
-    o.y.copy_from_slice(&[q, opening, c.port_p[0] - c.port_p[1]]);
+    o.y.copy_from_slice(&[q, opening, c.ports[0].p - c.ports[1].p]);
 }
 
 pub static LOAD_HOLDING_VALVE: ComponentType = ComponentType {

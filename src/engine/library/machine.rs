@@ -28,20 +28,20 @@ const OUTPUTS: &[SignalDecl] = &[
 /// Where effects act on a pump or motor: its leakage, its pressure-dependent friction and the
 /// friction of its rotating group.
 const SITES: &[Site] = &[Site::UnitLeak, Site::UnitFriction, Site::Rotary];
-const FRICTION: &[Site] = &[Site::UnitFriction, Site::Rotary];
 
 fn eval(c: &Ctx, o: &mut Out) {
     let fraction = if c.u.is_empty() { 1.0 } else { c.u[0].clamp(-1.0, 1.0) };
     let d = fraction * c.p[0] / (2.0 * PI);
-    let (p_a, p_b, w) = (c.port_p[0], c.port_p[1], c.port_w[2]);
+    let (p_a, p_b, w) = (c.ports[0].p, c.ports[1].p, c.ports[2].w);
     let dp = p_b - p_a;
     let at = Point { dp, w, p_a, p_b, d: d.abs(), mu: c.fluid.viscosity, temperature: c.fluid.temperature };
-    let leak = sum_terms(c, o.term_y, Kind::Leakage, &[Site::UnitLeak], &at);
-    let friction = sum_terms(c, o.term_y, Kind::Friction, FRICTION, &at);
+    let s = sum_terms(c, o.term_y, &at);
+    let leak = s[Site::UnitLeak as usize];
+    let friction = s[Site::UnitFriction as usize] + s[Site::Rotary as usize];
     let q = d * w - leak;
     let torque = d * dp + friction;
     through(o, q);
-    o.effort[2] = -torque;
+    o.ports[2].effort = -torque;
     o.y.copy_from_slice(&[q, leak, torque, w, q * dp, torque * w, leak * dp, friction * w]);
 }
 

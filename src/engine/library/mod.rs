@@ -6,7 +6,7 @@
 //! file and one line to `TYPES`.
 
 use crate::meta::params::{Bound, Fit, ParamSpec};
-use crate::physics::effects::{self, Kind, Point, Site, LIBRARY};
+use crate::physics::effects::{self, Point, Site, LIBRARY};
 
 mod accumulator;
 mod boom;
@@ -86,7 +86,9 @@ pub enum Role {
     /// Holds the pressure of the node at its port 0: its state 0 is the oil volume it holds,
     /// which the node's net inflow fills; the pressure follows from the parameters and that
     /// volume. The node then has no pressure state, and nothing else adds volume to it.
-    Reservoir { pressure: fn(&[f64], f64) -> f64 },
+    Reservoir {
+        pressure: fn(&[f64], f64) -> f64,
+    },
 }
 
 /// What a component sees at one instant.
@@ -98,14 +100,35 @@ pub struct Ctx<'a> {
     pub u: &'a [f64],
     /// Internal states.
     pub s: &'a [f64],
-    /// Per port: pressure (hydraulic), speed (rotational: rad/s, translational: m/s) and, for
-    /// translational ports, position.
-    pub port_p: &'a [f64],
-    pub port_w: &'a [f64],
-    pub port_x: &'a [f64],
+    /// What each port sees.
+    pub ports: &'a [PortIn],
     pub fluid: &'a FluidState,
     /// The effects this component has (in the description's order), with their switches.
     pub terms: &'a [TermSetting],
+}
+
+/// What a port sees: pressure (hydraulic), speed (rotational: rad/s, translational: m/s) and,
+/// for translational ports, position.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PortIn {
+    pub p: f64,
+    pub w: f64,
+    pub x: f64,
+}
+
+/// What a component gives through a port. Every field starts at zero.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PortOut {
+    /// Flow into the connected node, m^3/s.
+    pub flow: f64,
+    /// Volume the component adds to the node, m^3.
+    pub volume: f64,
+    /// Extra compliance dV/dp at the node (an accumulator's gas), m^3/Pa.
+    pub compliance: f64,
+    /// Torque or force on what the port is connected to, in the port's positive direction.
+    pub effort: f64,
+    /// Inertia (kg m^2) or mass (kg) the port adds.
+    pub inertia: f64,
 }
 
 /// The oil where a component sits (uniform over the plant).
@@ -127,11 +150,18 @@ pub struct FluidState {
 pub struct TermSetting {
     /// Index into `physics::effects::LIBRARY`.
     pub term: usize,
+    /// Where on the component it acts (one of the type's sites the effect applies at).
+    pub site: Site,
     pub enabled: bool,
     pub values: Vec<f64>,
 }
 
 impl TermSetting {
+    /// The effect `term` of the library on a component of type `ty`, if it applies there.
+    pub fn new(ty: &ComponentType, term: usize, enabled: bool, values: Vec<f64>) -> Option<Self> {
+        LIBRARY.get(term)?.site_in(ty.sites).map(|site| TermSetting { term, site, enabled, values })
+    }
+
     pub fn effect(&self) -> &'static effects::Effect {
         LIBRARY[self.term]
     }
@@ -139,16 +169,8 @@ impl TermSetting {
 
 /// What a component contributes. Every slice starts at zero.
 pub struct Out<'a> {
-    /// Flow into the connected node through each port, m^3/s.
-    pub flow: &'a mut [f64],
-    /// Volume the component adds to the node at each port, m^3.
-    pub volume: &'a mut [f64],
-    /// Extra compliance dV/dp at each port (an accumulator's gas), m^3/Pa.
-    pub compliance: &'a mut [f64],
-    /// Torque or force on what the port is connected to, in the port's positive direction.
-    pub effort: &'a mut [f64],
-    /// Inertia (kg m^2) or mass (kg) the port adds.
-    pub inertia: &'a mut [f64],
+    /// What it gives through each port.
+    pub ports: &'a mut [PortOut],
     pub ds: &'a mut [f64],
     pub y: &'a mut [f64],
     /// Per configured effect: its output (its flow, torque or force; 0 when off) and the part of
@@ -344,26 +366,27 @@ impl ComponentType {
 
 /// A flow `q` from port 0 to port 1 of a two-port element.
 pub fn through(o: &mut Out, q: f64) {
-    o.flow[0] = -q;
-    o.flow[1] = q;
+    o.ports[0].flow = -q;
+    o.ports[1].flow = q;
 }
 
-/// Sums the enabled effects of `kind` that act at one of `sites` at point `at`, writing each
-/// one's output and viscosity share into `term_y`. Effects that are off give 0.
+/// The component's effects at point `at`, summed per site (index `Site as usize`); each one's
+/// output and viscosity share go into `term_y`. Effects that are off give 0.
 #[inline]
-pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], kind: Kind, sites: &[Site], at: &Point) -> f64 {
-    let mut total = 0.0;
-    for (k, t) in ctx.terms.iter().enumerate() {
-        let e = LIBRARY[t.term];
-        if e.kind != kind || !e.applies_at(sites) {
+pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], at: &Point) -> [f64; effects::SITES] {
+    let mut sums = [0.0; effects::SITES];
+    for (t, y) in ctx.terms.iter().zip(term_y.chunks_exact_mut(2)) {
+        if !t.enabled {
+            y[0] = 0.0;
+            y[1] = 0.0;
             continue;
         }
-        let (y, visc) = if t.enabled { effects::evaluate(e, &t.values, at, ctx.fluid.fluidity) } else { (0.0, 0.0) };
-        term_y[2 * k] = y;
-        term_y[2 * k + 1] = visc;
-        total += y;
+        let (v, visc) = effects::evaluate(LIBRARY[t.term], &t.values, at, ctx.fluid.fluidity);
+        y[0] = v;
+        y[1] = visc;
+        sums[t.site as usize] += v;
     }
-    total
+    sums
 }
 
 #[cfg(test)]
@@ -409,12 +432,7 @@ mod tests {
                     t.name,
                     p.spec.name
                 );
-                assert!(
-                    p.required || p.spec.admits(p.spec.default),
-                    "{}.{} default",
-                    t.name,
-                    p.spec.name
-                );
+                assert!(p.required || p.spec.admits(p.spec.default), "{}.{} default", t.name, p.spec.name);
             }
             for o in t.options {
                 assert!(o.default.is_none_or(|d| d < o.choices.len()), "{}.{} default", t.name, o.name);

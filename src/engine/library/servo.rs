@@ -7,7 +7,7 @@ use super::*;
 const CONTROL: &[&str] = &["torque", "speed", "pressure", "position"];
 
 fn eval(c: &Ctx, o: &mut Out) {
-    let (w, p_l, x) = (c.port_w[0], c.port_p[1] - c.port_p[2], c.port_x[3]);
+    let (w, p_l, x) = (c.ports[0].w, c.ports[1].p - c.ports[2].p, c.ports[3].x);
     let mode = c.options[0];
     let [j, b, t_max, k_x, k_pp, k_ip, k_pw, k_iw] =
         [c.p[0], c.p[1], c.p[2], c.p[3], c.p[4], c.p[5], c.p[6], c.p[7]];
@@ -21,8 +21,8 @@ fn eval(c: &Ctx, o: &mut Out) {
     o.ds[0] = if mode >= 2 { e_p } else { 0.0 };
     // Conditional integration: the speed integrator holds while the torque saturates outwards.
     o.ds[1] = if mode >= 1 && (t == t_cmd || e_w * t_cmd < 0.0) { e_w } else { 0.0 };
-    o.effort[0] = t - b * w;
-    o.inertia[0] = j;
+    o.ports[0].effort = t - b * w;
+    o.ports[0].inertia = j;
     o.y.copy_from_slice(&[t, w, p_l, w_ref, p_ref, t * w]);
     o.power.supplied = t * w;
 }

@@ -19,12 +19,12 @@ pub static VOLUME: ComponentType = ComponentType {
     description: "a fixed oil volume (fittings, manifold, rigid pipe) at its node",
     ports: &[port("a", Domain::Hydraulic, "the volume's port")],
     params: &[required("V", "m3", Bound::Positive, "oil volume")],
-    eval: |c, o| o.volume[0] = c.p[0],
+    eval: |c, o| o.ports[0].volume = c.p[0],
     ..ComponentType::DEFAULT
 };
 
 fn check_valve(c: &Ctx, o: &mut Out) {
-    let q = CheckValve { cracking_pressure: c.p[0], gain: c.p[1] }.flow(c.port_p[0], c.port_p[1]);
+    let q = CheckValve { cracking_pressure: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p);
     through(o, q);
     o.y[0] = q;
 }
@@ -43,7 +43,7 @@ pub static CHECK_VALVE: ComponentType = ComponentType {
 };
 
 fn relief_valve(c: &Ctx, o: &mut Out) {
-    let q = ReliefValve { setting: c.p[0], gain: c.p[1] }.flow(c.port_p[0], c.port_p[1]);
+    let q = ReliefValve { setting: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p);
     through(o, q);
     o.y[0] = q;
 }
@@ -71,7 +71,7 @@ fn orifice(c: &Ctx, o: &mut Out) {
         hydraulic_diameter(c.p[0]),
         c.p[2],
     );
-    let q = or.flow(c.port_p[0] - c.port_p[1]);
+    let q = or.flow(c.ports[0].p - c.ports[1].p);
     through(o, q);
     o.y[0] = q;
 }
@@ -92,7 +92,7 @@ pub static ORIFICE: ComponentType = ComponentType {
 
 fn on_off_valve(c: &Ctx, o: &mut Out) {
     let opening = c.s[0].clamp(0.0, 1.0);
-    let q = c.p[0] * opening * (c.port_p[0] - c.port_p[1]);
+    let q = c.p[0] * opening * (c.ports[0].p - c.ports[1].p);
     through(o, q);
     o.ds[0] = (c.u[0].clamp(0.0, 1.0) - c.s[0]) / c.p[1];
     o.y.copy_from_slice(&[q, opening]);
@@ -116,7 +116,7 @@ pub static ON_OFF_VALVE: ComponentType = ComponentType {
 };
 
 fn laminar_leak(c: &Ctx, o: &mut Out) {
-    let q = c.p[0] * (c.port_p[0] - c.port_p[1]);
+    let q = c.p[0] * (c.ports[0].p - c.ports[1].p);
     through(o, q);
     o.y[0] = q;
 }
