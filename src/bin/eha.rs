@@ -10,14 +10,18 @@ use serde_json::{json, Value};
 
 use eha::tools::compare::{compare, Comparison, Detail};
 use eha::tools::data::Table;
-use eha::tools::diagnosis::{
-    diagnose, fixed_params_of, set, settings_json, value_of, Diagnosis, Options, Problem, Summary,
-};
+use eha::tools::diagnosis::{diagnose, Diagnosis, Options};
 use eha::tools::experiment::{parse_pairs, Experiment, Options as BindOptions};
-use eha::tools::fmu::{default_workers, Fmu, FmuInfo, InputSeries, Settings, VarKind};
-use eha::tools::output::Pending;
-use eha::tools::report::{g, Report};
-use eha::tools::{synth, write_fmu};
+use eha::tools::fit::fit_named;
+use eha::tools::fmu::{Fmu, InputSeries};
+use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
+use eha::tools::format::{esc, g};
+use eha::tools::improve::{improve, problem_for};
+use eha::tools::pool::default_workers;
+use eha::tools::problem::{Problem, Summary};
+use eha::tools::report::Report;
+use eha::tools::settings::{set, set_all, Settings};
+use eha::tools::{output::Pending, synth, write_fmu};
 
 #[derive(Parser)]
 #[command(
@@ -305,17 +309,9 @@ fn run_simulate(common: &Common, input: &Path, out: &Path) -> Result<(), String>
     Ok(())
 }
 
-/// The problem for the model as it stands, its noise floor including the model's numerical error.
+/// The problem for the model under `base`, its noise floor including the model's numerical error.
 fn problem_with<'a>(l: &'a Loaded, common: &'a Common, base: &Settings) -> Result<Problem<'a>, String> {
-    let mut p = Problem::new(
-        &common.fmu,
-        &l.info,
-        &l.experiment,
-        base.clone(),
-        common.workers.unwrap_or_else(default_workers),
-    );
-    p.include_numerical_error()?;
-    Ok(p)
+    problem_for(&common.fmu, &l.info, &l.experiment, base, common.workers.unwrap_or_else(default_workers))
 }
 
 fn problem<'a>(l: &'a Loaded, common: &'a Common) -> Result<Problem<'a>, String> {
@@ -446,80 +442,6 @@ fn channel_pairs(before: &Summary, after: &Summary) -> Vec<(String, f64, f64)> {
         .collect()
 }
 
-/// Fits the named effects' parameters and free parameters on top of `settings`.
-struct FitOutcome {
-    settings: Settings,
-    before: Summary,
-    after: Summary,
-    parameters: Vec<Value>,
-    before_prediction: Vec<Vec<f64>>,
-    after_prediction: Vec<Vec<f64>>,
-}
-
-fn do_fit(
-    p: &Problem,
-    settings: &Settings,
-    enable: &[String],
-    free: &[String],
-    prog: &dyn Fn(&str),
-) -> Result<FitOutcome, String> {
-    let info = p.info;
-    let mut s = settings.clone();
-    let mut names: Vec<String> = Vec::new();
-    for e in enable {
-        let eff = info.effects.iter().find(|x| &x.name == e).ok_or_else(|| {
-            format!(
-                "--enable {e}: no such effect (the FMU has: {})",
-                info.effects.iter().map(|x| x.name.as_str()).collect::<Vec<_>>().join(", ")
-            )
-        })?;
-        s = set(&s, &eff.switch, 1.0);
-        names.extend(eff.fit.iter().cloned());
-    }
-    names.extend(free.iter().cloned());
-    names.dedup();
-    if names.is_empty() {
-        return Err("nothing to fit: name effects with --enable or parameters with --free".into());
-    }
-    let frees = names.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?;
-    let start: Vec<f64> = names.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)).collect();
-    let before_prediction = p.predict_many(std::slice::from_ref(settings))?.remove(0)?;
-    prog(&format!("fit: {} parameters", names.len()));
-    let mut r = p.fit(&s, &frees, &start, 25)?;
-    let mut frees = frees;
-    // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
-    let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
-    if r.cost > 2.0 && !fixed.is_empty() {
-        let mut wider = frees.clone();
-        wider.extend(fixed.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?);
-        let mut start = r.values.clone();
-        start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
-        prog(&format!("fit: freeing {} too", fixed.join(", ")));
-        let g = p.fit(&s, &wider, &start, 25)?;
-        if g.cost < 0.9 * r.cost {
-            r = g;
-            frees = wider;
-        }
-    }
-    for (f, v) in frees.iter().zip(&r.values) {
-        s = set(&s, &f.name, *v);
-    }
-    let parameters = frees
-        .iter()
-        .zip(&r.values)
-        .zip(&r.ci95)
-        .map(|((f, v), ci)| json!({"name": f.name, "value": v, "ci95": [ci.0, ci.1]}))
-        .collect();
-    Ok(FitOutcome {
-        settings: s,
-        before: p.summary(&before_prediction),
-        after: p.summary(&r.prediction),
-        parameters,
-        before_prediction,
-        after_prediction: r.prediction,
-    })
-}
-
 fn booleans(info: &FmuInfo, s: &Settings) -> Vec<String> {
     s.iter()
         .filter(|(n, _)| info.var(n).is_some_and(|v| v.kind == VarKind::Boolean))
@@ -537,7 +459,7 @@ fn run_fit(
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
-    let f = do_fit(&p, &l.base, enable, free, &prog)?;
+    let f = fit_named(&p, &l.base, enable, free, &prog)?;
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
@@ -588,57 +510,17 @@ fn run_fit(
 fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Path>) -> Result<(), String> {
     let l = load(common, data)?;
     let prog = progress();
-    let mut settings = l.base.clone();
-    let mut found: Vec<String> = Vec::new();
-    let mut free_params: Vec<String> = Vec::new();
-    let mut steps: Vec<Value> = Vec::new();
-    let mut costs: Vec<(String, f64)> = Vec::new();
-    let mut first: Option<(Summary, Vec<Vec<f64>>)> = None;
-    let mut last_prediction = None;
-    let mut last_summary = None;
-    let mut diagnoses = Vec::new();
-    for round in 1..=max_rounds {
-        let p = problem_with(&l, common, &settings)?;
-        prog(&format!("improve: round {round}"));
-        let d = diagnose(&p, &Options::default(), &prog)?;
-        if first.is_none() {
-            first = Some((d.baseline.clone(), d.baseline_prediction.clone()));
-            costs.push(("model as it stands".into(), d.baseline.cost));
-        }
-        let verdict = d.verdict.clone();
-        let mut step = json!({"round": round, "verdict": verdict, "before": summary_json(&d.baseline)});
-        if verdict == "none" {
-            steps.push(step);
-            diagnoses.push(d);
-            break;
-        }
-        let kind = d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect");
-        if kind == "effect" {
-            found.push(verdict.clone());
-        } else {
-            free_params.push(verdict.clone());
-        }
-        // Refit everything found so far together, from the diagnosis' estimates.
-        let start = set_all(&settings, &d.verdict_settings);
-        let f = do_fit(&p, &start, &found, &free_params, &prog)?;
-        settings = f.settings.clone();
-        step["after"] = summary_json(&f.after);
-        step["parameters"] = Value::Array(f.parameters.clone());
-        costs.push((format!("+ {verdict}"), f.after.cost));
-        last_summary = Some(f.after.clone());
-        last_prediction = Some(f.after_prediction.clone());
-        steps.push(step);
-        diagnoses.push(d);
-    }
-    let (first_summary, first_prediction) = first.expect("at least one round");
+    let workers = common.workers.unwrap_or_else(default_workers);
+    let r = improve(&common.fmu, &l.info, &l.experiment, &l.base, workers, max_rounds, &prog)?;
+    let found = r.verdicts();
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
             o,
-            &write_fmu::fmu_with_start_values(&common.fmu, &settings, &booleans(&l.info, &settings))?,
+            &write_fmu::fmu_with_start_values(&common.fmu, &r.settings, &booleans(&l.info, &r.settings))?,
         )?;
     }
-    if let Some(r) = &common.report {
+    if let Some(rp) = &common.report {
         let p = problem(&l, common)?;
         let c = compare(&p, &l.base)?;
         let mut rep = Report {
@@ -646,45 +528,33 @@ fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Pat
             intro: format!(
                 "FMU {}; effects added: {}",
                 common.fmu.display(),
-                if found.is_empty() && free_params.is_empty() {
-                    "none".to_string()
-                } else {
-                    found.iter().chain(&free_params).cloned().collect::<Vec<_>>().join(", ")
-                }
+                if found.is_empty() { "none".to_string() } else { found.join(", ") }
             ),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &first_prediction, last_prediction.as_ref(), &c)?;
-        if let Some(d) = diagnoses.first() {
+        rep.add_measurement(&l.experiment, &r.first_prediction, r.last_prediction.as_ref(), &c)?;
+        if let Some(d) = r.diagnoses.first() {
             rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
         }
         rep.add_error_fall(
-            &costs,
-            &channel_pairs(&first_summary, last_summary.as_ref().unwrap_or(&first_summary)),
+            &r.costs,
+            &channel_pairs(&r.first_summary, r.last_summary.as_ref().unwrap_or(&r.first_summary)),
         )?;
-        pending.stage(r, rep.html().as_bytes())?;
+        pending.stage(rp, rep.html().as_bytes())?;
     }
     pending.commit()?;
     let value = json!({
-        "steps": steps,
-        "verdicts": found.iter().chain(&free_params).collect::<Vec<_>>(),
-        "start_values": settings_json(&l.info, &settings),
+        "steps": r.steps,
+        "verdicts": found,
+        "start_values": settings_json(&l.info, &r.settings),
     });
     emit(common.json, &value);
     if !common.json {
-        for (label, cost) in &costs {
+        for (label, cost) in &r.costs {
             eprintln!("{label:<40} cost {}", g(*cost));
         }
     }
     Ok(())
-}
-
-fn set_all(a: &Settings, b: &Settings) -> Settings {
-    let mut s = a.clone();
-    for (n, v) in b {
-        s = set(&s, n, *v);
-    }
-    s
 }
 
 fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &Path) -> Result<(), String> {
@@ -730,7 +600,7 @@ fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &
     if let Some(r) = &common.report {
         let mut rep = Report {
             title: format!("eha synth: {}", out.display()),
-            intro: esc_text(&text.lines().next().unwrap_or("")[2..]),
+            intro: esc(&text.lines().next().unwrap_or("")[2..]),
             ..Default::default()
         };
         let series: Vec<(String, String, Vec<f64>)> = synth::SENSOR_NOISE
@@ -753,10 +623,6 @@ fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &
         eprintln!("wrote {} samples to {}", rows.len(), out.display());
     }
     Ok(())
-}
-
-fn esc_text(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// The file's bytes: gzip for a `.gz` name, else the text itself.

@@ -5,10 +5,11 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::diagnosis::{Prediction, Problem, Summary};
 use super::experiment::{Kind, Series, Steady};
-use super::fmu::Settings;
+use super::fmu::Fmu;
 use super::metrics::{regimes, worst_windows, RegimeSignals, Window};
+use super::problem::{Prediction, Problem, Summary};
+use super::settings::Settings;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct RegimeError {
@@ -114,7 +115,7 @@ fn compare_series(
         .collect();
     let mut vrs = exp.output_vrs();
     vrs.extend(extra.iter().map(|(_, vr)| *vr));
-    let fmu = super::fmu::Fmu::load(problem.fmu_path)?;
+    let fmu = Fmu::load(problem.fmu_path)?;
     let mut columns = series.at_measurement_times(&fmu.run(settings, &series.grid, &vrs)?);
     // The measured channels come first in each row; the regime signals follow.
     let extras = columns.split_off(exp.channels.len());

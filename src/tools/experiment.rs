@@ -5,8 +5,11 @@
 use std::path::{Path, PathBuf};
 
 use super::data::{DataError, Table};
-use super::fmu::{FmuInfo, InputSeries, Settings, Settle, VarInfo, VarKind};
+use super::fmu::{Fmu, InputSeries};
+use super::fmu_info::{FmuInfo, VarInfo, VarKind};
 use super::metrics::noise_sigma;
+use super::settings::{set, Settings};
+use super::settle::Settle;
 
 #[derive(Clone, Debug)]
 pub struct Channel {
@@ -480,7 +483,7 @@ impl Steady {
     /// outputs `outputs` then. Errors name the point's line in `file`.
     pub fn run_point(
         &self,
-        fmu: &super::fmu::Fmu,
+        fmu: &Fmu,
         file: &Path,
         k: usize,
         settings: &Settings,
@@ -490,7 +493,7 @@ impl Steady {
         let p = &self.points[k];
         let mut s = settings.clone();
         for (n, v) in &p.parameters {
-            s = super::diagnosis::set(&s, n, *v);
+            s = set(&s, n, *v);
         }
         fmu.settle(&s, &self.inputs, &p.inputs, outputs, tolerance, &self.settle)
             .map_err(|e| format!("{}:{}:0: operating point: {e}", file.display(), p.line))

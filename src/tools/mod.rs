@@ -1,13 +1,24 @@
-//! Tools around the FMU: reading measurement and trace files (and, later, comparison and diagnosis).
+//! The measurement tools around the FMU. Imports run one way, from the bottom up:
+//! format, settings -> fmu_info -> settle -> fmu -> pool -> data -> experiment -> problem ->
+//! fit -> diagnosis -> improve -> compare -> report; metrics and the file helpers beside them.
 
 pub mod build_fmu;
 pub mod compare;
 pub mod data;
 pub mod diagnosis;
 pub mod experiment;
+pub mod fit;
 pub mod fmu;
+pub mod fmu_info;
+pub mod format;
+pub mod improve;
 pub mod metrics;
 pub mod output;
+pub mod pool;
+pub mod problem;
 pub mod report;
+pub mod settings;
+pub mod settle;
+pub mod stats;
 pub mod synth;
 pub mod write_fmu;

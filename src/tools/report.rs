@@ -8,9 +8,11 @@ use std::fmt::Write as _;
 use plotters::prelude::*;
 
 use super::compare::{Comparison, Detail, RegimeError};
-use super::diagnosis::{Candidate, Prediction};
+use super::diagnosis::Candidate;
 use super::experiment::{Experiment, Kind};
+use super::format::{esc, g};
 use super::metrics::Window;
+use super::problem::Prediction;
 
 pub struct Section {
     pub heading: String,
@@ -22,29 +24,6 @@ pub struct Report {
     pub title: String,
     pub intro: String,
     pub sections: Vec<Section>,
-}
-
-/// A number with four significant digits, as C's %.4g.
-pub fn g(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let e = x.abs().log10().floor() as i32;
-    if (-4..6).contains(&e) {
-        let decimals = (3 - e).max(0) as usize;
-        let s = format!("{x:.decimals$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        }
-    } else {
-        format!("{x:.3e}")
-    }
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// Keeps at most `max` points, evenly spaced (the report stays small; shapes stay visible).
@@ -414,14 +393,6 @@ impl Report {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn four_significant_digits() {
-        assert_eq!(g(1234.567), "1235");
-        assert_eq!(g(0.012345), "0.01235");
-        assert_eq!(g(2.5e-12), "2.500e-12");
-        assert_eq!(g(1.0), "1");
-    }
 
     #[test]
     fn charts_are_svg_with_their_labels() {

@@ -4,7 +4,8 @@
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::fmu::{Fmu, InputSeries, Settings};
+use super::fmu::{Fmu, InputSeries};
+use super::settings::Settings;
 
 /// Sensor noise of SPEC's measurement (one sigma): x_rod 2e-5 m, pressures 5e3 Pa, torque 0.01 N m.
 pub const SENSOR_NOISE: &[(&str, f64)] =

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use quick_xml::events::{BytesStart, Event};
 
-use super::fmu::Settings;
+use super::settings::Settings;
 
 const START_VALUES: &str = "resources/start_values.txt";
 
