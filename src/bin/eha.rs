@@ -10,16 +10,17 @@ use serde_json::{json, Value};
 
 use eha::tools::compare::{compare, Comparison, Detail};
 use eha::tools::data::Table;
-use eha::tools::diagnosis::{diagnose, Diagnosis, Options};
+use eha::tools::diagnosis::{belongs_to, diagnose, Diagnosis, Options};
 use eha::tools::experiment::{parse_pairs, Experiment, Options as BindOptions};
 use eha::tools::fit::fit_named;
 use eha::tools::fmu::{Fmu, InputSeries};
 use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
 use eha::tools::format::{esc, g};
-use eha::tools::improve::{improve, problem_for};
+use eha::tools::improve::{improve, Setup};
 use eha::tools::pool::default_workers;
 use eha::tools::problem::{Problem, Summary};
 use eha::tools::report::Report;
+use eha::tools::sensors::SensorName;
 use eha::tools::settings::{set, set_all, Settings};
 use eha::tools::{output::Pending, synth, write_fmu};
 
@@ -61,6 +62,20 @@ struct Common {
     /// Steady-state experiments: the longest simulated time a point may take to settle, s.
     #[arg(long, default_value_t = 60.0)]
     settle_time: f64,
+    /// A known sensor parameter, NAME=VALUE (repeatable): sensor.<CH>.offset|gain|tau or
+    /// sensor.delay, @N for file N only; SI units. Over the data's `# sensor:` lines.
+    #[arg(long = "sensor", value_name = "NAME=VALUE")]
+    sensor: Vec<String>,
+    /// One instrument for every data file (default: each file has its own sensors).
+    #[arg(long)]
+    shared_sensors: bool,
+    /// A data column under its own name, FMU_NAME=COLUMN (repeatable; over `# columns:`).
+    #[arg(long = "column", value_name = "FMU_NAME=COLUMN")]
+    column: Vec<String>,
+    /// The unit of a data column, COLUMN=UNIT (repeatable; over `# units:`): bar, mbar, kPa, MPa,
+    /// psi, mm, um, mm/s, deg, rpm, l/min, kN, N m, degC, ms and the SI units.
+    #[arg(long = "unit", value_name = "COLUMN=UNIT")]
+    unit: Vec<String>,
 }
 
 #[derive(Subcommand)]
@@ -79,22 +94,28 @@ enum Command {
     Compare {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
     },
     /// Rank the candidate causes of the misfit and name the verdict.
     Diagnose {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
     },
     /// Fit the parameters of effects and plant (bounded Levenberg-Marquardt).
     Fit {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
         /// Effect to switch on; its parameters are estimated (repeatable).
         #[arg(long)]
         enable: Vec<String>,
@@ -109,8 +130,10 @@ enum Command {
     Improve {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
         #[arg(long, default_value_t = 4)]
         max_rounds: usize,
         #[arg(long, value_name = "OUT.fmu")]
@@ -185,10 +208,23 @@ fn parse_settings(info: &FmuInfo, items: &[String], flag: &str) -> Result<Settin
 struct Loaded {
     info: FmuInfo,
     base: Settings,
-    experiment: Experiment,
+    experiments: Vec<Experiment>,
 }
 
-fn load(common: &Common, data: &Path) -> Result<Loaded, String> {
+/// NAME=VALUE items of an option, as (name, value) text.
+fn option_pairs(items: &[String], flag: &str) -> Result<Vec<(String, String)>, String> {
+    items
+        .iter()
+        .map(|item| match item.split_once('=') {
+            Some((a, b)) if !a.trim().is_empty() && !b.trim().is_empty() => {
+                Ok((a.trim().to_string(), b.trim().to_string()))
+            }
+            _ => Err(format!("{flag} {item}: expected NAME=VALUE")),
+        })
+        .collect()
+}
+
+fn load(common: &Common, data: &[PathBuf]) -> Result<Loaded, String> {
     let fmu = Fmu::load(&common.fmu)?;
     let base = parse_settings(&fmu.info, &common.set, "--set")?;
     let mut sigma = Vec::new();
@@ -198,10 +234,24 @@ fn load(common: &Common, data: &Path) -> Result<Loaded, String> {
             sigma.push((name, value));
         }
     }
-    let table = Table::read(data).map_err(|e| e.to_string())?;
-    let opts = BindOptions { step: common.step, sigma, settle_time: common.settle_time };
-    let experiment = Experiment::bind(data, &table, &fmu.info, &opts).map_err(|e| e.to_string())?;
-    Ok(Loaded { info: fmu.info, base, experiment })
+    let opts = BindOptions {
+        step: common.step,
+        columns: option_pairs(&common.column, "--column")?,
+        units: option_pairs(&common.unit, "--unit")?,
+        sigma,
+        settle_time: common.settle_time,
+    };
+    let mut experiments = Vec::new();
+    for path in data {
+        let table = Table::read(path).map_err(|e| e.to_string())?;
+        experiments.push(Experiment::bind(path, &table, &fmu.info, &opts).map_err(|e| e.to_string())?);
+    }
+    Ok(Loaded { info: fmu.info, base, experiments })
+}
+
+/// The files, for titles.
+fn files_text(data: &[PathBuf]) -> String {
+    data.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", ")
 }
 
 fn summary_json(s: &Summary) -> Value {
@@ -309,27 +359,45 @@ fn run_simulate(common: &Common, input: &Path, out: &Path) -> Result<(), String>
     Ok(())
 }
 
-/// The problem for the model under `base`, its noise floor including the model's numerical error.
-fn problem_with<'a>(l: &'a Loaded, common: &'a Common, base: &Settings) -> Result<Problem<'a>, String> {
-    problem_for(&common.fmu, &l.info, &l.experiment, base, common.workers.unwrap_or_else(default_workers))
+/// What every problem of this command shares: the FMU, the data, the instruments as given.
+fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
+    let mut given_sensors = Vec::new();
+    for (name, value) in option_pairs(&common.sensor, "--sensor")? {
+        let full = if name.starts_with("sensor.") { name.clone() } else { format!("sensor.{name}") };
+        let s = SensorName::parse(&full).map_err(|e| format!("--sensor {e}"))?;
+        let v: f64 = value
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| format!("--sensor {name}={value}: not a number"))?;
+        given_sensors.push((s, v));
+    }
+    Ok(Setup {
+        fmu_path: &common.fmu,
+        info: &l.info,
+        experiments: &l.experiments,
+        workers: common.workers.unwrap_or_else(default_workers),
+        shared_sensors: common.shared_sensors,
+        given_sensors,
+    })
 }
 
 fn problem<'a>(l: &'a Loaded, common: &'a Common) -> Result<Problem<'a>, String> {
-    problem_with(l, common, &l.base)
+    setup(l, common)?.problem(&l.base, None)
 }
 
-fn run_compare(common: &Common, data: &Path) -> Result<(), String> {
+fn run_compare(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     let l = load(common, data)?;
     let p = problem(&l, common)?;
-    let c = compare(&p, &l.base)?;
+    let c = compare(&p, &l.base, &p.instruments)?;
     let mut pending = Pending::new();
     if let Some(r) = &common.report {
         let mut rep = Report {
-            title: format!("eha compare: {}", data.display()),
+            title: format!("eha compare: {}", files_text(data)),
             intro: format!("FMU {}", common.fmu.display()),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &c.prediction, None, &c)?;
+        rep.add_measurement(&l.experiments, &c.prediction, None, &c)?;
         pending.stage(r, rep.html().as_bytes())?;
     }
     pending.commit()?;
@@ -341,7 +409,17 @@ fn run_compare(common: &Common, data: &Path) -> Result<(), String> {
 }
 
 fn print_comparison(c: &Comparison) {
-    match &c.detail {
+    for (f, detail) in c.details.iter().enumerate() {
+        if c.details.len() > 1 {
+            let s = &c.summary.files[f];
+            eprintln!("file {}: {} (cost {})", f + 1, s.file, g(s.cost));
+        }
+        print_detail(c, detail);
+    }
+}
+
+fn print_detail(c: &Comparison, detail: &Detail) {
+    match detail {
         Detail::Series { regimes, worst_windows } => {
             print_summary("model vs measurement", &c.summary);
             eprintln!("error by regime (cost, 1 = noise only):");
@@ -383,8 +461,9 @@ fn print_diagnosis(d: &Diagnosis) {
     for c in d.candidates.iter().take(8) {
         let est: Vec<String> = c.estimate.iter().map(|(k, v)| format!("{k}={}", g(*v))).collect();
         eprintln!(
-            "  {:<28} cost {:<10} explained {:>5.1} %  {}  {}{}",
+            "  {:<28} {:<10} cost {:<10} explained {:>5.1} %  {}  {}{}",
             c.name,
+            belongs_to(c.kind),
             g(c.cost),
             100.0 * c.explained,
             if c.significant { "significant    " } else { "not significant" },
@@ -396,23 +475,26 @@ fn print_diagnosis(d: &Diagnosis) {
             }
         );
     }
-    eprintln!("verdict: {}", d.verdict);
+    match d.verdict_belongs_to {
+        "none" => eprintln!("verdict: none"),
+        w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
+    }
 }
 
-fn run_diagnose(common: &Common, data: &Path) -> Result<(), String> {
+fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
     let d = diagnose(&p, &Options::default(), &prog)?;
     let mut pending = Pending::new();
     if let Some(r) = &common.report {
-        let c = compare(&p, &l.base)?;
+        let c = compare(&p, &l.base, &p.instruments)?;
         let mut rep = Report {
-            title: format!("eha diagnose: {}", data.display()),
+            title: format!("eha diagnose: {}", files_text(data)),
             intro: format!("FMU {}; verdict <b>{}</b>", common.fmu.display(), d.verdict),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &d.baseline_prediction, d.verdict_prediction.as_ref(), &c)?;
+        rep.add_measurement(&l.experiments, &d.baseline_prediction, d.verdict_prediction.as_ref(), &c)?;
         rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
         if let Some(vp) = &d.verdict_prediction {
             let after = p.summary(vp);
@@ -451,7 +533,7 @@ fn booleans(info: &FmuInfo, s: &Settings) -> Vec<String> {
 
 fn run_fit(
     common: &Common,
-    data: &Path,
+    data: &[PathBuf],
     enable: &[String],
     free: &[String],
     out: Option<&Path>,
@@ -459,7 +541,7 @@ fn run_fit(
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
-    let f = fit_named(&p, &l.base, enable, free, &prog)?;
+    let f = fit_named(&p, &l.base, &p.instruments, enable, free, &prog)?;
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
@@ -468,13 +550,13 @@ fn run_fit(
         )?;
     }
     if let Some(r) = &common.report {
-        let c = compare(&p, &f.settings)?;
+        let c = compare(&p, &f.settings, &f.instruments)?;
         let mut rep = Report {
-            title: format!("eha fit: {}", data.display()),
+            title: format!("eha fit: {}", files_text(data)),
             intro: format!("FMU {}", common.fmu.display()),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &f.before_prediction, Some(&f.after_prediction), &c)?;
+        rep.add_measurement(&l.experiments, &f.before_prediction, Some(&f.after_prediction), &c)?;
         rep.add_error_fall(
             &[("before".into(), f.before.cost), ("after fit".into(), f.after.cost)],
             &channel_pairs(&f.before, &f.after),
@@ -489,14 +571,17 @@ fn run_fit(
         "noise_basis": p.noise_basis(),
         "parameters": f.parameters,
         "start_values": settings_json(&l.info, &f.settings),
+        "sensors": p.sensors_json(&f.instruments),
     });
     emit(common.json, &value);
     if !common.json {
         print_summary("before", &f.before);
         print_summary("after", &f.after);
         for v in value["parameters"].as_array().into_iter().flatten() {
+            let name = v["name"].as_str().unwrap_or("");
             eprintln!(
-                "  {} = {}  (95 %: {} .. {})",
+                "  {:<10} {} = {}  (95 %: {} .. {})",
+                if name.starts_with("sensor.") { "instrument" } else { "plant" },
                 v["name"].as_str().unwrap_or(""),
                 g(v["value"].as_f64().unwrap_or(f64::NAN)),
                 g(v["ci95"][0].as_f64().unwrap_or(f64::NAN)),
@@ -507,11 +592,15 @@ fn run_fit(
     Ok(())
 }
 
-fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Path>) -> Result<(), String> {
+fn run_improve(
+    common: &Common,
+    data: &[PathBuf],
+    max_rounds: usize,
+    out: Option<&Path>,
+) -> Result<(), String> {
     let l = load(common, data)?;
     let prog = progress();
-    let workers = common.workers.unwrap_or_else(default_workers);
-    let r = improve(&common.fmu, &l.info, &l.experiment, &l.base, workers, max_rounds, &prog)?;
+    let r = improve(&setup(&l, common)?, &l.base, max_rounds, &prog)?;
     let found = r.verdicts();
     let mut pending = Pending::new();
     if let Some(o) = out {
@@ -522,9 +611,9 @@ fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Pat
     }
     if let Some(rp) = &common.report {
         let p = problem(&l, common)?;
-        let c = compare(&p, &l.base)?;
+        let c = compare(&p, &l.base, &p.instruments)?;
         let mut rep = Report {
-            title: format!("eha improve: {}", data.display()),
+            title: format!("eha improve: {}", files_text(data)),
             intro: format!(
                 "FMU {}; effects added: {}",
                 common.fmu.display(),
@@ -532,7 +621,7 @@ fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Pat
             ),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &r.first_prediction, r.last_prediction.as_ref(), &c)?;
+        rep.add_measurement(&l.experiments, &r.first_prediction, r.last_prediction.as_ref(), &c)?;
         if let Some(d) = r.diagnoses.first() {
             rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
         }
@@ -547,12 +636,22 @@ fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Pat
         "steps": r.steps,
         "verdicts": found,
         "start_values": settings_json(&l.info, &r.settings),
+        "sensors": r.sensors_json,
     });
     emit(common.json, &value);
     if !common.json {
         for (label, cost) in &r.costs {
             eprintln!("{label:<40} cost {}", g(*cost));
         }
+        let plant: Vec<String> = r.effects.iter().chain(&r.parameters).cloned().collect();
+        eprintln!(
+            "found in the plant: {}",
+            if plant.is_empty() { "nothing".into() } else { plant.join(", ") }
+        );
+        eprintln!(
+            "found in the instruments: {}",
+            if r.sensors.is_empty() { "nothing".into() } else { r.sensors.join(", ") }
+        );
     }
     Ok(())
 }

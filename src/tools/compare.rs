@@ -5,10 +5,11 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::experiment::{Kind, Series, Steady};
+use super::experiment::{Experiment, Kind, Series, Steady};
 use super::fmu::Fmu;
 use super::metrics::{regimes, worst_windows, RegimeSignals, Window};
-use super::problem::{Prediction, Problem, Summary};
+use super::problem::{Channels, Prediction, Problem, Summary};
+use super::sensors::Instrument;
 use super::settings::Settings;
 
 #[derive(Clone, Debug, Serialize)]
@@ -40,14 +41,31 @@ pub enum Detail {
     Steady { points: Vec<PointError> },
 }
 
+/// One file's comparison, for several files.
+#[derive(Clone, Debug, Serialize)]
+pub struct FileComparison {
+    pub file: String,
+    pub cost: f64,
+    pub channels: BTreeMap<String, super::problem::ChannelFit>,
+    #[serde(flatten)]
+    pub detail: Detail,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Comparison {
     #[serde(flatten)]
     pub summary: Summary,
     pub noise: BTreeMap<String, f64>,
     pub noise_basis: BTreeMap<String, String>,
-    #[serde(flatten)]
-    pub detail: Detail,
+    /// The regimes and windows (or the points) of the one file.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub detail: Option<Detail>,
+    /// With several files: each file's errors and detail.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub per_file: Vec<FileComparison>,
+    /// Per file, what the report shows.
+    #[serde(skip)]
+    pub details: Vec<Detail>,
     #[serde(skip)]
     pub prediction: Prediction,
 }
@@ -56,27 +74,57 @@ pub struct Comparison {
 const REGIME_SIGNALS: &[&str] =
     &["v_rod", "relief_valve_A.q", "relief_valve_B.q", "check_valve_A.q", "check_valve_B.q", "p_A", "p_B"];
 
-pub fn compare(problem: &Problem, settings: &Settings) -> Result<Comparison, String> {
-    let exp = problem.experiment;
-    let (prediction, detail) = match &exp.kind {
-        Kind::Series(series) => compare_series(problem, series, settings)?,
-        Kind::Steady(steady) => {
-            let prediction = problem.predict_many(std::slice::from_ref(settings))?.remove(0)?;
-            let points = point_errors(problem, steady, &prediction);
-            (prediction, Detail::Steady { points })
-        }
+/// The model under `settings`, seen through `instruments`, against every file.
+pub fn compare(
+    problem: &Problem,
+    settings: &Settings,
+    instruments: &[Instrument],
+) -> Result<Comparison, String> {
+    let mut prediction = Prediction::new();
+    let mut details = Vec::new();
+    for (f, exp) in problem.experiments.iter().enumerate() {
+        let (channels, detail) = match &exp.kind {
+            Kind::Series(series) => compare_series(problem, f, series, settings, instruments)?,
+            Kind::Steady(steady) => {
+                let raw = problem.predict_raw_many(std::slice::from_ref(settings)).remove(0)?;
+                let channels = problem.recorded_by(&raw, instruments).swap_remove(f);
+                let points = point_errors(exp, steady, &channels);
+                (channels, Detail::Steady { points })
+            }
+        };
+        prediction.push(channels);
+        details.push(detail);
+    }
+    let summary = problem.summary(&prediction);
+    let several = problem.experiments.len() > 1;
+    let per_file = if several {
+        summary
+            .files
+            .iter()
+            .zip(&details)
+            .map(|(s, d)| FileComparison {
+                file: s.file.clone(),
+                cost: s.cost,
+                channels: s.channels.clone(),
+                detail: d.clone(),
+            })
+            .collect()
+    } else {
+        Vec::new()
     };
     Ok(Comparison {
-        summary: problem.summary(&prediction),
+        summary,
         noise: problem.noise(),
         noise_basis: problem.noise_basis(),
-        detail,
+        detail: if several { None } else { details.first().cloned() },
+        per_file,
+        details,
         prediction,
     })
 }
 
-fn point_errors(problem: &Problem, steady: &Steady, prediction: &Prediction) -> Vec<PointError> {
-    let channels = &problem.experiment.channels;
+fn point_errors(exp: &Experiment, steady: &Steady, prediction: &Channels) -> Vec<PointError> {
+    let channels = &exp.channels;
     steady
         .points
         .iter()
@@ -104,10 +152,12 @@ fn point_errors(problem: &Problem, steady: &Steady, prediction: &Prediction) -> 
 
 fn compare_series(
     problem: &Problem,
+    file: usize,
     series: &Series,
     settings: &Settings,
-) -> Result<(Prediction, Detail), String> {
-    let exp = problem.experiment;
+    instruments: &[Instrument],
+) -> Result<(Channels, Detail), String> {
+    let exp = &problem.experiments[file];
     let info = problem.info;
     let extra: Vec<(&str, u32)> = REGIME_SIGNALS
         .iter()
@@ -119,7 +169,8 @@ fn compare_series(
     let mut columns = series.at_measurement_times(&fmu.run(settings, &series.grid, &vrs)?);
     // The measured channels come first in each row; the regime signals follow.
     let extras = columns.split_off(exp.channels.len());
-    let prediction: Prediction = columns;
+    let names: Vec<String> = exp.channels.iter().map(|c| c.name.clone()).collect();
+    let prediction: Channels = instruments[file].apply(Some(&series.time), &names, &columns);
     let named = |n: &str| extra.iter().position(|(e, _)| *e == n).map(|k| extras[k].clone());
     let sum = |a: Option<Vec<f64>>, b: Option<Vec<f64>>| match (a, b) {
         (Some(a), Some(b)) => Some(a.iter().zip(&b).map(|(x, y)| x.abs() + y.abs()).collect()),
@@ -139,7 +190,13 @@ fn compare_series(
         check_flow: sum(named("check_valve_A.q"), named("check_valve_B.q")),
         max_pressure,
     };
-    let normalized = problem.normalized_residual(&prediction);
+    let normalized: Vec<Vec<f64>> = exp
+        .channels
+        .iter()
+        .zip(&prediction)
+        .zip(&problem.sigma[file])
+        .map(|((c, y), s)| c.measured.iter().zip(y).map(|(m, y)| (m - y) / s).collect())
+        .collect();
     let mut regime_errors = BTreeMap::new();
     for r in regimes(&signals) {
         let count = r.mask.iter().filter(|m| **m).count();
@@ -164,7 +221,6 @@ fn compare_series(
             RegimeError { fraction: count as f64 / series.time.len() as f64, channels, cost },
         );
     }
-    let names: Vec<String> = exp.channels.iter().map(|c| c.name.clone()).collect();
     let time = &series.time;
     let span = time[time.len() - 1] - time[0];
     let windows = worst_windows(time, &normalized, &names, (span / 40.0).clamp(0.05, 1.0), 5);

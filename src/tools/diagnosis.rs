@@ -9,12 +9,14 @@ use super::experiment::Kind;
 use super::fit::{fixed_params_of, FitResult};
 use super::fmu_info::{settings_json, value_of};
 use super::problem::{Free, Prediction, Problem, Summary};
+use super::sensors::{Instrument, Param, SensorName, Target};
 use super::settings::{set, Settings};
 use super::stats::{chi2_quantile, f_quantile};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct Candidate {
     pub name: String,
+    /// "effect" or "parameter" (the plant's), or "sensor" (the instrument's).
     pub kind: &'static str,
     pub estimate: std::collections::BTreeMap<String, f64>,
     pub cost: f64,
@@ -32,7 +34,11 @@ pub struct Diagnosis {
     pub noise_basis: std::collections::BTreeMap<String, String>,
     pub candidates: Vec<Candidate>,
     pub verdict: String,
+    /// Whose finding the verdict is: "plant", "instrument", or "none".
+    pub verdict_belongs_to: &'static str,
     pub start_values: serde_json::Map<String, serde_json::Value>,
+    /// The instruments with the verdict: every sensor parameter that is not ideal.
+    pub sensors: serde_json::Map<String, serde_json::Value>,
     #[serde(skip)]
     pub baseline_prediction: Prediction,
     #[serde(skip)]
@@ -40,6 +46,9 @@ pub struct Diagnosis {
     /// The settings of the verdict, on top of the model as it stands.
     #[serde(skip)]
     pub verdict_settings: Settings,
+    /// The instruments of the verdict (one per file).
+    #[serde(skip)]
+    pub verdict_instruments: Vec<Instrument>,
     #[serde(skip)]
     pub runs: usize,
 }
@@ -57,15 +66,87 @@ struct Cand {
 }
 
 pub struct Options {
-    /// How many of the leading candidates get a nonlinear refit.
+    /// How many of the leading plant candidates get a nonlinear refit (fewer when one already
+    /// leaves only noise).
     pub refit: usize,
     pub max_iter: usize,
+    /// How many plant parameters, best first by their linear estimate, have it checked by a run.
+    pub check_parameters: usize,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { refit: 5, max_iter: 15 }
+        Options { refit: 5, max_iter: 15, check_parameters: 8 }
     }
+}
+
+/// Whose finding a candidate of this kind is.
+pub fn belongs_to(kind: &str) -> &'static str {
+    match kind {
+        "sensor" => "instrument",
+        "none" => "none",
+        _ => "plant",
+    }
+}
+
+/// A cost at the noise floor: nothing can be told beyond it.
+const AT_FLOOR: f64 = 1.05;
+
+/// The sensor candidates: per measured channel an offset, a gain and (for time series) a lag,
+/// and (for time series) the delay; each with one parameter per file unless the sensors are
+/// shared. A sensor given (`--sensor`, `# sensor:`) or already found is not a candidate.
+fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
+    let exps = problem.experiments;
+    let series = |f: usize| matches!(exps[f].kind, Kind::Series(_));
+    let mut targets: Vec<Target> = Vec::new();
+    for e in exps {
+        for c in &e.channels {
+            for p in Param::ALL {
+                let t = Target::Channel(c.name.clone(), p);
+                if !targets.contains(&t) {
+                    targets.push(t);
+                }
+            }
+        }
+    }
+    targets.push(Target::Delay);
+    let mut cands = Vec::new();
+    for t in targets {
+        let files: Vec<usize> = (0..exps.len())
+            .filter(|&f| match &t {
+                Target::Delay => series(f),
+                Target::Channel(ch, p) => {
+                    exps[f].channels.iter().any(|c| &c.name == ch) && (*p != Param::Tau || series(f))
+                }
+            })
+            .collect();
+        if files.is_empty() {
+            continue;
+        }
+        let base = SensorName { target: t.clone(), file: None };
+        let known = problem.fixed_sensors.iter().any(|s| s.target == t)
+            || files.iter().any(|&f| problem.instruments[f].get(&t) != base.ideal());
+        if known {
+            continue;
+        }
+        let names: Vec<SensorName> = if problem.shared_sensors || exps.len() == 1 {
+            vec![base.clone()]
+        } else {
+            files.iter().map(|&f| SensorName { target: t.clone(), file: Some(f) }).collect()
+        };
+        let free: Vec<Free> = names.into_iter().map(|n| problem.free_sensor(n)).collect::<Result<_, _>>()?;
+        let start = free.iter().map(|f| f.sensor.as_ref().map_or(0.0, |s| s.ideal())).collect();
+        cands.push(Cand {
+            name: base.base(),
+            kind: "sensor",
+            on: problem.base.clone(),
+            free,
+            start,
+            probe: 0,
+            delta: 0.0,
+        });
+    }
+    Ok(cands)
 }
 
 pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
@@ -100,11 +181,20 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             delta: 0.01 * current.abs(),
         });
     }
+    let plant_count = cands.len();
+    cands.extend(sensor_candidates(problem)?);
 
-    // Baseline and one probe run per candidate.
-    progress(&format!("diagnose: baseline and {} sensitivity runs", cands.len()));
-    let mut jobs = vec![base.clone()];
-    for c in &cands {
+    // Baseline (shared with the numerical-error run when there was one) and one probe run per
+    // plant candidate; the sensor candidates act on the baseline's outputs and need no run.
+    progress(&format!(
+        "diagnose: baseline and {plant_count} sensitivity runs ({} sensor candidates need none)",
+        cands.len() - plant_count
+    ));
+    let mut jobs = Vec::new();
+    if problem.base_raw.is_none() {
+        jobs.push(base.clone());
+    }
+    for c in &cands[..plant_count] {
         let mut s = c.on.clone();
         for (k, f) in c.free.iter().enumerate() {
             let v = if k == c.probe {
@@ -120,9 +210,13 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
         jobs.push(s);
     }
-    let mut preds = problem.predict_many(&jobs)?;
+    let mut preds = problem.predict_raw_many(&jobs);
     let mut runs = jobs.len();
-    let baseline = preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?;
+    let baseline_raw = match &problem.base_raw {
+        Some(b) => b.clone(),
+        None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+    };
+    let baseline = problem.recorded(&baseline_raw);
     let r0 = problem.flat_residual(&baseline);
     let c0: f64 = r0.iter().map(|v| v * v).sum();
 
@@ -133,7 +227,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     for (c, p) in cands.iter().zip(preds) {
         match p {
             Ok(p) => {
-                let rp = problem.flat_residual(&p);
+                let rp = problem.flat_residual(&problem.recorded(&p));
                 // dy = -(dr): the change of the model output, in residual units, per unit of the parameter.
                 let s: Vec<f64> = r0.iter().zip(&rp).map(|(a, b)| (a - b) / c.delta).collect();
                 let ss: f64 = s.iter().map(|v| v * v).sum();
@@ -160,12 +254,27 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
     }
 
+    for _ in plant_count..cands.len() {
+        linear.push((0.0, f64::INFINITY));
+        linear_step.push(0.0);
+        sens.push(None);
+    }
+
     // The outputs are far from linear in an effect's magnitude (friction decides when relief
     // valves open, which moves the rod for good), so the linear estimate is checked by real runs,
-    // together with a coarse scan of magnitudes around the library's value.
+    // together with a coarse scan of magnitudes around the library's value. Of the plant
+    // parameters, the best by their linear estimate are checked.
+    let mut by_linear: Vec<usize> = (0..plant_count).filter(|&i| cands[i].kind == "parameter").collect();
+    by_linear.sort_by(|&a, &b| linear[a].1.total_cmp(&linear[b].1));
+    let checked: Vec<usize> = (0..plant_count)
+        .filter(|i| {
+            cands[*i].kind == "effect" || by_linear.iter().take(opts.check_parameters).any(|j| j == i)
+        })
+        .collect();
     let mut scan_jobs: Vec<Settings> = Vec::new();
     let mut scan_of: Vec<(usize, f64)> = Vec::new();
-    for (i, c) in cands.iter().enumerate() {
+    for &i in &checked {
+        let c = &cands[i];
         let f = &c.free[c.probe];
         let mut points = vec![linear[i].0];
         if c.kind == "effect" {
@@ -185,32 +294,64 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
     }
     progress(&format!("diagnose: {} runs to check the linear estimates", scan_jobs.len()));
-    let scanned = problem.predict_many(&scan_jobs)?;
+    let scanned = problem.predict_raw_many(&scan_jobs);
     runs += scan_jobs.len();
-    let mut best_point: Vec<(f64, f64)> = cands.iter().map(|c| (c.start[c.probe], f64::INFINITY)).collect();
+    let mut best_point: Vec<(f64, f64)> =
+        cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
+    let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
     for ((i, v), p) in scan_of.iter().zip(scanned) {
         if let Ok(p) = p {
-            let cost = problem.cost(&p);
+            let cost = problem.cost(&problem.recorded(&p));
             if cost < best_point[*i].1 {
                 best_point[*i] = (*v, cost);
+                best_raw[*i] = Some(p);
             }
         }
     }
+    // Unchecked parameters keep their linear prediction.
+    for i in 0..plant_count {
+        if !best_point[i].1.is_finite() && !checked.contains(&i) {
+            best_point[i] = linear[i];
+        }
+    }
 
-    // Nonlinear refit of the leading candidates, from their best point.
-    let mut order: Vec<usize> = (0..cands.len()).collect();
-    order.sort_by(|&a, &b| best_point[a].1.total_cmp(&best_point[b].1));
     let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
+    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run.
+    for i in plant_count..cands.len() {
+        let c = &cands[i];
+        let f = problem.fit(
+            base,
+            &problem.instruments,
+            &c.free,
+            &c.start,
+            opts.max_iter,
+            Some(baseline_raw.clone()),
+        )?;
+        // What it changes, in residual units: the change of the outputs, along its fitted step.
+        let rf = problem.flat_residual(&f.prediction);
+        sens[i] = Some(r0.iter().zip(&rf).map(|(a, b)| a - b).collect());
+        linear_step[i] = 1.0;
+        best_point[i] = (f.values[0], f.cost);
+        linear[i] = best_point[i];
+        results[i] = Some(f);
+    }
+
+    // Nonlinear refit of the leading plant candidates, best first, from their best point; none
+    // is needed once a candidate leaves only noise (nothing could then do better).
+    let mut order: Vec<usize> = (0..plant_count).collect();
+    order.sort_by(|&a, &b| best_point[a].1.total_cmp(&best_point[b].1));
     let mut extended: Vec<(usize, Vec<Free>, Vec<f64>)> = Vec::new();
+    let mut best_fitted = results.iter().flatten().map(|f| f.cost).fold(f64::INFINITY, f64::min);
     for &i in order.iter().take(opts.refit) {
         let c = &cands[i];
-        if best_point[i].1 >= c0 {
+        if best_point[i].1 >= c0 || best_fitted <= AT_FLOOR {
             continue;
         }
         progress(&format!("diagnose: refitting {}", c.name));
         let mut start = c.start.clone();
         start[c.probe] = best_point[i].0;
-        match problem.fit(&c.on, &c.free, &start, opts.max_iter) {
+        let raw = best_raw[i].take();
+        match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.max_iter, raw) {
             Ok(mut f) => {
                 runs += f.runs;
                 // The true law may differ from the library's: when much is left over, the
@@ -223,7 +364,14 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                     let mut start = f.values.clone();
                     start.extend(fixed.iter().map(|n| value_of(info, &c.on, n).unwrap_or(0.0)));
                     progress(&format!("diagnose: refitting {} with its regularising parameters", c.name));
-                    if let Ok(g) = problem.fit(&c.on, &free, &start, opts.max_iter) {
+                    if let Ok(g) = problem.fit(
+                        &c.on,
+                        &problem.instruments,
+                        &free,
+                        &start,
+                        opts.max_iter,
+                        Some(f.raw.clone()),
+                    ) {
                         runs += g.runs;
                         if g.cost < 0.9 * f.cost {
                             f = g;
@@ -231,6 +379,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                         }
                     }
                 }
+                best_fitted = best_fitted.min(f.cost);
                 results[i] = Some(f);
             }
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
@@ -241,21 +390,18 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         cands[i].start = start;
     }
     // Where no refit was made, the checked point stands in for the estimate.
-    for i in 0..cands.len() {
+    for i in 0..plant_count {
         if best_point[i].1.is_finite() {
             linear[i] = best_point[i];
         }
     }
 
     let n = r0.len();
+    let steady = problem.experiments.iter().all(|e| matches!(e.kind, Kind::Steady(_)));
     // Nothing is a cause while the model already sits at the noise floor: its cost more than 5 %
     // above it, and for steady points, whose noise is given or assumed rather than estimated and
     // few, also beyond what noise gives in 999 of 1000 cases (chi-square over the n values).
-    let above_floor = c0 > 1.05
-        && match problem.experiment.kind {
-            Kind::Series(_) => true,
-            Kind::Steady(_) => c0 * n as f64 > chi2_quantile(0.999, n as f64),
-        };
+    let above_floor = c0 > AT_FLOOR && (!steady || c0 * n as f64 > chi2_quantile(0.999, n as f64));
     let mut candidates: Vec<Candidate> = Vec::new();
     for (i, c) in cands.iter().enumerate() {
         let (values, cost, refitted) = match &results[i] {
@@ -296,20 +442,25 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     }
     // Candidate j cannot be told apart from i when j, fitted in i's place, reproduces what i
     // changes to within the noise: |d_i S_i|^2 (1 - rho_ij^2) below 25 noise variances over the
-    // N samples (the flat residual is scaled so that one sample of noise weighs 1/N).
+    // N samples (the flat residual is scaled so that one sample of noise weighs 1/N). Asked of
+    // the candidates that were fitted (the others are not in the running).
+    let norms: Vec<f64> =
+        sens.iter().map(|s| s.as_ref().map_or(0.0, |a| a.iter().map(|x| x * x).sum())).collect();
     for i in 0..cands.len() {
+        if results[i].is_none() || linear_step[i] == 0.0 {
+            continue;
+        }
         for j in 0..cands.len() {
             if i == j {
                 continue;
             }
             if let (Some(a), Some(b)) = (&sens[i], &sens[j]) {
-                let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
-                let aa: f64 = a.iter().map(|x| x * x).sum();
-                let bb: f64 = b.iter().map(|x| x * x).sum();
+                let (aa, bb) = (norms[i], norms[j]);
                 if aa > 0.0 && bb > 0.0 {
+                    let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
                     let rho2 = ab * ab / (aa * bb);
                     let unexplained = linear_step[i].powi(2) * aa * (1.0 - rho2);
-                    if unexplained * (n as f64) < 25.0 && linear_step[i] != 0.0 {
+                    if unexplained * (n as f64) < 25.0 {
                         candidates[i].confounded_with.push(cands[j].name.clone());
                     }
                 }
@@ -319,17 +470,18 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let mut idx: Vec<usize> = (0..candidates.len()).collect();
     idx.sort_by(|&a, &b| candidates[a].cost.total_cmp(&candidates[b].cost));
     let best = idx.iter().copied().find(|&i| candidates[i].significant);
-    let (verdict, verdict_settings, verdict_prediction) = match best {
+    let (verdict, kind, verdict_settings, verdict_instruments, verdict_prediction) = match best {
         Some(i) => {
-            let c = &cands[i];
-            let mut s = c.on.clone();
-            for (f, v) in c.free.iter().zip(results[i].as_ref().map(|r| r.values.clone()).unwrap_or_default())
-            {
-                s = set(&s, &f.name, v);
-            }
-            (c.name.clone(), s, results[i].as_ref().map(|r| r.prediction.clone()))
+            let f = results[i].as_ref().expect("a significant candidate was fitted");
+            (
+                cands[i].name.clone(),
+                cands[i].kind,
+                f.settings.clone(),
+                f.instruments.clone(),
+                Some(f.prediction.clone()),
+            )
         }
-        None => ("none".to_string(), base.clone(), None),
+        None => ("none".to_string(), "none", base.clone(), problem.instruments.clone(), None),
     };
     let noise = problem.noise();
     let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
@@ -339,10 +491,13 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         noise_basis: problem.noise_basis(),
         candidates: sorted,
         verdict,
+        verdict_belongs_to: belongs_to(kind),
         start_values: settings_json(info, &verdict_settings),
+        sensors: problem.sensors_json(&verdict_instruments),
         baseline_prediction: baseline,
         verdict_prediction,
         verdict_settings,
+        verdict_instruments,
         runs,
     })
 }

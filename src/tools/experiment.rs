@@ -8,8 +8,10 @@ use super::data::{DataError, Table};
 use super::fmu::{Fmu, InputSeries};
 use super::fmu_info::{FmuInfo, VarInfo, VarKind};
 use super::metrics::noise_sigma;
+use super::sensors::{Instrument, SensorName};
 use super::settings::{set, Settings};
 use super::settle::Settle;
+use super::signal::interpolate;
 
 #[derive(Clone, Debug)]
 pub struct Channel {
@@ -28,6 +30,10 @@ pub struct Experiment {
     pub file: PathBuf,
     pub channels: Vec<Channel>,
     pub kind: Kind,
+    /// The instrument as the data file states it (`# sensor:` lines; ideal otherwise).
+    pub instrument: Instrument,
+    /// The sensor parameters the file states: known, so not diagnosis candidates.
+    pub fixed_sensors: Vec<SensorName>,
 }
 
 #[derive(Clone, Debug)]
@@ -66,6 +72,10 @@ pub struct Point {
 pub struct Options {
     /// Communication step, s (None: the data's own / the FMU's default).
     pub step: Option<f64>,
+    /// Column map (`--column FMU_NAME=COLUMN`), over the data's `# columns:` comment.
+    pub columns: Vec<(String, String)>,
+    /// Units of columns (`--unit COLUMN=UNIT`), over the data's `# units:` comment.
+    pub units: Vec<(String, String)>,
     /// Sensor noise per channel, over the data's `# sigma:` comment.
     pub sigma: Vec<(String, f64)>,
     /// Longest simulated time a steady-state point may take to settle, s.
@@ -74,7 +84,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { step: None, sigma: Vec::new(), settle_time: 60.0 }
+        Options { step: None, columns: Vec::new(), units: Vec::new(), sigma: Vec::new(), settle_time: 60.0 }
     }
 }
 
@@ -87,18 +97,6 @@ pub const SETTLE_NOISE: f64 = 1e-3;
 pub const SETTLE_CHUNK: f64 = 1.0;
 /// The noise assumed for a steady-state channel without a given sigma, as a share of its span.
 pub const DEFAULT_SIGMA_SHARE: f64 = 0.005;
-
-/// Linear interpolation of (xs, ys) at x (xs increasing; clamped at the ends).
-pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    match xs.partition_point(|&v| v <= x) {
-        0 => ys[0],
-        i if i >= xs.len() => ys[xs.len() - 1],
-        i => {
-            let (x0, x1) = (xs[i - 1], xs[i]);
-            ys[i - 1] + (ys[i] - ys[i - 1]) * (x - x0) / (x1 - x0)
-        }
-    }
-}
 
 /// A `NAME=VALUE` item with the byte offset of the name, or the offset and what is wrong.
 pub type Pair = Result<(String, f64, usize), (usize, String)>;
@@ -328,6 +326,8 @@ impl Binder<'_> {
             file: self.file.to_owned(),
             channels,
             kind: Kind::Series(Series { time, grid: InputSeries { times: grid_times, names, values } }),
+            instrument: Instrument::default(),
+            fixed_sensors: Vec::new(),
         })
     }
 
@@ -407,6 +407,8 @@ impl Binder<'_> {
             file: self.file.to_owned(),
             channels,
             kind: Kind::Steady(Steady { inputs, points, settle }),
+            instrument: Instrument::default(),
+            fixed_sensors: Vec::new(),
         })
     }
 }
@@ -425,8 +427,25 @@ impl Experiment {
     /// precedes the header (then it has no time column), else a time series (then it needs one).
     /// For a time series the communication step is by default the data's own sampling interval
     /// when uniform and at most 10 ms, else 1 ms; for steady points the FMU's default step.
+    /// Columns are first renamed and converted to SI by the column map and units (`--column`,
+    /// `--unit`, `# columns:`, `# units:`); `# sensor:` lines state the instrument.
     pub fn bind(file: &Path, table: &Table, fmu: &FmuInfo, opts: &Options) -> Result<Experiment, DataError> {
+        let mapped = remap(file, table, fmu, opts)?;
+        let table = &mapped;
         let b = Binder { file, table, fmu };
+        let mut e = b.bind(opts)?;
+        (e.instrument, e.fixed_sensors) = b.sensors(&e.channels, matches!(e.kind, Kind::Series(_)))?;
+        Ok(e)
+    }
+
+    pub fn output_vrs(&self) -> Vec<u32> {
+        self.channels.iter().map(|c| c.vr).collect()
+    }
+}
+
+impl Binder<'_> {
+    fn bind(&self, opts: &Options) -> Result<Experiment, DataError> {
+        let (b, table) = (self, self.table);
         match (b.steady_marker()?, table.column("time")) {
             (None, Some(_)) => b.series(opts),
             (Some(_), None) => b.steady(opts),
@@ -447,10 +466,6 @@ impl Experiment {
                 ),
             )),
         }
-    }
-
-    pub fn output_vrs(&self) -> Vec<u32> {
-        self.channels.iter().map(|c| c.vr).collect()
     }
 }
 
@@ -497,6 +512,194 @@ impl Steady {
         }
         fmu.settle(&s, &self.inputs, &p.inputs, outputs, tolerance, &self.settle)
             .map_err(|e| format!("{}:{}:0: operating point: {e}", file.display(), p.line))
+    }
+}
+
+/// An `A=B` item with the byte offset of A, or the offset and what is wrong.
+type TextPair = Result<(String, String, usize), (usize, String)>;
+
+/// `A=B` items separated by commas, with the byte offset of each item into `text`.
+fn text_pairs(text: &str) -> Vec<TextPair> {
+    let mut out = Vec::new();
+    let mut offset = 0;
+    for item in text.split(',') {
+        let at = offset + item.len() - item.trim_start().len();
+        offset += item.len() + 1;
+        if item.trim().is_empty() {
+            continue;
+        }
+        out.push(match item.split_once('=') {
+            Some((a, b)) if !a.trim().is_empty() && !b.trim().is_empty() => {
+                Ok((a.trim().to_string(), b.trim().to_string(), at))
+            }
+            _ => Err((at, format!("\"{}\": expected NAME=VALUE", item.trim()))),
+        });
+    }
+    out
+}
+
+/// Where an item was given: a comment line of the file (line, column) or an option (0, 0).
+type Given = (String, String, usize, usize);
+
+/// The items of every `# KEY:` comment, then of the option (which wins, being last).
+fn given_items(
+    file: &Path,
+    table: &Table,
+    key: &str,
+    option: &[(String, String)],
+) -> Result<Vec<Given>, DataError> {
+    let err = |line, column, message| DataError { file: file.to_owned(), line, column, message };
+    let mut out = Vec::new();
+    for c in &table.comments {
+        let Some(rest) = c.text.strip_prefix(key) else { continue };
+        let base = c.column + key.len() + (rest.len() - rest.trim_start().len());
+        for item in text_pairs(rest.trim_start()) {
+            let (a, b, at) = item.map_err(|(at, m)| err(c.line, base + at, m))?;
+            out.push((a, b, c.line, base + at));
+        }
+    }
+    out.extend(option.iter().map(|(a, b)| (a.clone(), b.clone(), 0, 0)));
+    Ok(out)
+}
+
+/// The table as the FMU names it, in SI: columns renamed by the column map (FMU_NAME=COLUMN)
+/// and converted by their units (COLUMN=UNIT, the column by its name in the file or the FMU's).
+/// A mapped column that is missing or an unknown unit is an error where it was given.
+fn remap(file: &Path, table: &Table, fmu: &FmuInfo, opts: &Options) -> Result<Table, DataError> {
+    let err = |line, column, message| DataError { file: file.to_owned(), line, column, message };
+    let map = given_items(file, table, "columns:", &opts.columns)?;
+    let units = given_items(file, table, "units:", &opts.units)?;
+    if map.is_empty() && units.is_empty() {
+        return Ok(table.clone());
+    }
+    let mut t = table.clone();
+    let original = table.columns.clone();
+    let what = |line: usize, flag: &str| if line == 0 { format!("{flag} ") } else { String::new() };
+    for (name, column, line, col) in &map {
+        let j = original.iter().position(|c| c == column).ok_or_else(|| {
+            err(
+                *line,
+                *col,
+                format!(
+                    "{}{name}={column}: the data has no column \"{column}\" (columns: {})",
+                    what(*line, "--column"),
+                    original.join(", ")
+                ),
+            )
+        })?;
+        if let Some(k) = t.columns.iter().position(|c| c == name).filter(|&k| k != j) {
+            return Err(err(
+                *line,
+                *col,
+                format!(
+                    "{}{name}={column}: column \"{}\" is already {name}",
+                    what(*line, "--column"),
+                    original[k]
+                ),
+            ));
+        }
+        t.columns[j] = name.clone();
+    }
+    let mut converted: Vec<usize> = Vec::new();
+    for (column, unit_name, line, col) in &units {
+        let j =
+            original.iter().position(|c| c == column).or_else(|| t.columns.iter().position(|c| c == column));
+        let j = j.ok_or_else(|| {
+            err(
+                *line,
+                *col,
+                format!(
+                    "{}{column}={unit_name}: the data has no column \"{column}\" (columns: {})",
+                    what(*line, "--unit"),
+                    original.join(", ")
+                ),
+            )
+        })?;
+        let u = super::units::unit(unit_name)
+            .map_err(|m| err(*line, *col, format!("{}{column}={unit_name}: {m}", what(*line, "--unit"))))?;
+        let name = &t.columns[j];
+        let si = if name == "time" { Some("s") } else { fmu.var(name).map(|v| v.unit.as_str()) };
+        if let Some(si) = si.filter(|si| *si != u.si) {
+            return Err(err(
+                *line,
+                *col,
+                format!(
+                    "{}{column}={unit_name}: {unit_name} converts to {}, but {name} is in {si}",
+                    what(*line, "--unit"),
+                    u.si
+                ),
+            ));
+        }
+        // A later statement for the same column (the option over the comment) replaces the earlier.
+        if converted.contains(&j) {
+            for (r, row) in t.rows.iter_mut().enumerate() {
+                row[j] = table.rows[r][j];
+            }
+        }
+        for row in t.rows.iter_mut() {
+            row[j] = u.to_si(row[j]);
+        }
+        converted.push(j);
+    }
+    Ok(t)
+}
+
+impl Binder<'_> {
+    /// The instrument the file states in `# sensor: NAME=VALUE, ...` lines (NAME as
+    /// `sensor.<CH>.offset|gain|tau` or `sensor.delay`, values in SI).
+    fn sensors(
+        &self,
+        channels: &[Channel],
+        series: bool,
+    ) -> Result<(Instrument, Vec<SensorName>), DataError> {
+        let mut ins = Instrument::default();
+        let mut fixed = Vec::new();
+        for (name, value, line, col) in given_items(self.file, self.table, "sensor:", &[])? {
+            let full = if name.starts_with("sensor.") { name.clone() } else { format!("sensor.{name}") };
+            let s = SensorName::parse(&full).map_err(|m| self.err(line, col, m))?;
+            if s.file.is_some() {
+                return Err(self.err(
+                    line,
+                    col,
+                    format!("{name}: a file states its own sensors, without @N"),
+                ));
+            }
+            let v: f64 = value
+                .parse()
+                .ok()
+                .filter(|v: &f64| v.is_finite())
+                .ok_or_else(|| self.err(line, col, format!("{name}: \"{value}\" is not a number")))?;
+            let bad = match &s.target {
+                super::sensors::Target::Channel(ch, p) => {
+                    if !channels.iter().any(|c| &c.name == ch) {
+                        Some(format!(
+                            "\"{ch}\" is not a measured channel (measured: {})",
+                            channels.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+                        ))
+                    } else {
+                        match p {
+                            super::sensors::Param::Gain if v <= 0.0 => Some("a gain is > 0".to_string()),
+                            super::sensors::Param::Tau if !series => Some("steady points have no lag".into()),
+                            super::sensors::Param::Tau if !(0.0..=super::sensors::MAX_TIME).contains(&v) => {
+                                Some(format!("a lag is 0 .. {} s", super::sensors::MAX_TIME))
+                            }
+                            _ => None,
+                        }
+                    }
+                }
+                super::sensors::Target::Delay if !series => Some("steady points have no delay".into()),
+                super::sensors::Target::Delay if !(0.0..=super::sensors::MAX_TIME).contains(&v) => {
+                    Some(format!("a delay is 0 .. {} s", super::sensors::MAX_TIME))
+                }
+                _ => None,
+            };
+            if let Some(why) = bad {
+                return Err(self.err(line, col, format!("{name}={value}: {why}")));
+            }
+            ins.set(&s.target, v);
+            fixed.push(s);
+        }
+        Ok((ins, fixed))
     }
 }
 

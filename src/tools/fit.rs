@@ -2,6 +2,7 @@
 
 use super::fmu_info::{value_of, FmuInfo, VarKind};
 use super::problem::{Free, Prediction, Problem, Summary};
+use super::sensors::Instrument;
 use super::settings::{set, Settings};
 use super::stats::f_quantile;
 
@@ -9,7 +10,13 @@ use super::stats::f_quantile;
 pub struct FitResult {
     pub values: Vec<f64>,
     pub cost: f64,
+    /// What the instruments record at the fitted values.
     pub prediction: Prediction,
+    /// The plant's outputs at the fitted values (before the instruments).
+    pub raw: Prediction,
+    /// The start values and the instruments at the fitted values.
+    pub settings: Settings,
+    pub instruments: Vec<Instrument>,
     /// 95 % confidence intervals.
     pub ci95: Vec<(f64, f64)>,
     /// Runs of the FMU it took.
@@ -28,22 +35,38 @@ pub fn fixed_params_of(info: &FmuInfo, effect: &str, fitted: &[Free]) -> Vec<Str
 }
 
 impl Problem<'_> {
-    /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings`; finite-difference
-    /// Jacobians run in parallel on the FMU.
+    /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings` and
+    /// `instruments`; the finite-difference Jacobian's columns of FMU parameters run in parallel
+    /// on the FMU, those of sensor parameters need no run. `start_raw`, when given, is the plant's
+    /// output at the start (saves its run).
     pub fn fit(
         &self,
         settings: &Settings,
+        instruments: &[Instrument],
         free: &[Free],
         start: &[f64],
         max_iter: usize,
+        start_raw: Option<Prediction>,
     ) -> Result<FitResult, String> {
         let with = |x: &[f64]| {
             let mut s = settings.clone();
             for (f, v) in free.iter().zip(x) {
-                s = set(&s, &f.name, *v);
+                if f.sensor.is_none() {
+                    s = set(&s, &f.name, *v);
+                }
             }
             s
         };
+        let instruments_at = |x: &[f64]| {
+            let mut ins = instruments.to_vec();
+            for (f, v) in free.iter().zip(x) {
+                if let Some(sn) = &f.sensor {
+                    self.set_sensor(&mut ins, sn, *v);
+                }
+            }
+            ins
+        };
+        let plant_free = free.iter().any(|f| f.sensor.is_none());
         // A hair inside the bounds: FMI's min/max are inclusive, but a parameter declared > 0 is not.
         let clamp = |x: &mut [f64]| {
             for (f, v) in free.iter().zip(x.iter_mut()) {
@@ -54,9 +77,14 @@ impl Problem<'_> {
         let mut x: Vec<f64> = start.to_vec();
         clamp(&mut x);
         let mut runs = 0;
-        let first = self.predict_many(&[with(&x)])?.remove(0)?;
-        runs += 1;
-        let mut pred = first;
+        let mut raw = match start_raw {
+            Some(r) => r,
+            None => {
+                runs += 1;
+                self.predict_raw_many(&[with(&x)]).remove(0)?
+            }
+        };
+        let mut pred = self.recorded_by(&raw, &instruments_at(&x));
         let mut r = self.flat_residual(&pred);
         let mut cost: f64 = r.iter().map(|v| v * v).sum();
         let mut lambda = 1e-3;
@@ -77,21 +105,29 @@ impl Problem<'_> {
                     }
                 })
                 .collect();
-            let jobs: Vec<Settings> = (0..n)
-                .map(|i| {
+            let plant: Vec<usize> = (0..n).filter(|&i| free[i].sensor.is_none()).collect();
+            let jobs: Vec<Settings> = plant
+                .iter()
+                .map(|&i| {
                     let mut xi = x.clone();
                     xi[i] += steps[i];
                     with(&xi)
                 })
                 .collect();
-            let preds = self.predict_many(&jobs)?;
-            runs += n;
-            let jac: Vec<Vec<f64>> = preds
-                .into_iter()
-                .zip(&steps)
-                .map(|(p, h)| {
-                    let p = p?;
-                    Ok(self.flat_residual(&p).iter().zip(&r).map(|(a, b)| (a - b) / h).collect())
+            let mut plant_runs = self.predict_raw_many(&jobs).into_iter();
+            runs += jobs.len();
+            let ins_x = instruments_at(&x);
+            let jac: Vec<Vec<f64>> = (0..n)
+                .map(|i| {
+                    let mut xi = x.clone();
+                    xi[i] += steps[i];
+                    let p = if free[i].sensor.is_none() {
+                        let raw_i = plant_runs.next().expect("one run per plant column")?;
+                        self.recorded_by(&raw_i, &ins_x)
+                    } else {
+                        self.recorded_by(&raw, &instruments_at(&xi))
+                    };
+                    Ok(self.flat_residual(&p).iter().zip(&r).map(|(a, b)| (a - b) / steps[i]).collect())
                 })
                 .collect::<Result<_, String>>()?;
             // Normal equations J^T J d = -J^T r.
@@ -115,9 +151,17 @@ impl Problem<'_> {
                 let Some(d) = a.lu().solve(&(-&jtr)) else { break };
                 let mut trial: Vec<f64> = x.iter().zip(d.iter()).map(|(v, d)| v + d).collect();
                 clamp(&mut trial);
-                let p = self.predict_many(&[with(&trial)])?.remove(0);
-                runs += 1;
-                if let Ok(p) = p {
+                let trial_raw = if plant_free {
+                    runs += 1;
+                    self.predict_raw_many(&[with(&trial)]).remove(0)
+                } else {
+                    Ok(raw.clone())
+                };
+                let p = trial_raw.map(|tr| {
+                    let p = self.recorded_by(&tr, &instruments_at(&trial));
+                    (tr, p)
+                });
+                if let Ok((tr, p)) = p {
                     let rt = self.flat_residual(&p);
                     let ct: f64 = rt.iter().map(|v| v * v).sum();
                     if ct < cost {
@@ -130,6 +174,7 @@ impl Problem<'_> {
                             .fold(0.0, f64::max);
                         x = trial;
                         pred = p;
+                        raw = tr;
                         r = rt;
                         cost = ct;
                         lambda = (lambda / 5.0).max(1e-9);
@@ -161,7 +206,8 @@ impl Problem<'_> {
                 }
             }
         }
-        Ok(FitResult { values: x, cost, prediction: pred, ci95, runs })
+        let (settings, instruments) = (with(&x), instruments_at(&x));
+        Ok(FitResult { values: x, cost, prediction: pred, raw, settings, instruments, ci95, runs })
     }
 }
 
@@ -176,6 +222,7 @@ pub struct Fitted {
 /// The named effects and free parameters fitted on top of the model as it stood.
 pub struct FitOutcome {
     pub settings: Settings,
+    pub instruments: Vec<Instrument>,
     pub before: Summary,
     pub after: Summary,
     pub parameters: Vec<Fitted>,
@@ -183,11 +230,13 @@ pub struct FitOutcome {
     pub after_prediction: Prediction,
 }
 
-/// Switches the effects `enable` on and fits their parameters and the parameters `free` on top of
-/// `settings`; when much is left over, the effects' regularising parameters are freed too.
+/// Switches the effects `enable` on and fits their parameters and the parameters `free` (plant
+/// and sensor parameters) on top of `settings` and `instruments`; when much is left over, the
+/// effects' regularising parameters are freed too.
 pub fn fit_named(
     p: &Problem,
     settings: &Settings,
+    instruments: &[Instrument],
     enable: &[String],
     free: &[String],
     prog: &dyn Fn(&str),
@@ -210,12 +259,23 @@ pub fn fit_named(
     if names.is_empty() {
         return Err("nothing to fit: name effects with --enable or parameters with --free".into());
     }
-    let frees = names.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?;
-    let start: Vec<f64> = names.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)).collect();
-    let before_prediction = p.predict_many(std::slice::from_ref(settings))?.remove(0)?;
-    prog(&format!("fit: {} parameters", names.len()));
-    let mut r = p.fit(&s, &frees, &start, 25)?;
-    let mut frees = frees;
+    let mut frees: Vec<Free> = Vec::new();
+    for n in &names {
+        for f in p.frees(n)? {
+            if !frees.iter().any(|g| g.name == f.name) {
+                frees.push(f);
+            }
+        }
+    }
+    let start_of = |f: &Free, s: &Settings| match &f.sensor {
+        Some(sn) => p.sensor_value(instruments, sn),
+        None => value_of(info, s, &f.name).unwrap_or(0.0),
+    };
+    let start: Vec<f64> = frees.iter().map(|f| start_of(f, &s)).collect();
+    let before_raw = p.predict_raw_many(std::slice::from_ref(settings)).remove(0)?;
+    let before_prediction = p.recorded_by(&before_raw, instruments);
+    prog(&format!("fit: {} parameters", frees.len()));
+    let mut r = p.fit(&s, instruments, &frees, &start, 25, None)?;
     // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
     let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
     if r.cost > 2.0 && !fixed.is_empty() {
@@ -224,14 +284,11 @@ pub fn fit_named(
         let mut start = r.values.clone();
         start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
         prog(&format!("fit: freeing {} too", fixed.join(", ")));
-        let g = p.fit(&s, &wider, &start, 25)?;
+        let g = p.fit(&s, instruments, &wider, &start, 25, None)?;
         if g.cost < 0.9 * r.cost {
             r = g;
             frees = wider;
         }
-    }
-    for (f, v) in frees.iter().zip(&r.values) {
-        s = set(&s, &f.name, *v);
     }
     let parameters = frees
         .iter()
@@ -240,7 +297,8 @@ pub fn fit_named(
         .map(|((f, v), ci)| Fitted { name: f.name.clone(), value: *v, ci95: [ci.0, ci.1] })
         .collect();
     Ok(FitOutcome {
-        settings: s,
+        settings: r.settings,
+        instruments: r.instruments,
         before: p.summary(&before_prediction),
         after: p.summary(&r.prediction),
         parameters,

@@ -10,6 +10,7 @@ use super::experiment::Experiment;
 use super::fit::{fit_named, Fitted};
 use super::fmu_info::FmuInfo;
 use super::problem::{Prediction, Problem, Summary};
+use super::sensors::{Instrument, SensorName};
 use super::settings::{set_all, Settings};
 
 /// One round: its verdict, the model before it and, when something was fitted, after.
@@ -30,8 +31,12 @@ pub struct Improvement {
     pub effects: Vec<String>,
     /// The plant parameters found.
     pub parameters: Vec<String>,
+    /// The sensor parameters found (the instrument's findings).
+    pub sensors: Vec<String>,
     /// The start values at the end: the model as it stood and everything fitted.
     pub settings: Settings,
+    /// The instruments at the end, as JSON (every parameter that is not ideal).
+    pub sensors_json: serde_json::Map<String, serde_json::Value>,
     /// (label, cost) after each step, the model as it stood first.
     pub costs: Vec<(String, f64)>,
     pub first_summary: Summary,
@@ -42,50 +47,78 @@ pub struct Improvement {
 }
 
 impl Improvement {
-    /// Everything found, effects first.
+    /// Everything found, in the order found.
     pub fn verdicts(&self) -> Vec<String> {
-        self.effects.iter().chain(&self.parameters).cloned().collect()
+        self.steps.iter().filter(|s| s.verdict != "none").map(|s| s.verdict.clone()).collect()
     }
 }
 
-/// The problem of the model under `base`, its noise floor including the model's numerical error.
-pub fn problem_for<'a>(
-    fmu_path: &'a Path,
-    info: &'a FmuInfo,
-    experiment: &'a Experiment,
-    base: &Settings,
-    workers: usize,
-) -> Result<Problem<'a>, String> {
-    let mut p = Problem::new(fmu_path, info, experiment, base.clone(), workers);
-    p.include_numerical_error()?;
-    Ok(p)
+/// What every round's problem shares: the FMU, the data, and how the instruments are treated.
+pub struct Setup<'a> {
+    pub fmu_path: &'a Path,
+    pub info: &'a FmuInfo,
+    pub experiments: &'a [Experiment],
+    pub workers: usize,
+    pub shared_sensors: bool,
+    /// Sensor parameters given on the command line (over the files' own `# sensor:` lines).
+    pub given_sensors: Vec<(SensorName, f64)>,
+}
+
+impl<'a> Setup<'a> {
+    /// The problem of the model under `base` and the instruments `instruments` (None: as the
+    /// data and the command line state them), its noise floor including the model's numerical
+    /// error.
+    pub fn problem(
+        &self,
+        base: &Settings,
+        instruments: Option<&[Instrument]>,
+    ) -> Result<Problem<'a>, String> {
+        let mut p = Problem::new(self.fmu_path, self.info, self.experiments, base.clone(), self.workers);
+        p.shared_sensors = self.shared_sensors;
+        for (s, v) in &self.given_sensors {
+            let free = p.free_sensor(s.clone()).map_err(|e| format!("--sensor {e}"))?;
+            if *v < free.lo || *v > free.hi {
+                return Err(format!("--sensor {}={v}: outside [{}, {}]", s.display(), free.lo, free.hi));
+            }
+            let mut ins = std::mem::take(&mut p.instruments);
+            p.set_sensor(&mut ins, s, *v);
+            p.instruments = ins;
+            p.fixed_sensors.push(s.clone());
+        }
+        if let Some(ins) = instruments {
+            p.instruments = ins.to_vec();
+        }
+        p.include_numerical_error()?;
+        Ok(p)
+    }
 }
 
 pub fn improve(
-    fmu_path: &Path,
-    info: &FmuInfo,
-    experiment: &Experiment,
+    setup: &Setup,
     base: &Settings,
-    workers: usize,
     max_rounds: usize,
     prog: &dyn Fn(&str),
 ) -> Result<Improvement, String> {
     let mut settings = base.clone();
+    let mut instruments: Option<Vec<Instrument>> = None;
     let mut effects: Vec<String> = Vec::new();
     let mut parameters: Vec<String> = Vec::new();
+    let mut sensors: Vec<String> = Vec::new();
     let mut steps: Vec<Step> = Vec::new();
     let mut costs: Vec<(String, f64)> = Vec::new();
     let mut first: Option<(Summary, Prediction)> = None;
     let mut last_prediction = None;
     let mut last_summary = None;
     let mut diagnoses = Vec::new();
+    let mut sensors_json = serde_json::Map::new();
     for round in 1..=max_rounds.max(1) {
-        let p = problem_for(fmu_path, info, experiment, &settings, workers)?;
+        let p = setup.problem(&settings, instruments.as_deref())?;
         prog(&format!("improve: round {round}"));
         let d = diagnose(&p, &Options::default(), prog)?;
         if first.is_none() {
             first = Some((d.baseline.clone(), d.baseline_prediction.clone()));
             costs.push(("model as it stands".into(), d.baseline.cost));
+            sensors_json = p.sensors_json(&p.instruments);
         }
         let verdict = d.verdict.clone();
         let mut step = Step {
@@ -100,16 +133,18 @@ pub fn improve(
             diagnoses.push(d);
             break;
         }
-        let kind = d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect");
-        if kind == "effect" {
-            effects.push(verdict.clone());
-        } else {
-            parameters.push(verdict.clone());
+        match d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect") {
+            "effect" => effects.push(verdict.clone()),
+            "sensor" => sensors.push(verdict.clone()),
+            _ => parameters.push(verdict.clone()),
         }
         // Refit everything found so far together, from the diagnosis' estimates.
         let start = set_all(&settings, &d.verdict_settings);
-        let f = fit_named(&p, &start, &effects, &parameters, prog)?;
+        let free: Vec<String> = parameters.iter().chain(&sensors).cloned().collect();
+        let f = fit_named(&p, &start, &d.verdict_instruments, &effects, &free, prog)?;
         settings = f.settings.clone();
+        sensors_json = p.sensors_json(&f.instruments);
+        instruments = Some(f.instruments.clone());
         step.after = Some(f.after.clone());
         step.parameters = Some(f.parameters.clone());
         costs.push((format!("+ {verdict}"), f.after.cost));
@@ -123,7 +158,9 @@ pub fn improve(
         steps,
         effects,
         parameters,
+        sensors,
         settings,
+        sensors_json,
         costs,
         first_summary,
         first_prediction,

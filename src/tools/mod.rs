@@ -1,6 +1,7 @@
 //! The measurement tools around the FMU. Imports run one way, from the bottom up:
-//! format, settings -> fmu_info -> settle -> fmu -> pool -> data -> experiment -> problem ->
-//! fit -> diagnosis -> improve -> compare -> report; metrics and the file helpers beside them.
+//! format, settings, signal -> fmu_info -> settle -> fmu -> pool -> data, units, sensors ->
+//! experiment -> problem -> fit -> diagnosis -> improve -> compare -> report; metrics, stats and
+//! the file helpers beside them.
 
 pub mod build_fmu;
 pub mod compare;
@@ -17,8 +18,11 @@ pub mod output;
 pub mod pool;
 pub mod problem;
 pub mod report;
+pub mod sensors;
 pub mod settings;
 pub mod settle;
+pub mod signal;
 pub mod stats;
 pub mod synth;
+pub mod units;
 pub mod write_fmu;

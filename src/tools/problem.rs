@@ -1,6 +1,8 @@
-//! The least-squares problem every tool works on: the model as it stands, the data it is
-//! compared with, the noise floor, and the weighted residual whose squared norm is the cost.
+//! The least-squares problem every tool works on: the model as it stands (the plant's start values
+//! and the instruments of each file), the measurements it is compared with (one or several files),
+//! the noise floor, and the weighted residual whose squared norm is the cost.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use serde::Serialize;
@@ -9,29 +11,42 @@ use super::experiment::{Experiment, Kind};
 use super::fmu_info::{value_of, FmuInfo, VarInfo};
 use super::metrics::{channel_stats, correlation_time};
 use super::pool::Pool;
+use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
 use super::settings::Settings;
 
 /// The model as it stands and the data it is compared with.
 pub struct Problem<'a> {
     pub fmu_path: &'a Path,
     pub info: &'a FmuInfo,
-    pub experiment: &'a Experiment,
+    pub experiments: &'a [Experiment],
     /// Start values the model as it stands has (`--set`, and effects added so far).
     pub base: Settings,
-    /// Noise sigma per channel: the sensor's (estimated from the data, given or assumed) and,
-    /// after `include_numerical_error`, the model's numerical error.
-    pub sigma: Vec<f64>,
+    /// The instruments as they stand, one per file: given in the data (`# sensor:`), by
+    /// `--sensor`, or found so far.
+    pub instruments: Vec<Instrument>,
+    /// One instrument for every file (`--shared-sensors`): a sensor parameter is then one value.
+    pub shared_sensors: bool,
+    /// Noise sigma per file and channel: the sensor's (estimated from the data, given or assumed)
+    /// and, after `include_numerical_error`, the model's numerical error.
+    pub sigma: Vec<Vec<f64>>,
+    /// Sensor parameters that were given (`--sensor`, `# sensor:`): known, so not candidates.
+    pub fixed_sensors: Vec<SensorName>,
+    /// The plant's outputs of the model as it stands, once run.
+    pub base_raw: Option<Prediction>,
     pub workers: usize,
     /// Loaded FMUs, one per worker, started at the first run.
     pool: std::sync::OnceLock<Pool<Job>>,
 }
 
-/// A pool job: start values, the tolerance (None: the FMU's own), and the operating point (steady
-/// experiments run one job per point).
-type Job = (Settings, Option<f64>, usize);
+/// A pool job: start values, the tolerance (None: the FMU's own), the file and the operating
+/// point (steady experiments run one job per point).
+type Job = (Settings, Option<f64>, usize, usize);
 
-/// Outputs of one run at the measurement times, per channel.
-pub type Prediction = Vec<Vec<f64>>;
+/// One file's values per channel at its measurement times (or operating points).
+pub type Channels = Vec<Vec<f64>>;
+
+/// Outputs of one run, per file.
+pub type Prediction = Vec<Channels>;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct ChannelFit {
@@ -41,182 +56,288 @@ pub struct ChannelFit {
     pub bias: f64,
 }
 
+/// One file's errors.
+#[derive(Clone, Debug, Serialize)]
+pub struct FileSummary {
+    pub file: String,
+    pub cost: f64,
+    pub channels: BTreeMap<String, ChannelFit>,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
     pub cost: f64,
-    pub channels: std::collections::BTreeMap<String, ChannelFit>,
+    /// Per channel; with several files the names carry the file, `CH@N`.
+    pub channels: BTreeMap<String, ChannelFit>,
+    /// Per file (one entry for one file).
+    pub files: Vec<FileSummary>,
 }
 
-/// A parameter to estimate, with its bounds and the scale of its steps.
+/// A parameter to estimate, with its bounds and the scale of its steps: an FMU parameter, or a
+/// sensor parameter (which needs no FMU run).
 #[derive(Clone, Debug)]
 pub struct Free {
     pub name: String,
     pub lo: f64,
     pub hi: f64,
     pub scale: f64,
+    pub sensor: Option<SensorName>,
 }
 
 impl Problem<'_> {
     pub fn new<'a>(
         fmu_path: &'a Path,
         info: &'a FmuInfo,
-        experiment: &'a Experiment,
+        experiments: &'a [Experiment],
         base: Settings,
         workers: usize,
     ) -> Problem<'a> {
         // The floor: noise-free data must not make the model's own numerical error (rtol 1e-6)
         // look like a misfit, so sigma is at least 1e-6 of the channel's range.
-        let sigma = experiment
-            .channels
+        let sigma = experiments
             .iter()
-            .map(|c| {
-                let lo = c.measured.iter().cloned().fold(f64::INFINITY, f64::min);
-                let hi = c.measured.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-                c.sigma.max(1e-6 * (hi - lo)).max(1e-300)
+            .map(|e| {
+                e.channels
+                    .iter()
+                    .map(|c| {
+                        let (lo, hi) = span(&c.measured);
+                        c.sigma.max(1e-6 * (hi - lo)).max(1e-300)
+                    })
+                    .collect()
             })
             .collect();
-        Problem { fmu_path, info, experiment, base, sigma, workers, pool: std::sync::OnceLock::new() }
+        let instruments = experiments.iter().map(|e| e.instrument.clone()).collect();
+        Problem {
+            fmu_path,
+            info,
+            experiments,
+            base,
+            instruments,
+            shared_sensors: false,
+            sigma,
+            fixed_sensors: experiments.iter().flat_map(|e| e.fixed_sensors.clone()).collect(),
+            base_raw: None,
+            workers,
+            pool: std::sync::OnceLock::new(),
+        }
     }
 
     /// Adds the model's own numerical error to the noise floor: the RMS difference, per channel,
     /// between a run at the FMU's tolerance and one at 1e-9. Without it, data with little noise
-    /// (or none) would make integration error look like a missing effect.
-    pub fn include_numerical_error(&mut self) -> Result<(), String> {
+    /// (or none) would make integration error look like a missing effect. Returns the run at the
+    /// FMU's tolerance (the plant's outputs, before the instruments).
+    pub fn include_numerical_error(&mut self) -> Result<Prediction, String> {
         let jobs = [(self.base.clone(), None), (self.base.clone(), Some(1e-9))];
         let mut runs = self.predict_with(&jobs).into_iter();
         let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
-        for ((s, ya), yb) in self.sigma.iter_mut().zip(&a).zip(&b) {
-            let num = (ya.iter().zip(yb).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / ya.len() as f64).sqrt();
-            *s = (*s * *s + num * num).sqrt();
+        for ((sig, fa), fb) in self.sigma.iter_mut().zip(&a).zip(&b) {
+            for ((s, ya), yb) in sig.iter_mut().zip(fa).zip(fb) {
+                let num =
+                    (ya.iter().zip(yb).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / ya.len() as f64).sqrt();
+                *s = (*s * *s + num * num).sqrt();
+            }
         }
-        Ok(())
+        self.base_raw = Some(a.clone());
+        Ok(a)
     }
 
     fn pool(&self) -> &Pool<Job> {
         self.pool.get_or_init(|| {
-            let outputs = self.experiment.output_vrs();
-            match &self.experiment.kind {
-                Kind::Series(series) => {
-                    let grid = series.grid.clone();
-                    Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, _): Job| {
-                        fmu.run_with_tolerance(&s, &grid, &outputs, tol)
-                    })
+            let files: Vec<(Vec<u32>, Kind, std::path::PathBuf)> =
+                self.experiments.iter().map(|e| (e.output_vrs(), e.kind.clone(), e.file.clone())).collect();
+            Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, f, k): Job| {
+                let (outputs, kind, file) = &files[f];
+                match kind {
+                    Kind::Series(series) => fmu.run_with_tolerance(&s, &series.grid, outputs, tol),
+                    Kind::Steady(steady) => steady.run_point(fmu, file, k, &s, outputs, tol).map(|y| vec![y]),
                 }
-                Kind::Steady(steady) => {
-                    let (steady, file) = (steady.clone(), self.experiment.file.clone());
-                    Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, k): Job| {
-                        steady.run_point(fmu, &file, k, &s, &outputs, tol).map(|y| vec![y])
-                    })
-                }
-            }
+            })
         })
     }
 
-    /// Runs many settings in parallel; a failed run yields an Err in its place.
-    pub fn predict_many(&self, jobs: &[Settings]) -> Result<Vec<Result<Prediction, String>>, String> {
+    /// The plant's outputs (before the instruments) for many settings, in parallel; a failed run
+    /// yields an Err in its place.
+    pub fn predict_raw_many(&self, jobs: &[Settings]) -> Vec<Result<Prediction, String>> {
         let jobs: Vec<(Settings, Option<f64>)> = jobs.iter().map(|s| (s.clone(), None)).collect();
-        Ok(self.predict_with(&jobs))
+        self.predict_with(&jobs)
     }
 
-    /// Runs (start values, tolerance) jobs in parallel: a time series as one run each, steady
-    /// points as one run per point (a job fails with its first failed point).
+    /// What the instruments as they stand record, for many settings, in parallel.
+    pub fn predict_many(&self, jobs: &[Settings]) -> Result<Vec<Result<Prediction, String>>, String> {
+        Ok(self.predict_raw_many(jobs).into_iter().map(|r| r.map(|raw| self.recorded(&raw))).collect())
+    }
+
+    /// What the instruments as they stand record of the plant's outputs `raw`.
+    pub fn recorded(&self, raw: &Prediction) -> Prediction {
+        self.recorded_by(raw, &self.instruments)
+    }
+
+    /// What the instruments `instruments` (one per file) record of the plant's outputs `raw`.
+    pub fn recorded_by(&self, raw: &Prediction, instruments: &[Instrument]) -> Prediction {
+        self.experiments
+            .iter()
+            .zip(raw)
+            .zip(instruments)
+            .map(|((e, r), ins)| {
+                let names: Vec<String> = e.channels.iter().map(|c| c.name.clone()).collect();
+                let time = match &e.kind {
+                    Kind::Series(s) => Some(s.time.as_slice()),
+                    Kind::Steady(_) => None,
+                };
+                ins.apply(time, &names, r)
+            })
+            .collect()
+    }
+
+    /// Runs (start values, tolerance) jobs in parallel, every file: a time series as one run
+    /// each, steady points as one run per point (a job fails with its first failed point).
     fn predict_with(&self, jobs: &[(Settings, Option<f64>)]) -> Vec<Result<Prediction, String>> {
-        match &self.experiment.kind {
-            Kind::Series(series) => {
-                let runs = self.pool().run(jobs.iter().map(|(s, t)| (s.clone(), *t, 0)).collect());
-                runs.into_iter().map(|r| r.map(|grid| series.at_measurement_times(&grid))).collect()
-            }
-            Kind::Steady(steady) => {
-                let n = steady.points.len();
-                let runs = self
-                    .pool()
-                    .run(jobs.iter().flat_map(|(s, t)| (0..n).map(move |k| (s.clone(), *t, k))).collect());
-                let mut runs = runs.into_iter();
-                (0..jobs.len())
-                    .map(|_| {
-                        // Every point's result is taken before the first error is returned.
-                        let rows: Vec<Result<Vec<f64>, String>> =
-                            runs.by_ref().take(n).map(|r| r.map(|mut y| y.remove(0))).collect();
-                        let rows: Vec<Vec<f64>> = rows.into_iter().collect::<Result<_, _>>()?;
-                        Ok((0..self.experiment.channels.len())
-                            .map(|c| rows.iter().map(|y| y[c]).collect())
-                            .collect())
-                    })
-                    .collect()
+        let mut pool_jobs = Vec::new();
+        for (s, t) in jobs {
+            for (f, e) in self.experiments.iter().enumerate() {
+                let points = match &e.kind {
+                    Kind::Series(_) => 1,
+                    Kind::Steady(st) => st.points.len(),
+                };
+                pool_jobs.extend((0..points).map(|k| (s.clone(), *t, f, k)));
             }
         }
+        let mut runs = self.pool().run(pool_jobs).into_iter();
+        (0..jobs.len())
+            .map(|_| {
+                // Every file's and point's result is taken before the first error is returned.
+                let files: Vec<Result<Channels, String>> = self
+                    .experiments
+                    .iter()
+                    .map(|e| match &e.kind {
+                        Kind::Series(series) => runs
+                            .next()
+                            .expect("one run per file")
+                            .map(|grid| series.at_measurement_times(&grid)),
+                        Kind::Steady(steady) => {
+                            let n = steady.points.len();
+                            let rows: Vec<Result<Vec<f64>, String>> =
+                                runs.by_ref().take(n).map(|r| r.map(|mut y| y.remove(0))).collect();
+                            let rows: Vec<Vec<f64>> = rows.into_iter().collect::<Result<_, _>>()?;
+                            Ok((0..e.channels.len()).map(|c| rows.iter().map(|y| y[c]).collect()).collect())
+                        }
+                    })
+                    .collect();
+                files.into_iter().collect()
+            })
+            .collect()
     }
 
     /// Samples per independent piece of information in the residual of `p`: its correlation time
     /// averaged over the channels for a time series; 1 for steady points, which are independent.
     pub fn correlation_time(&self, p: &Prediction) -> f64 {
-        match self.experiment.kind {
-            Kind::Series(_) => {
-                self.normalized_residual(p).iter().map(|c| correlation_time(c)).sum::<f64>()
-                    / self.experiment.channels.len() as f64
+        let r = self.normalized_residual(p);
+        let mut taus = Vec::new();
+        for (e, rf) in self.experiments.iter().zip(&r) {
+            for c in rf {
+                taus.push(match e.kind {
+                    Kind::Series(_) => correlation_time(c),
+                    Kind::Steady(_) => 1.0,
+                });
             }
-            Kind::Steady(_) => 1.0,
         }
+        taus.iter().sum::<f64>() / taus.len() as f64
     }
 
-    /// The noise sigma per channel, by name.
-    pub fn noise(&self) -> std::collections::BTreeMap<String, f64> {
-        self.experiment.channels.iter().zip(&self.sigma).map(|(c, s)| (c.name.clone(), *s)).collect()
-    }
-
-    /// Where each channel's sensor noise comes from.
-    pub fn noise_basis(&self) -> std::collections::BTreeMap<String, String> {
-        self.experiment.channels.iter().map(|c| (c.name.clone(), c.sigma_basis.clone())).collect()
-    }
-
-    /// Residuals over the noise, per channel.
-    pub fn normalized_residual(&self, p: &Prediction) -> Vec<Vec<f64>> {
-        self.experiment
-            .channels
+    /// Each measured series' name: the channel's, with `@N` for file N when there are several.
+    pub fn series_names(&self) -> Vec<Vec<String>> {
+        let several = self.experiments.len() > 1;
+        self.experiments
             .iter()
-            .zip(p)
-            .zip(&self.sigma)
-            .map(|((c, y), s)| c.measured.iter().zip(y).map(|(m, y)| (m - y) / s).collect())
+            .enumerate()
+            .map(|(f, e)| {
+                e.channels
+                    .iter()
+                    .map(|c| if several { format!("{}@{}", c.name, f + 1) } else { c.name.clone() })
+                    .collect()
+            })
             .collect()
     }
 
-    /// Mean squared normalized residual, averaged over channels: about 1 when only noise is left.
+    /// The noise sigma per series, by name.
+    pub fn noise(&self) -> BTreeMap<String, f64> {
+        self.series_names().into_iter().flatten().zip(self.sigma.iter().flatten().copied()).collect()
+    }
+
+    /// Where each series' sensor noise comes from.
+    pub fn noise_basis(&self) -> BTreeMap<String, String> {
+        self.series_names()
+            .into_iter()
+            .flatten()
+            .zip(self.experiments.iter().flat_map(|e| e.channels.iter().map(|c| c.sigma_basis.clone())))
+            .collect()
+    }
+
+    /// Residuals over the noise, per file and channel.
+    pub fn normalized_residual(&self, p: &Prediction) -> Vec<Vec<Vec<f64>>> {
+        self.experiments
+            .iter()
+            .zip(p)
+            .zip(&self.sigma)
+            .map(|((e, pf), sf)| {
+                e.channels
+                    .iter()
+                    .zip(pf)
+                    .zip(sf)
+                    .map(|((c, y), s)| c.measured.iter().zip(y).map(|(m, y)| (m - y) / s).collect())
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Mean squared normalized residual, averaged over the series (every channel of every file):
+    /// about 1 when only noise is left.
     pub fn cost(&self, p: &Prediction) -> f64 {
         let r = self.normalized_residual(p);
-        r.iter().map(|c| c.iter().map(|v| v * v).sum::<f64>() / c.len() as f64).sum::<f64>() / r.len() as f64
+        let per: Vec<f64> =
+            r.iter().flatten().map(|c| c.iter().map(|v| v * v).sum::<f64>() / c.len() as f64).collect();
+        per.iter().sum::<f64>() / per.len() as f64
     }
 
     /// The weighted residual as one vector whose squared norm is the cost.
     pub fn flat_residual(&self, p: &Prediction) -> Vec<f64> {
         let r = self.normalized_residual(p);
-        let nch = r.len() as f64;
+        let series = r.iter().map(Vec::len).sum::<usize>() as f64;
         r.iter()
+            .flatten()
             .flat_map(|c| {
-                let w = 1.0 / (c.len() as f64 * nch).sqrt();
+                let w = 1.0 / (c.len() as f64 * series).sqrt();
                 c.iter().map(move |v| v * w).collect::<Vec<_>>()
             })
             .collect()
     }
 
     pub fn summary(&self, p: &Prediction) -> Summary {
-        let channels = self
-            .experiment
-            .channels
-            .iter()
-            .zip(p)
-            .map(|(c, y)| {
-                let s = channel_stats(&c.measured, y);
-                (
-                    c.name.clone(),
-                    ChannelFit { rmse: s.rmse, nrmse: s.nrmse, max_error: s.max_error, bias: s.bias },
-                )
-            })
-            .collect();
-        Summary { cost: self.cost(p), channels }
+        let names = self.series_names();
+        let mut channels = BTreeMap::new();
+        let mut files = Vec::new();
+        for (((e, pf), sf), nf) in self.experiments.iter().zip(p).zip(&self.sigma).zip(&names) {
+            let mut own = BTreeMap::new();
+            let mut cost = 0.0;
+            for (((c, y), s), n) in e.channels.iter().zip(pf).zip(sf).zip(nf) {
+                let st = channel_stats(&c.measured, y);
+                let fit =
+                    ChannelFit { rmse: st.rmse, nrmse: st.nrmse, max_error: st.max_error, bias: st.bias };
+                cost += (st.rmse / s).powi(2) / e.channels.len() as f64;
+                own.insert(c.name.clone(), fit.clone());
+                channels.insert(n.clone(), fit);
+            }
+            files.push(FileSummary { file: e.file.display().to_string(), cost, channels: own });
+        }
+        Summary { cost: self.cost(p), channels, files }
     }
 
-    /// The free parameter `name` with bounds from the FMU and a step scale.
+    /// The free parameter `name` with bounds and a step scale: an FMU parameter, or a sensor
+    /// parameter of one file (`@N`) or of every file.
     pub fn free(&self, name: &str) -> Result<Free, String> {
+        if name.starts_with("sensor.") {
+            return self.free_sensor(SensorName::parse(name)?);
+        }
         let v: &VarInfo =
             self.info.var(name).ok_or_else(|| format!("--free {name}: no such parameter in the FMU"))?;
         if v.causality != "parameter" {
@@ -233,6 +354,104 @@ impl Problem<'_> {
             lo: v.min.unwrap_or(f64::NEG_INFINITY),
             hi: v.max.unwrap_or(f64::INFINITY),
             scale,
+            sensor: None,
         })
     }
+
+    /// The parameters `name` frees: one, or for a sensor parameter named without a file, one per
+    /// file (unless the sensors are shared).
+    pub fn frees(&self, name: &str) -> Result<Vec<Free>, String> {
+        if !name.starts_with("sensor.") {
+            return Ok(vec![self.free(name)?]);
+        }
+        let s = SensorName::parse(name).map_err(|e| format!("--free {e}"))?;
+        if s.file.is_some() || self.shared_sensors || self.experiments.len() == 1 {
+            return Ok(vec![self.free_sensor(s)?]);
+        }
+        (0..self.experiments.len())
+            .map(|f| self.free_sensor(SensorName { file: Some(f), ..s.clone() }))
+            .collect()
+    }
+
+    /// A sensor parameter: its bounds, and the scale of its steps from the channel's noise.
+    pub fn free_sensor(&self, s: SensorName) -> Result<Free, String> {
+        let name = s.display();
+        let files: Vec<usize> = match s.file {
+            Some(f) if f >= self.experiments.len() => {
+                return Err(format!("{name}: there are {} data files", self.experiments.len()))
+            }
+            Some(f) => vec![f],
+            None => (0..self.experiments.len()).collect(),
+        };
+        let (lo, hi, scale) = match &s.target {
+            Target::Delay => {
+                if files.iter().any(|&f| matches!(self.experiments[f].kind, Kind::Steady(_))) {
+                    return Err(format!("{name}: steady-state points have no delay"));
+                }
+                (0.0, MAX_TIME, 1e-3)
+            }
+            Target::Channel(ch, p) => {
+                let mut range: f64 = 0.0;
+                let mut sigma = f64::INFINITY;
+                for &f in &files {
+                    let e = &self.experiments[f];
+                    let c = e.channels.iter().position(|c| &c.name == ch).ok_or_else(|| {
+                        format!(
+                            "{name}: \"{ch}\" is not a measured channel (measured: {})",
+                            e.channels.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+                        )
+                    })?;
+                    let (lo, hi) = span(&e.channels[c].measured);
+                    range = range.max(hi - lo).max(lo.abs()).max(hi.abs());
+                    sigma = sigma.min(self.sigma[f][c]);
+                    if *p == Param::Tau && matches!(e.kind, Kind::Steady(_)) {
+                        return Err(format!("{name}: steady-state points have no lag"));
+                    }
+                }
+                match p {
+                    Param::Offset => (-range.max(sigma), range.max(sigma), 10.0 * sigma),
+                    Param::Gain => (0.5, 2.0, 0.01),
+                    Param::Tau => (0.0, MAX_TIME, 1e-3),
+                }
+            }
+        };
+        Ok(Free { name, lo, hi, scale, sensor: Some(s) })
+    }
+
+    /// The sensor parameter's value in `instruments` (of its file; of the first for every file).
+    pub fn sensor_value(&self, instruments: &[Instrument], s: &SensorName) -> f64 {
+        instruments[s.file.unwrap_or(0)].get(&s.target)
+    }
+
+    /// `instruments` with the sensor parameter set (in its file, or in every file).
+    pub fn set_sensor(&self, instruments: &mut [Instrument], s: &SensorName, v: f64) {
+        match s.file {
+            Some(f) => instruments[f].set(&s.target, v),
+            None => instruments.iter_mut().for_each(|i| i.set(&s.target, v)),
+        }
+    }
+
+    /// The instruments as JSON: every parameter that is not an ideal instrument's, by name (with
+    /// `@N` when there are several files and their sensors are not shared).
+    pub fn sensors_json(&self, instruments: &[Instrument]) -> serde_json::Map<String, serde_json::Value> {
+        let mut m = serde_json::Map::new();
+        let per_file = self.experiments.len() > 1 && !self.shared_sensors;
+        for (f, ins) in instruments.iter().enumerate() {
+            if f > 0 && !per_file {
+                break;
+            }
+            for (t, v) in ins.non_ideal() {
+                let name = SensorName { target: t, file: per_file.then_some(f) }.display();
+                m.insert(name, serde_json::json!(v));
+            }
+        }
+        m
+    }
+}
+
+/// (min, max) of the values.
+pub fn span(v: &[f64]) -> (f64, f64) {
+    let lo = v.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi)
 }

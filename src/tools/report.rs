@@ -7,12 +7,12 @@ use std::fmt::Write as _;
 
 use plotters::prelude::*;
 
-use super::compare::{Comparison, Detail, RegimeError};
-use super::diagnosis::Candidate;
+use super::compare::{Comparison, Detail, PointError, RegimeError};
+use super::diagnosis::{belongs_to, Candidate};
 use super::experiment::{Experiment, Kind};
 use super::format::{esc, g};
 use super::metrics::Window;
-use super::problem::Prediction;
+use super::problem::{Channels, Prediction};
 
 pub struct Section {
     pub heading: String,
@@ -181,9 +181,10 @@ impl Report {
     pub fn add_traces(
         &mut self,
         exp: &Experiment,
-        before: &Prediction,
-        after: Option<&Prediction>,
+        before: &Channels,
+        after: Option<&Channels>,
         windows: &[Window],
+        suffix: &str,
     ) -> Result<(), String> {
         let Kind::Series(series) = &exp.kind else { return Ok(()) };
         let time = &series.time;
@@ -226,8 +227,8 @@ impl Report {
             );
         }
         table += "</table>";
-        self.section("Measured and model", html);
-        self.section("Where it fails: the windows with the largest residual", table);
+        self.section(&format!("Measured and model{suffix}"), html);
+        self.section(&format!("Where it fails: the windows with the largest residual{suffix}"), table);
         Ok(())
     }
 
@@ -235,11 +236,11 @@ impl Report {
     pub fn add_points(
         &mut self,
         exp: &Experiment,
-        before: &Prediction,
-        after: Option<&Prediction>,
-        c: &Comparison,
+        before: &Channels,
+        after: Option<&Channels>,
+        points: &[PointError],
+        suffix: &str,
     ) {
-        let Detail::Steady { points } = &c.detail else { return };
         let mut html = String::new();
         for (j, ch) in exp.channels.iter().enumerate() {
             let _ = write!(
@@ -265,31 +266,42 @@ impl Report {
             }
             html += "</table>";
         }
-        self.section("Measured and model at the steady-state points", html);
+        self.section(&format!("Measured and model at the steady-state points{suffix}"), html);
     }
 
-    /// The measurement against the model: traces, residual windows and regimes for a time series,
-    /// the point tables for steady-state points.
+    /// The measurements against the model: traces, residual windows and regimes for a time
+    /// series, the point tables for steady-state points; a section of each per file (the file
+    /// named in the heading when there are several).
     pub fn add_measurement(
         &mut self,
-        exp: &Experiment,
+        exps: &[Experiment],
         before: &Prediction,
         after: Option<&Prediction>,
         c: &Comparison,
     ) -> Result<(), String> {
-        match &c.detail {
-            Detail::Series { regimes, worst_windows } => {
-                self.add_traces(exp, before, after, worst_windows)?;
-                self.add_regimes(regimes)
-            }
-            Detail::Steady { .. } => {
-                self.add_points(exp, before, after, c);
-                Ok(())
+        for (f, (exp, detail)) in exps.iter().zip(&c.details).enumerate() {
+            let suffix = if exps.len() > 1 {
+                format!(" (file {}: {})", f + 1, exp.file.display())
+            } else {
+                String::new()
+            };
+            let (b, a) = (&before[f], after.map(|a| &a[f]));
+            match detail {
+                Detail::Series { regimes, worst_windows } => {
+                    self.add_traces(exp, b, a, worst_windows, &suffix)?;
+                    self.add_regimes(regimes, &suffix)?;
+                }
+                Detail::Steady { points } => self.add_points(exp, b, a, points, &suffix),
             }
         }
+        Ok(())
     }
 
-    pub fn add_regimes(&mut self, regimes: &BTreeMap<String, RegimeError>) -> Result<(), String> {
+    pub fn add_regimes(
+        &mut self,
+        regimes: &BTreeMap<String, RegimeError>,
+        suffix: &str,
+    ) -> Result<(), String> {
         let channels: Vec<String> =
             regimes.values().next().map(|r| r.channels.keys().cloned().collect()).unwrap_or_default();
         let mut t = String::from("<table><tr><th>regime</th><th>share</th><th>cost (1 = noise)</th>");
@@ -313,7 +325,7 @@ impl Report {
         t += "</table>";
         let bars: Vec<(String, f64)> = regimes.iter().map(|(n, r)| (n.clone(), r.cost)).collect();
         t += &bar_chart("error by regime (mean squared residual / noise variance, log scale)", &bars, true)?;
-        self.section("Error by operating regime", t);
+        self.section(&format!("Error by operating regime{suffix}"), t);
         Ok(())
     }
 
@@ -324,8 +336,12 @@ impl Report {
         baseline_cost: f64,
     ) -> Result<(), String> {
         let mut t = format!(
-            "<p>Verdict: <b class=\"verdict\">{}</b> (baseline cost {}; 1 = noise only).</p><table><tr><th>rank</th><th>candidate</th><th>kind</th><th>estimate</th><th>cost</th><th>explained</th><th>significant</th><th>cannot be told apart from</th></tr>",
+            "<p>Verdict: <b class=\"verdict\">{}</b>{} (baseline cost {}; 1 = noise only).</p><table><tr><th>rank</th><th>candidate</th><th>kind</th><th>estimate</th><th>cost</th><th>explained</th><th>significant</th><th>cannot be told apart from</th><th>belongs to</th></tr>",
             esc(verdict),
+            match candidates.iter().find(|c| c.name == verdict).map(|c| belongs_to(c.kind)) {
+                Some(w) => format!(", a finding of the {w}"),
+                None => String::new(),
+            },
             g(baseline_cost)
         );
         for (i, c) in candidates.iter().enumerate() {
@@ -333,7 +349,7 @@ impl Report {
                 c.estimate.iter().map(|(k, v)| format!("{} = {}", esc(k), g(*v))).collect();
             let _ = write!(
                 t,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{}</td></tr>",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 i + 1,
                 esc(&c.name),
                 c.kind,
@@ -341,7 +357,8 @@ impl Report {
                 g(c.cost),
                 100.0 * c.explained,
                 if c.significant { "yes" } else { "no" },
-                esc(&c.confounded_with.join(", "))
+                esc(&c.confounded_with.join(", ")),
+                belongs_to(c.kind)
             );
         }
         t += "</table>";
