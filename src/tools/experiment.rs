@@ -88,6 +88,9 @@ impl Default for Options {
     }
 }
 
+/// The basis of a sigma that is estimated from the data (not given, not assumed).
+pub const ESTIMATED: &str = "estimated from the data (MAD of second differences)";
+
 /// The comment that marks a steady-state experiment.
 pub const STEADY_MARKER: &str = "experiment: steady";
 /// Settling: a chunk must change every output by less than this share of its largest measured
@@ -301,8 +304,8 @@ impl Binder<'_> {
                 ));
             }
         }
-        let estimated =
-            |m: &[f64], _| Ok((noise_sigma(m), "estimated from the data (MAD of second differences)".into()));
+        // A first figure: the problem replaces it by a noise model of the residual (noise_model).
+        let estimated = |m: &[f64], _| Ok((noise_sigma(m), ESTIMATED.to_string()));
         let channels = self.channels(&opts.sigma, &estimated)?;
         let (t0, t_end) = (time[0], time[time.len() - 1]);
         let dts: Vec<f64> = time.windows(2).map(|w| w[1] - w[0]).collect();

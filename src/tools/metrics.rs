@@ -47,6 +47,110 @@ pub fn noise_sigma(x: &[f64]) -> f64 {
     1.4826 * median(&mut d) / 6f64.sqrt()
 }
 
+/// The sensor noise of a channel as the data show it: its standard deviation and, for coloured
+/// or filtered noise, its correlation from one sample to the next as an AR(1) process.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoiseModel {
+    pub sigma: f64,
+    /// AR(1) coefficient (0: white noise).
+    pub phi: f64,
+}
+
+impl NoiseModel {
+    /// Samples per independent one: (1 + phi) / (1 - phi).
+    pub fn correlation_time(&self) -> f64 {
+        (1.0 + self.phi) / (1.0 - self.phi)
+    }
+}
+
+/// The noise of a smooth signal plus stationary noise, from the data alone. Second differences
+/// at lag h, x[k+h] - 2x[k] + x[k-h], remove the smooth signal; their robust variance (MAD) is
+/// sigma^2 (6 - 8 rho(h) + 2 rho(2h)) for noise of autocorrelation rho, plus what is left of the
+/// signal, which grows as h^4. With rho(h) = phi^h (AR(1); white noise is phi = 0) the curve over
+/// h = 1 .. 64 tells sigma and phi apart from the signal: the best fit over a grid of phi, each
+/// with (sigma^2, the signal's h^4 weight) by non-negative least squares in relative error.
+pub fn noise_model(x: &[f64]) -> NoiseModel {
+    const LAGS: [usize; 12] = [1, 2, 3, 4, 6, 8, 11, 16, 23, 32, 45, 64];
+    let lags: Vec<usize> = LAGS.iter().copied().filter(|&h| 8 * h < x.len()).collect();
+    if lags.len() < 4 {
+        return NoiseModel { sigma: noise_sigma(x), phi: 0.0 };
+    }
+    let v: Vec<f64> = lags
+        .iter()
+        .map(|&h| {
+            let mut d: Vec<f64> = (h..x.len() - h).map(|k| x[k + h] - 2.0 * x[k] + x[k - h]).collect();
+            let med = median(&mut d.clone());
+            for e in d.iter_mut() {
+                *e = (*e - med).abs();
+            }
+            (1.4826 * median(&mut d)).powi(2)
+        })
+        .collect();
+    if v.iter().any(|x| !(*x > 0.0)) {
+        return NoiseModel { sigma: noise_sigma(x), phi: 0.0 };
+    }
+    let mut best = (f64::INFINITY, NoiseModel { sigma: (v[0] / 6.0).sqrt(), phi: 0.0 });
+    // phi = 0 and phi = exp(-lambda) for lambda from 1e-3 (correlation over ~2000 samples) to 5.
+    let grid =
+        std::iter::once(0.0).chain((0..240).map(|i| (-(10f64.powf(-3.0 + 3.7 * i as f64 / 239.0))).exp()));
+    for phi in grid {
+        let g: Vec<f64> =
+            lags.iter().map(|&h| 6.0 - 8.0 * phi.powi(h as i32) + 2.0 * phi.powi(2 * h as i32)).collect();
+        let q: Vec<f64> = lags.iter().map(|&h| (h as f64).powi(4)).collect();
+        // Weighted least squares of a g + c q on v, weights 1 / v^2 (relative error), a, c >= 0.
+        let (mut gg, mut gq, mut qq, mut gv, mut qv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for k in 0..lags.len() {
+            let w = 1.0 / (v[k] * v[k]);
+            gg += w * g[k] * g[k];
+            gq += w * g[k] * q[k];
+            qq += w * q[k] * q[k];
+            gv += w * g[k] * v[k];
+            qv += w * q[k] * v[k];
+        }
+        let det = gg * qq - gq * gq;
+        let (mut a, mut c) =
+            if det > 0.0 { ((gv * qq - qv * gq) / det, (qv * gg - gv * gq) / det) } else { (-1.0, -1.0) };
+        if c < 0.0 || a < 0.0 {
+            c = 0.0;
+            a = gv / gg;
+        }
+        if a <= 0.0 {
+            continue;
+        }
+        let score: f64 = (0..lags.len()).map(|k| ((a * g[k] + c * q[k]) / v[k]).ln().powi(2)).sum();
+        if score < best.0 {
+            best = (score, NoiseModel { sigma: a.sqrt(), phi });
+        }
+    }
+    // What is left of the signal (or of a misfit, in a residual) weighs most at the long lags:
+    // sigma is taken again from the lags over which the noise itself still decorrelates (to
+    // three correlation lengths, at least the first three), with the signal's term.
+    let phi = best.1.phi;
+    let reach = if phi > 0.0 { 3.0 / -phi.ln() } else { 0.0 };
+    let near: Vec<usize> = (0..lags.len()).filter(|&k| k < 3 || lags[k] as f64 <= reach).collect();
+    let (mut gg, mut gq, mut qq, mut gv, mut qv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for &k in &near {
+        let h = lags[k];
+        let g = 6.0 - 8.0 * phi.powi(h as i32) + 2.0 * phi.powi(2 * h as i32);
+        let q = (h as f64).powi(4);
+        let w = 1.0 / (v[k] * v[k]);
+        gg += w * g * g;
+        gq += w * g * q;
+        qq += w * q * q;
+        gv += w * g * v[k];
+        qv += w * q * v[k];
+    }
+    let det = gg * qq - gq * gq;
+    let a = match det > 0.0 {
+        true if (qv * gg - gv * gq) / det >= 0.0 => (gv * qq - qv * gq) / det,
+        _ => gv / gg,
+    };
+    if a > 0.0 {
+        best.1.sigma = a.sqrt();
+    }
+    best.1
+}
+
 pub fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
@@ -226,6 +330,37 @@ mod tests {
         let x: Vec<f64> = (0..20000).map(|k| 1e6 * (k as f64 * 1e-3).sin() + e[k]).collect();
         let s = noise_sigma(&x);
         assert!((s / 5e3 - 1.0).abs() < 0.05, "{s}");
+    }
+
+    /// AR(1) noise of marginal sigma from the generator's white noise.
+    fn ar1(n: usize, sigma: f64, phi: f64) -> Vec<f64> {
+        let w = noise(n, sigma * (1.0 - phi * phi).sqrt());
+        let mut e = vec![0.0; n];
+        for k in 1..n {
+            e[k] = phi * e[k - 1] + w[k];
+        }
+        e
+    }
+
+    #[test]
+    fn the_noise_model_tells_white_from_coloured_noise_under_a_signal() {
+        // A signal of the kind a plant gives: slow moves and a step smoothed over 50 ms.
+        let signal = |k: usize| {
+            let t = k as f64 * 1e-3;
+            1e6 * (0.7 * t).sin() + 4e5 * (1.0 / (1.0 + (-(t - 10.0) / 0.01).exp()))
+        };
+        let white = noise(20000, 5e3);
+        let x: Vec<f64> = (0..20000).map(|k| signal(k) + white[k]).collect();
+        let m = noise_model(&x);
+        assert!((m.sigma / 5e3 - 1.0).abs() < 0.05 && m.phi < 0.1, "{m:?}");
+        for phi in [0.5, 0.8, 0.9] {
+            let e = ar1(20000, 5e3, phi);
+            let x: Vec<f64> = (0..20000).map(|k| signal(k) + e[k]).collect();
+            let m = noise_model(&x);
+            // Second differences alone see a fraction of it: sqrt((6 - 8 phi + 2 phi^2) / 6).
+            assert!((m.sigma / 5e3 - 1.0).abs() < 0.1, "phi {phi}: {m:?}, lag-1 {}", noise_sigma(&x));
+            assert!((m.phi - phi).abs() < 0.1, "phi {phi}: {m:?}");
+        }
     }
 
     #[test]

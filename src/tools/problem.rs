@@ -7,9 +7,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use super::experiment::{Experiment, Kind};
+use super::experiment::{Experiment, Kind, ESTIMATED};
 use super::fmu_info::{value_of, FmuInfo, VarInfo};
-use super::metrics::{channel_stats, correlation_time};
+use super::metrics::{channel_stats, correlation_time, noise_model, NoiseModel};
 use super::pool::Pool;
 use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
 use super::settings::Settings;
@@ -29,6 +29,10 @@ pub struct Problem<'a> {
     /// Noise sigma per file and channel: the sensor's (estimated from the data, given or assumed)
     /// and, after `include_numerical_error`, the model's numerical error.
     pub sigma: Vec<Vec<f64>>,
+    /// Where each sigma comes from, per file and channel.
+    pub basis: Vec<Vec<String>>,
+    /// The noise model of each estimated channel, per file (None: given or assumed).
+    pub noise_models: Vec<Vec<Option<NoiseModel>>>,
     /// Sensor parameters that were given (`--sensor`, `# sensor:`): known, so not candidates.
     pub fixed_sensors: Vec<SensorName>,
     /// The plant's outputs of the model as it stands, once run.
@@ -107,6 +111,9 @@ impl Problem<'_> {
             })
             .collect();
         let instruments = experiments.iter().map(|e| e.instrument.clone()).collect();
+        let basis =
+            experiments.iter().map(|e| e.channels.iter().map(|c| c.sigma_basis.clone()).collect()).collect();
+        let noise_models = experiments.iter().map(|e| vec![None; e.channels.len()]).collect();
         Problem {
             fmu_path,
             info,
@@ -115,6 +122,8 @@ impl Problem<'_> {
             instruments,
             shared_sensors: false,
             sigma,
+            basis,
+            noise_models,
             fixed_sensors: experiments.iter().flat_map(|e| e.fixed_sensors.clone()).collect(),
             base_raw: None,
             workers,
@@ -130,6 +139,7 @@ impl Problem<'_> {
         let jobs = [(self.base.clone(), None), (self.base.clone(), Some(1e-9))];
         let mut runs = self.predict_with(&jobs).into_iter();
         let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
+        self.estimate_noise(&a);
         for ((sig, fa), fb) in self.sigma.iter_mut().zip(&a).zip(&b) {
             for ((s, ya), yb) in sig.iter_mut().zip(fa).zip(fb) {
                 let num =
@@ -139,6 +149,43 @@ impl Problem<'_> {
         }
         self.base_raw = Some(a.clone());
         Ok(a)
+    }
+
+    /// The noise of every channel whose sigma is estimated (a time series without a given one),
+    /// as a noise model of the residual of the model as it stands (`raw`, the plant's outputs):
+    /// the model removes the plant's own signal, which would otherwise pass for noise where it
+    /// bends fast. White or coloured (AR(1)), see `noise_model`.
+    fn estimate_noise(&mut self, raw: &Prediction) {
+        let recorded = self.recorded(raw);
+        for (f, e) in self.experiments.iter().enumerate() {
+            if !matches!(e.kind, Kind::Series(_)) {
+                continue;
+            }
+            for (c, ch) in e.channels.iter().enumerate() {
+                if ch.sigma_basis != ESTIMATED {
+                    continue;
+                }
+                let r: Vec<f64> = ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
+                let n = noise_model(&r);
+                if !(n.sigma > 0.0 && n.sigma.is_finite()) {
+                    continue;
+                }
+                let (lo, hi) = span(&ch.measured);
+                self.sigma[f][c] = n.sigma.max(1e-6 * (hi - lo)).max(1e-300);
+                self.noise_models[f][c] = Some(n);
+                self.basis[f][c] = if n.phi == 0.0 {
+                    "estimated from the residual: white (robust spread of second differences at lags 1 to 64)"
+                        .to_string()
+                } else {
+                    format!(
+                        "estimated from the residual: coloured, AR(1) with {:.3} from one sample to the next \
+                         (correlation time {:.3} samples; robust spread of second differences at lags 1 to 64)",
+                        n.phi,
+                        n.correlation_time()
+                    )
+                };
+            }
+        }
     }
 
     fn pool(&self) -> &Pool<Job> {
@@ -266,11 +313,7 @@ impl Problem<'_> {
 
     /// Where each series' sensor noise comes from.
     pub fn noise_basis(&self) -> BTreeMap<String, String> {
-        self.series_names()
-            .into_iter()
-            .flatten()
-            .zip(self.experiments.iter().flat_map(|e| e.channels.iter().map(|c| c.sigma_basis.clone())))
-            .collect()
+        self.series_names().into_iter().flatten().zip(self.basis.iter().flatten().cloned()).collect()
     }
 
     /// Residuals over the noise, per file and channel.

@@ -430,3 +430,78 @@ def run_eha_json(*args, timeout=600):
     if p.returncode != 0:
         pytest.fail(f"eha {' '.join(map(str, args))} exited {p.returncode}:\n{p.stderr}", pytrace=False)
     return json.loads(p.stdout)
+
+
+# ----------------------------------------------------------------------------------------------
+# Measurements made here: the FMU's clean outputs (eha synth's excitation, run by eha simulate),
+# then an instrument and a noise of the test's own (tests/python/test_sensors.py)
+# ----------------------------------------------------------------------------------------------
+
+MEASURED_CHANNELS = ["x_rod", "p_A", "p_B", "p_R", "motor_torque"]
+
+
+def clean_run(tmp: Path, seed: int, duration: float, truth: dict | None = None) -> dict:
+    """time, inputs and the outputs of the speed-driven FMU under `truth` (start values) on the
+    excitation of `eha synth --seed SEED` (its own noisy outputs are not used): name -> array."""
+    inputs = tmp / f"excitation_{seed}_{duration:g}.csv"
+    if not inputs.exists():
+        p = run_eha("synth", "--fmu", SPEED_FMU, "--seed", seed, "--duration", duration, "--out", inputs)
+        assert p.returncode == 0, p.stderr
+    out = tmp / f"clean_{seed}_{abs(hash(tuple(sorted((truth or {}).items()))))}.csv"
+    sets = [a for k, v in (truth or {}).items() for a in ("--set", f"{k}={str(v).lower()}")]
+    p = run_eha("simulate", "--fmu", SPEED_FMU, "--input", inputs, "--out", out, *sets)
+    assert p.returncode == 0, p.stderr
+    with open(out) as f:
+        lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
+    names = lines[0].split(",")
+    values = np.array([[float(x) for x in l.split(",")] for l in lines[1:]])
+    return {n: values[:, i] for i, n in enumerate(names)}
+
+
+def first_order_lag(t: np.ndarray, y: np.ndarray, tau: float) -> np.ndarray:
+    """dz/dt = (y - z) / tau for y linear between samples (its exact solution), settled at the
+    first sample."""
+    z = np.empty_like(y)
+    z[0] = y[0]
+    for k in range(1, len(y)):
+        dt = t[k] - t[k - 1]
+        a = np.exp(-dt / tau)
+        z[k] = a * z[k - 1] + y[k] - a * y[k - 1] - (y[k] - y[k - 1]) * (tau / dt) * (1 - a)
+    return z
+
+
+def noise(kind: str, n: int, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    """Sensor noise of marginal standard deviation sigma: "white"; "ar1:PHI" (each sample PHI
+    times the last plus a white innovation); "boxcar:N" (white noise averaged over N samples,
+    as a DAQ's averaging filter does)."""
+    if kind == "white":
+        return sigma * rng.standard_normal(n)
+    name, _, arg = kind.partition(":")
+    if name == "ar1":
+        phi = float(arg)
+        w = sigma * np.sqrt(1 - phi * phi) * rng.standard_normal(n)
+        e = np.empty(n)
+        e[0] = sigma * rng.standard_normal()
+        for k in range(1, n):
+            e[k] = phi * e[k - 1] + w[k]
+        return e
+    if name == "boxcar":
+        m = int(arg)
+        w = rng.standard_normal(n + m - 1)
+        return sigma * np.convolve(w, np.ones(m) / np.sqrt(m), mode="valid")
+    raise ValueError(kind)
+
+
+def write_measurement(path: Path, signals: dict, columns: list[str], comments=(), names=None):
+    """A CSV of `columns` of `signals`, under `names` (default: the same) with `comments` first."""
+    names = names or columns
+    lines = [f"# {c}" for c in comments] + [",".join(names)]
+    data = np.column_stack([signals[c] for c in columns])
+    lines += [",".join(f"{v:.9e}" for v in row) for row in data]
+    text = "\n".join(lines) + "\n"
+    if path.suffix == ".gz":
+        with gzip.open(path, "wt") as f:
+            f.write(text)
+    else:
+        path.write_text(text)
+    return path
