@@ -271,50 +271,9 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             cands[*i].kind == "effect" || by_linear.iter().take(opts.check_parameters).any(|j| j == i)
         })
         .collect();
-    let mut scan_jobs: Vec<Settings> = Vec::new();
-    let mut scan_of: Vec<(usize, f64)> = Vec::new();
-    for &i in &checked {
-        let c = &cands[i];
-        let f = &c.free[c.probe];
-        let mut points = vec![linear[i].0];
-        if c.kind == "effect" {
-            let d = c.start[c.probe];
-            points.extend([0.2 * d, d, 5.0 * d].into_iter().filter(|v| *v > f.lo && *v < f.hi));
-        }
-        for v in points {
-            if !v.is_finite() || (c.kind == "effect" && v <= 0.0) {
-                continue;
-            }
-            let mut s = c.on.clone();
-            for (k, fk) in c.free.iter().enumerate() {
-                s = set(&s, &fk.name, if k == c.probe { v } else { c.start[k] });
-            }
-            scan_jobs.push(s);
-            scan_of.push((i, v));
-        }
-    }
-    progress(&format!("diagnose: {} runs to check the linear estimates", scan_jobs.len()));
-    let scanned = problem.predict_raw_many(&scan_jobs);
-    runs += scan_jobs.len();
     let mut best_point: Vec<(f64, f64)> =
         cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
     let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
-    for ((i, v), p) in scan_of.iter().zip(scanned) {
-        if let Ok(p) = p {
-            let cost = problem.cost(&problem.recorded(&p));
-            if cost < best_point[*i].1 {
-                best_point[*i] = (*v, cost);
-                best_raw[*i] = Some(p);
-            }
-        }
-    }
-    // Unchecked parameters keep their linear prediction.
-    for i in 0..plant_count {
-        if !best_point[i].1.is_finite() && !checked.contains(&i) {
-            best_point[i] = linear[i];
-        }
-    }
-
     let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
     // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run.
     for i in plant_count..cands.len() {
@@ -334,6 +293,68 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         best_point[i] = (f.values[0], f.cost);
         linear[i] = best_point[i];
         results[i] = Some(f);
+    }
+
+    // Stage 1: the linear estimates; stage 2, for the effects, the scan of magnitudes, unless a
+    // candidate already explains nearly all (95 %) of the residual above the noise: a scan
+    // could then not find one that does better by more than the noise.
+    let nearly_all = |best: f64| best <= 1.0 + 0.05 * (c0 - 1.0) || best <= AT_FLOOR;
+    for stage in [1, 2] {
+        let best_so_far = best_point.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
+        if stage == 2 && nearly_all(best_so_far) {
+            progress(&format!(
+                "diagnose: no scan of magnitudes: a candidate explains {:.1} % already",
+                100.0 * (c0 - best_so_far) / (c0 - 1.0)
+            ));
+            break;
+        }
+        let mut scan_jobs: Vec<Settings> = Vec::new();
+        let mut scan_of: Vec<(usize, f64)> = Vec::new();
+        for &i in &checked {
+            let c = &cands[i];
+            let f = &c.free[c.probe];
+            let points = match (stage, c.kind) {
+                (1, _) => vec![linear[i].0],
+                (_, "effect") => {
+                    let d = c.start[c.probe];
+                    [0.2 * d, d, 5.0 * d].into_iter().filter(|v| *v > f.lo && *v < f.hi).collect()
+                }
+                _ => Vec::new(),
+            };
+            for v in points {
+                if !v.is_finite() || (c.kind == "effect" && v <= 0.0) {
+                    continue;
+                }
+                let mut s = c.on.clone();
+                for (k, fk) in c.free.iter().enumerate() {
+                    s = set(&s, &fk.name, if k == c.probe { v } else { c.start[k] });
+                }
+                scan_jobs.push(s);
+                scan_of.push((i, v));
+            }
+        }
+        progress(&format!(
+            "diagnose: {} runs to {}",
+            scan_jobs.len(),
+            if stage == 1 { "check the linear estimates" } else { "scan the effects' magnitudes" }
+        ));
+        let scanned = problem.predict_raw_many(&scan_jobs);
+        runs += scan_jobs.len();
+        for ((i, v), p) in scan_of.iter().zip(scanned) {
+            if let Ok(p) = p {
+                let cost = problem.cost(&problem.recorded(&p));
+                if cost < best_point[*i].1 {
+                    best_point[*i] = (*v, cost);
+                    best_raw[*i] = Some(p);
+                }
+            }
+        }
+    }
+    // Unchecked parameters keep their linear prediction.
+    for i in 0..plant_count {
+        if !best_point[i].1.is_finite() && !checked.contains(&i) {
+            best_point[i] = linear[i];
+        }
     }
 
     // Nonlinear refit of the leading plant candidates, best first, from their best point; none
@@ -417,12 +438,12 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             Some(f) if f.cost < c0 => {
                 // The F test with the degrees of freedom there are: n / tau independent values
                 // less the k estimated; with none left, the candidate cannot be told on this data.
-                let dof = n as f64 / problem.correlation_time(&f.prediction) - k as f64;
-                let f_stat = ((c0 - f.cost) / k as f64) / (f.cost / dof);
-                above_floor
-                    && dof >= 1.0
-                    && f_stat > f_quantile(0.999, k as f64, dof)
-                    && (c0 - f.cost) / c0 > 0.01
+                // (The cheap conditions first: the correlation time costs a pass over the lags.)
+                above_floor && (c0 - f.cost) / c0 > 0.01 && {
+                    let dof = n as f64 / problem.correlation_time(&f.prediction) - k as f64;
+                    let f_stat = ((c0 - f.cost) / k as f64) / (f.cost / dof);
+                    dof >= 1.0 && f_stat > f_quantile(0.999, k as f64, dof)
+                }
             }
             _ => false,
         };

@@ -17,8 +17,8 @@ pub struct FitResult {
     /// The start values and the instruments at the fitted values.
     pub settings: Settings,
     pub instruments: Vec<Instrument>,
-    /// 95 % confidence intervals.
-    pub ci95: Vec<(f64, f64)>,
+    /// J^T J of the last Jacobian, for the confidence intervals (`Problem::intervals`).
+    pub jtj: Option<nalgebra::DMatrix<f64>>,
     /// Runs of the FMU it took.
     pub runs: usize,
 }
@@ -188,26 +188,32 @@ impl Problem<'_> {
                 break;
             }
         }
-        // 95 % intervals from the Gauss-Newton covariance, with the residual's own correlation
-        // time so that correlated residuals do not pretend to be independent samples, and
-        // Student's t for the degrees of freedom left (a few steady points leave few; none, no interval).
-        let nres = r.len() as f64;
-        let tau = self.correlation_time(&pred);
+        let (settings, instruments) = (with(&x), instruments_at(&x));
+        Ok(FitResult { values: x, cost, prediction: pred, raw, settings, instruments, jtj: last_jtj, runs })
+    }
+
+    /// 95 % intervals of a fit from the Gauss-Newton covariance, with the residual's own
+    /// correlation time so that correlated residuals do not pretend to be independent samples,
+    /// and Student's t for the degrees of freedom left (a few steady points leave few; none, no
+    /// interval: NaN).
+    pub fn intervals(&self, f: &FitResult) -> Vec<(f64, f64)> {
+        let n = f.values.len();
+        let nres = self.flat_residual(&f.prediction).len() as f64;
+        let tau = self.correlation_time(&f.prediction);
         let dof = nres / tau - n as f64;
         let mut ci95 = vec![(f64::NAN, f64::NAN); n];
-        if let Some(jtj) = last_jtj.filter(|_| n > 0 && dof >= 1.0) {
-            if let Some(inv) = jtj.try_inverse() {
+        if let Some(jtj) = f.jtj.as_ref().filter(|_| n > 0 && dof >= 1.0) {
+            if let Some(inv) = jtj.clone().try_inverse() {
                 // Residuals are scaled so that cost = sum r^2 = mean of squares: one sample weighs 1/nres.
-                let s2 = cost / (nres - n as f64) * tau;
+                let s2 = f.cost / (nres - n as f64) * tau;
                 let t = f_quantile(0.95, 1.0, dof).sqrt();
                 for i in 0..n {
                     let half = t * (inv[(i, i)] * s2).max(0.0).sqrt();
-                    ci95[i] = (x[i] - half, x[i] + half);
+                    ci95[i] = (f.values[i] - half, f.values[i] + half);
                 }
             }
         }
-        let (settings, instruments) = (with(&x), instruments_at(&x));
-        Ok(FitResult { values: x, cost, prediction: pred, raw, settings, instruments, ci95, runs })
+        ci95
     }
 }
 
@@ -293,7 +299,7 @@ pub fn fit_named(
     let parameters = frees
         .iter()
         .zip(&r.values)
-        .zip(&r.ci95)
+        .zip(&p.intervals(&r))
         .map(|((f, v), ci)| Fitted { name: f.name.clone(), value: *v, ci95: [ci.0, ci.1] })
         .collect();
     Ok(FitOutcome {

@@ -162,24 +162,35 @@ pub fn median(v: &mut [f64]) -> f64 {
 }
 
 /// Integrated autocorrelation time of a residual (1 for white noise), summed to the first
-/// non-positive lag: N / tau samples carry independent information.
+/// non-positive lag: N / tau samples carry independent information. The autocorrelation is
+/// taken at every lag up to 16 and then at lags 6 % apart, integrated by the trapezoid rule
+/// between them: the sum of every lag, at a small share of its cost for a long correlation.
 pub fn correlation_time(r: &[f64]) -> f64 {
     let n = r.len();
     if n < 10 {
         return 1.0;
     }
     let mean = r.iter().sum::<f64>() / n as f64;
-    let var = r.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
+    let d: Vec<f64> = r.iter().map(|v| v - mean).collect();
+    let var = d.iter().map(|v| v * v).sum::<f64>();
     if var == 0.0 {
         return 1.0;
     }
+    let acf = |lag: usize| d[..n - lag].iter().zip(&d[lag..]).map(|(a, b)| a * b).sum::<f64>() / var;
+    let max_lag = (n / 4).min(2000);
     let mut tau = 1.0;
-    for lag in 1..(n / 4).min(2000) {
-        let c: f64 = (0..n - lag).map(|k| (r[k] - mean) * (r[k + lag] - mean)).sum::<f64>() / var;
+    let (mut lag, mut c_prev) = (0usize, 1.0);
+    while lag + 1 < max_lag {
+        let next = if lag < 16 { lag + 1 } else { ((lag as f64 * 1.06).ceil() as usize).min(max_lag - 1) };
+        let c = acf(next);
         if c <= 0.0 {
             break;
         }
-        tau += 2.0 * c;
+        // The lags lag+1 ..= next, each counted twice (both sides of zero), linear in between.
+        let span = (next - lag) as f64;
+        tau += 2.0 * (span * c_prev + (c - c_prev) * (span + 1.0) / 2.0);
+        lag = next;
+        c_prev = c;
     }
     tau
 }
@@ -360,6 +371,16 @@ mod tests {
             // Second differences alone see a fraction of it: sqrt((6 - 8 phi + 2 phi^2) / 6).
             assert!((m.sigma / 5e3 - 1.0).abs() < 0.1, "phi {phi}: {m:?}, lag-1 {}", noise_sigma(&x));
             assert!((m.phi - phi).abs() < 0.1, "phi {phi}: {m:?}");
+        }
+    }
+
+    #[test]
+    fn the_correlation_time_of_ar1_noise_is_its_own() {
+        // AR(1): rho(k) = phi^k, tau = 1 + 2 sum phi^k = (1 + phi) / (1 - phi): 19 for 0.9, 199 for 0.99.
+        for phi in [0.9, 0.99] {
+            let tau = correlation_time(&ar1(200_000, 1.0, phi));
+            let exact = (1.0 + phi) / (1.0 - phi);
+            assert!((tau / exact - 1.0).abs() < 0.15, "phi {phi}: {tau} vs {exact}");
         }
     }
 

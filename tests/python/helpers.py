@@ -505,3 +505,13 @@ def write_measurement(path: Path, signals: dict, columns: list[str], comments=()
     else:
         path.write_text(text)
     return path
+
+
+def read_csv_columns(path: Path) -> dict:
+    """name -> array of a CSV's columns (`#` comments and blank lines skipped)."""
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt") as f:
+        lines = [l for l in f.read().splitlines() if l.strip() and not l.startswith("#")]
+    names = lines[0].split(",")
+    values = np.array([[float(x) for x in l.split(",")] for l in lines[1:]])
+    return {n: values[:, i] for i, n in enumerate(names)}
