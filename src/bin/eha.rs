@@ -11,7 +11,7 @@ use serde_json::{json, Value};
 use eha::tools::compare::{compare, Comparison, Detail};
 use eha::tools::data::Table;
 use eha::tools::diagnosis::{belongs_to, diagnose, Diagnosis, Options};
-use eha::tools::experiment::{parse_pairs, Experiment, Options as BindOptions};
+use eha::tools::experiment::{parse_pairs, remap, Experiment, Options as BindOptions};
 use eha::tools::fit::fit_named;
 use eha::tools::fmu::{Fmu, InputSeries};
 use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
@@ -277,10 +277,28 @@ fn emit(json: bool, value: &Value) {
     }
 }
 
+/// The options of the measurement model, refused where there is no measurement.
+fn no_sensors(common: &Common, command: &str) -> Result<(), String> {
+    if !common.sensor.is_empty() || common.shared_sensors {
+        return Err(format!(
+            "{command}: --sensor and --shared-sensors apply to compare, diagnose, fit and improve"
+        ));
+    }
+    Ok(())
+}
+
 fn run_simulate(common: &Common, input: &Path, out: &Path) -> Result<(), String> {
+    no_sensors(common, "simulate")?;
     let fmu = Fmu::load(&common.fmu)?;
     let settings = parse_settings(&fmu.info, &common.set, "--set")?;
     let table = Table::read(input).map_err(|e| e.to_string())?;
+    // A DAQ's own column names and units, as for a measurement.
+    let opts = BindOptions {
+        columns: option_pairs(&common.column, "--column")?,
+        units: option_pairs(&common.unit, "--unit")?,
+        ..BindOptions::default()
+    };
+    let table = remap(input, &table, &fmu.info, &opts).map_err(|e| e.to_string())?;
     let tcol = table
         .column("time")
         .ok_or_else(|| format!("{}:{}:0: no \"time\" column", input.display(), table.header_line))?;
@@ -524,6 +542,14 @@ fn channel_pairs(before: &Summary, after: &Summary) -> Vec<(String, f64, f64)> {
         .collect()
 }
 
+fn list_or_none(items: &[String]) -> String {
+    if items.is_empty() {
+        "none".into()
+    } else {
+        items.join(", ")
+    }
+}
+
 fn booleans(info: &FmuInfo, s: &Settings) -> Vec<String> {
     s.iter()
         .filter(|(n, _)| info.var(n).is_some_and(|v| v.kind == VarKind::Boolean))
@@ -615,9 +641,10 @@ fn run_improve(
         let mut rep = Report {
             title: format!("eha improve: {}", files_text(data)),
             intro: format!(
-                "FMU {}; effects added: {}",
+                "FMU {}; found in the plant: {}; found in the instruments: {}",
                 common.fmu.display(),
-                if found.is_empty() { "none".to_string() } else { found.join(", ") }
+                list_or_none(&r.effects.iter().chain(&r.parameters).cloned().collect::<Vec<_>>()),
+                list_or_none(&r.sensors)
             ),
             ..Default::default()
         };
@@ -657,6 +684,10 @@ fn run_improve(
 }
 
 fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &Path) -> Result<(), String> {
+    no_sensors(common, "synth")?;
+    if !common.column.is_empty() || !common.unit.is_empty() {
+        return Err("synth: --column and --unit apply to data that is read; synth writes SI".into());
+    }
     let fmu = Fmu::load(&common.fmu)?;
     // The model as it stands (--set), then the truth on top of it.
     let base = parse_settings(&fmu.info, &common.set, "--set")?;

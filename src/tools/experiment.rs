@@ -568,7 +568,7 @@ fn given_items(
 /// The table as the FMU names it, in SI: columns renamed by the column map (FMU_NAME=COLUMN)
 /// and converted by their units (COLUMN=UNIT, the column by its name in the file or the FMU's).
 /// A mapped column that is missing or an unknown unit is an error where it was given.
-fn remap(file: &Path, table: &Table, fmu: &FmuInfo, opts: &Options) -> Result<Table, DataError> {
+pub fn remap(file: &Path, table: &Table, fmu: &FmuInfo, opts: &Options) -> Result<Table, DataError> {
     let err = |line, column, message| DataError { file: file.to_owned(), line, column, message };
     let map = given_items(file, table, "columns:", &opts.columns)?;
     let units = given_items(file, table, "units:", &opts.units)?;

@@ -86,7 +86,7 @@ pub fn noise_model(x: &[f64]) -> NoiseModel {
             (1.4826 * median(&mut d)).powi(2)
         })
         .collect();
-    if v.iter().any(|x| !(*x > 0.0)) {
+    if v.iter().any(|x| x.is_nan() || *x <= 0.0) {
         return NoiseModel { sigma: noise_sigma(x), phi: 0.0 };
     }
     let mut best = (f64::INFINITY, NoiseModel { sigma: (v[0] / 6.0).sqrt(), phi: 0.0 });

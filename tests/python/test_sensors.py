@@ -306,3 +306,37 @@ def test_daq_mistakes_are_refused_at_their_line_and_column(work):
     plain = daq_file(work, "daq_plain", [])
     p = run_eha("compare", "--fmu", SPEED_FMU, "--data", plain, "--unit", "x_mm=furlong", "--json")
     assert p.returncode == 2 and "--unit x_mm=furlong" in p.stderr and "unknown unit" in p.stderr, p.stderr
+
+
+def test_simulate_reads_a_daq_export_too(work, tmp_path):
+    plain = daq_file(work, "daq_plain", [])
+    opts = [a for c in ["time", "motor_speed", "load_force"]
+            for a in ("--column", f"{c}={DAQ[c][0]}", "--unit", f"{DAQ[c][0]}={DAQ[c][1]}")]
+    out = tmp_path / "out.csv"
+    p = run_eha("simulate", "--fmu", SPEED_FMU, "--input", plain, "--out", out, *opts)
+    assert p.returncode == 0, p.stderr
+    got = helpers.read_csv_columns(out)
+    ref = helpers.read_csv_columns(work / "null_white.csv")
+    # the output keeps SI and the FMU's names
+    assert np.allclose(got["time"], ref["time"], rtol=0, atol=1e-9)
+    assert np.allclose(got["load_force"], ref["load_force"], rtol=1e-9, atol=1e-6)
+    assert "x_rod" in got and "pA_bar" not in got
+
+
+def test_several_files_compare_per_file_and_report_each(work, tmp_path):
+    a = measure(work, "p_A_offset", *[ALONE["p_A_offset"][0]], **ALONE["p_A_offset"][1])
+    b = measure(work, "null_white", 321)
+    report = tmp_path / "r.html"
+    c = run_eha_json("compare", "--fmu", SPEED_FMU, "--data", a, "--data", b, "--report", report)
+    costs = [f["cost"] for f in c["per_file"]]
+    assert [f["file"] for f in c["per_file"]] == [str(a), str(b)]
+    assert costs[0] > 10 and costs[1] < 1.15, costs
+    assert c["cost"] == pytest.approx(sum(costs) / 2, rel=1e-9)
+    assert {"regimes", "worst_windows"} <= set(c["per_file"][0])
+    text = report.read_text()
+    for k, f in ((1, a), (2, b)):
+        assert f"<h2>Measured and model (file {k}: {f})</h2>" in text
+    # sensors given for one file only
+    c = run_eha_json("compare", "--fmu", SPEED_FMU, "--data", a, "--data", b,
+                     "--sensor", "sensor.p_A.offset@1=50000")
+    assert all(f["cost"] < 1.15 for f in c["per_file"]), [f["cost"] for f in c["per_file"]]
