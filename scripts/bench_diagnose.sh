@@ -74,7 +74,12 @@ echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 time_runs diagnose "$EHA" diagnose --fmu "$FMU" --data "$DATA" --json
 DIAG=("${TIMES[@]}")
 DIAG_CPU=("${CPUS[@]}")
-CANDIDATES=$(python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); k = [c["kind"] for c in d["candidates"]]; print(f"{len(k)} candidates: {k.count(\"effect\")} effects, {k.count(\"parameter\")} parameters, {k.count(\"sensor\")} sensors")' "$TMP/diagnose.json")
+CANDIDATES=$(python3 - "$TMP/diagnose.json" <<'PY'
+import json, sys
+k = [c["kind"] for c in json.load(open(sys.argv[1]))["candidates"]]
+print(f"{len(k)} candidates: {k.count('effect')} effects, {k.count('parameter')} parameters, {k.count('sensor')} sensors")
+PY
+)
 VERDICT=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["verdict"])' "$TMP/diagnose.json")
 time_runs compare "$EHA" compare --fmu "$FMU" --data "$DATA" --json
 COMP=("${TIMES[@]}")

@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use super::experiment::Kind;
-use super::fit::{fixed_params_of, FitResult};
+use super::fit::{fixed_params_of, FitResult, Stop};
 use super::fmu_info::{settings_json, value_of};
 use super::problem::{Free, Prediction, Problem, Summary};
 use super::sensors::{Instrument, Param, SensorName, Target};
@@ -72,6 +72,14 @@ pub struct Options {
     pub max_iter: usize,
     /// How many plant parameters, best first by their linear estimate, have it checked by a run.
     pub check_parameters: usize,
+}
+
+impl Options {
+    /// Candidates are ranked, not reported to many digits: a refit stops when a step gains less
+    /// than 1e-4 of the cost.
+    fn stop(&self) -> Stop {
+        Stop { max_iter: self.max_iter, rel: 1e-4 }
+    }
 }
 
 impl Default for Options {
@@ -283,7 +291,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             &problem.instruments,
             &c.free,
             &c.start,
-            opts.max_iter,
+            opts.stop(),
             Some(baseline_raw.clone()),
         )?;
         // What it changes, in residual units: the change of the outputs, along its fitted step.
@@ -295,6 +303,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         results[i] = Some(f);
     }
 
+    progress(&format!("diagnose: {} sensor candidates fitted (no run)", cands.len() - plant_count));
     // Stage 1: the linear estimates; stage 2, for the effects, the scan of magnitudes, unless a
     // candidate already explains nearly all (95 %) of the residual above the noise: a scan
     // could then not find one that does better by more than the noise.
@@ -372,7 +381,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         let mut start = c.start.clone();
         start[c.probe] = best_point[i].0;
         let raw = best_raw[i].take();
-        match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.max_iter, raw) {
+        match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw) {
             Ok(mut f) => {
                 runs += f.runs;
                 // The true law may differ from the library's: when much is left over, the
@@ -390,7 +399,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                         &problem.instruments,
                         &free,
                         &start,
-                        opts.max_iter,
+                        opts.stop(),
                         Some(f.raw.clone()),
                     ) {
                         runs += g.runs;
@@ -504,6 +513,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
         None => ("none".to_string(), "none", base.clone(), problem.instruments.clone(), None),
     };
+    progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();
     let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
     Ok(Diagnosis {

@@ -34,6 +34,17 @@ pub fn fixed_params_of(info: &FmuInfo, effect: &str, fitted: &[Free]) -> Vec<Str
         .collect()
 }
 
+/// When Levenberg-Marquardt stops: after `max_iter` iterations, or when a step lowers the cost
+/// by less than the share `rel` (or moves the parameters by less than 1e-6 of their scales).
+#[derive(Clone, Copy, Debug)]
+pub struct Stop {
+    pub max_iter: usize,
+    pub rel: f64,
+}
+
+/// The fits that print their results: to 1e-6 of the cost.
+pub const PRECISE: Stop = Stop { max_iter: 25, rel: 1e-6 };
+
 impl Problem<'_> {
     /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings` and
     /// `instruments`; the finite-difference Jacobian's columns of FMU parameters run in parallel
@@ -45,7 +56,7 @@ impl Problem<'_> {
         instruments: &[Instrument],
         free: &[Free],
         start: &[f64],
-        max_iter: usize,
+        stop: Stop,
         start_raw: Option<Prediction>,
     ) -> Result<FitResult, String> {
         let with = |x: &[f64]| {
@@ -91,7 +102,7 @@ impl Problem<'_> {
         let n = free.len();
         // J^T J of the last Jacobian, for the confidence intervals.
         let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
-        for _ in 0..max_iter {
+        for _ in 0..stop.max_iter {
             // Forward differences in scaled units, stepping inwards at an upper bound.
             let steps: Vec<f64> = free
                 .iter()
@@ -178,7 +189,7 @@ impl Problem<'_> {
                         r = rt;
                         cost = ct;
                         lambda = (lambda / 5.0).max(1e-9);
-                        improved = rel > 1e-6 && moved > 1e-6;
+                        improved = rel > stop.rel && moved > 1e-6;
                         break;
                     }
                 }
@@ -281,7 +292,7 @@ pub fn fit_named(
     let before_raw = p.predict_raw_many(std::slice::from_ref(settings)).remove(0)?;
     let before_prediction = p.recorded_by(&before_raw, instruments);
     prog(&format!("fit: {} parameters", frees.len()));
-    let mut r = p.fit(&s, instruments, &frees, &start, 25, None)?;
+    let mut r = p.fit(&s, instruments, &frees, &start, PRECISE, None)?;
     // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
     let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
     if r.cost > 2.0 && !fixed.is_empty() {
@@ -290,7 +301,7 @@ pub fn fit_named(
         let mut start = r.values.clone();
         start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
         prog(&format!("fit: freeing {} too", fixed.join(", ")));
-        let g = p.fit(&s, instruments, &wider, &start, 25, None)?;
+        let g = p.fit(&s, instruments, &wider, &start, PRECISE, None)?;
         if g.cost < 0.9 * r.cost {
             r = g;
             frees = wider;
