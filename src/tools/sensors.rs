@@ -245,7 +245,7 @@ mod tests {
     fn a_lag_follows_a_ramp_tau_late_and_a_step_by_its_exponential() {
         // A ramp of slope 1 through a first-order lag settles to a lag of exactly tau behind it.
         let t: Vec<f64> = (0..3000).map(|k| k as f64 * 1e-3).collect();
-        let ramp: Vec<f64> = t.iter().map(|&x| x).collect();
+        let ramp: Vec<f64> = t.to_vec();
         let z = lagged(&t, &ramp, 0.05);
         assert!((ramp[2999] - z[2999] - 0.05).abs() < 1e-9, "{}", ramp[2999] - z[2999]);
         // A step at t = 1 s (linear over one sample): 1 - e^(-t / tau) a tau later, to 1e-2.
