@@ -10,14 +10,19 @@ use serde_json::{json, Value};
 
 use eha::tools::compare::{compare, Comparison, Detail};
 use eha::tools::data::Table;
-use eha::tools::diagnosis::{
-    diagnose, fixed_params_of, set, settings_json, value_of, Diagnosis, Options, Problem, Summary,
-};
-use eha::tools::experiment::{parse_pairs, Experiment, Options as BindOptions};
-use eha::tools::fmu::{default_workers, Fmu, FmuInfo, InputSeries, Settings, VarKind};
-use eha::tools::output::Pending;
-use eha::tools::report::{g, Report};
-use eha::tools::{synth, write_fmu};
+use eha::tools::diagnosis::{belongs_to, diagnose, Diagnosis, Options};
+use eha::tools::experiment::{parse_pairs, remap, Experiment, Options as BindOptions};
+use eha::tools::fit::fit_named;
+use eha::tools::fmu::{Fmu, InputSeries};
+use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
+use eha::tools::format::{esc, g};
+use eha::tools::improve::{improve, Setup};
+use eha::tools::pool::default_workers;
+use eha::tools::problem::{Problem, Summary};
+use eha::tools::report::Report;
+use eha::tools::sensors::SensorName;
+use eha::tools::settings::{set, set_all, Settings};
+use eha::tools::{output::Pending, synth, write_fmu};
 
 #[derive(Parser)]
 #[command(
@@ -57,6 +62,20 @@ struct Common {
     /// Steady-state experiments: the longest simulated time a point may take to settle, s.
     #[arg(long, default_value_t = 60.0)]
     settle_time: f64,
+    /// A known sensor parameter, NAME=VALUE (repeatable): sensor.<CH>.offset|gain|tau or
+    /// sensor.delay, @N for file N only; SI units. Over the data's `# sensor:` lines.
+    #[arg(long = "sensor", value_name = "NAME=VALUE")]
+    sensor: Vec<String>,
+    /// One instrument for every data file (default: each file has its own sensors).
+    #[arg(long)]
+    shared_sensors: bool,
+    /// A data column under its own name, FMU_NAME=COLUMN (repeatable; over `# columns:`).
+    #[arg(long = "column", value_name = "FMU_NAME=COLUMN")]
+    column: Vec<String>,
+    /// The unit of a data column, COLUMN=UNIT (repeatable; over `# units:`): bar, mbar, kPa, MPa,
+    /// psi, mm, um, mm/s, deg, rpm, l/min, kN, N m, degC, ms and the SI units.
+    #[arg(long = "unit", value_name = "COLUMN=UNIT")]
+    unit: Vec<String>,
 }
 
 #[derive(Subcommand)]
@@ -75,22 +94,28 @@ enum Command {
     Compare {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
     },
     /// Rank the candidate causes of the misfit and name the verdict.
     Diagnose {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
     },
     /// Fit the parameters of effects and plant (bounded Levenberg-Marquardt).
     Fit {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
         /// Effect to switch on; its parameters are estimated (repeatable).
         #[arg(long)]
         enable: Vec<String>,
@@ -105,8 +130,10 @@ enum Command {
     Improve {
         #[command(flatten)]
         common: Common,
-        #[arg(long)]
-        data: PathBuf,
+        /// Measurement file (repeatable: the plant is shared, the sensors are per file unless
+        /// --shared-sensors).
+        #[arg(long, required = true)]
+        data: Vec<PathBuf>,
         #[arg(long, default_value_t = 4)]
         max_rounds: usize,
         #[arg(long, value_name = "OUT.fmu")]
@@ -181,10 +208,23 @@ fn parse_settings(info: &FmuInfo, items: &[String], flag: &str) -> Result<Settin
 struct Loaded {
     info: FmuInfo,
     base: Settings,
-    experiment: Experiment,
+    experiments: Vec<Experiment>,
 }
 
-fn load(common: &Common, data: &Path) -> Result<Loaded, String> {
+/// NAME=VALUE items of an option, as (name, value) text.
+fn option_pairs(items: &[String], flag: &str) -> Result<Vec<(String, String)>, String> {
+    items
+        .iter()
+        .map(|item| match item.split_once('=') {
+            Some((a, b)) if !a.trim().is_empty() && !b.trim().is_empty() => {
+                Ok((a.trim().to_string(), b.trim().to_string()))
+            }
+            _ => Err(format!("{flag} {item}: expected NAME=VALUE")),
+        })
+        .collect()
+}
+
+fn load(common: &Common, data: &[PathBuf]) -> Result<Loaded, String> {
     let fmu = Fmu::load(&common.fmu)?;
     let base = parse_settings(&fmu.info, &common.set, "--set")?;
     let mut sigma = Vec::new();
@@ -194,10 +234,24 @@ fn load(common: &Common, data: &Path) -> Result<Loaded, String> {
             sigma.push((name, value));
         }
     }
-    let table = Table::read(data).map_err(|e| e.to_string())?;
-    let opts = BindOptions { step: common.step, sigma, settle_time: common.settle_time };
-    let experiment = Experiment::bind(data, &table, &fmu.info, &opts).map_err(|e| e.to_string())?;
-    Ok(Loaded { info: fmu.info, base, experiment })
+    let opts = BindOptions {
+        step: common.step,
+        columns: option_pairs(&common.column, "--column")?,
+        units: option_pairs(&common.unit, "--unit")?,
+        sigma,
+        settle_time: common.settle_time,
+    };
+    let mut experiments = Vec::new();
+    for path in data {
+        let table = Table::read(path).map_err(|e| e.to_string())?;
+        experiments.push(Experiment::bind(path, &table, &fmu.info, &opts).map_err(|e| e.to_string())?);
+    }
+    Ok(Loaded { info: fmu.info, base, experiments })
+}
+
+/// The files, for titles.
+fn files_text(data: &[PathBuf]) -> String {
+    data.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", ")
 }
 
 fn summary_json(s: &Summary) -> Value {
@@ -223,10 +277,28 @@ fn emit(json: bool, value: &Value) {
     }
 }
 
+/// The options of the measurement model, refused where there is no measurement.
+fn no_sensors(common: &Common, command: &str) -> Result<(), String> {
+    if !common.sensor.is_empty() || common.shared_sensors {
+        return Err(format!(
+            "{command}: --sensor and --shared-sensors apply to compare, diagnose, fit and improve"
+        ));
+    }
+    Ok(())
+}
+
 fn run_simulate(common: &Common, input: &Path, out: &Path) -> Result<(), String> {
+    no_sensors(common, "simulate")?;
     let fmu = Fmu::load(&common.fmu)?;
     let settings = parse_settings(&fmu.info, &common.set, "--set")?;
     let table = Table::read(input).map_err(|e| e.to_string())?;
+    // A DAQ's own column names and units, as for a measurement.
+    let opts = BindOptions {
+        columns: option_pairs(&common.column, "--column")?,
+        units: option_pairs(&common.unit, "--unit")?,
+        ..BindOptions::default()
+    };
+    let table = remap(input, &table, &fmu.info, &opts).map_err(|e| e.to_string())?;
     let tcol = table
         .column("time")
         .ok_or_else(|| format!("{}:{}:0: no \"time\" column", input.display(), table.header_line))?;
@@ -305,35 +377,45 @@ fn run_simulate(common: &Common, input: &Path, out: &Path) -> Result<(), String>
     Ok(())
 }
 
-/// The problem for the model as it stands, its noise floor including the model's numerical error.
-fn problem_with<'a>(l: &'a Loaded, common: &'a Common, base: &Settings) -> Result<Problem<'a>, String> {
-    let mut p = Problem::new(
-        &common.fmu,
-        &l.info,
-        &l.experiment,
-        base.clone(),
-        common.workers.unwrap_or_else(default_workers),
-    );
-    p.include_numerical_error()?;
-    Ok(p)
+/// What every problem of this command shares: the FMU, the data, the instruments as given.
+fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
+    let mut given_sensors = Vec::new();
+    for (name, value) in option_pairs(&common.sensor, "--sensor")? {
+        let full = if name.starts_with("sensor.") { name.clone() } else { format!("sensor.{name}") };
+        let s = SensorName::parse(&full).map_err(|e| format!("--sensor {e}"))?;
+        let v: f64 = value
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| format!("--sensor {name}={value}: not a number"))?;
+        given_sensors.push((s, v));
+    }
+    Ok(Setup {
+        fmu_path: &common.fmu,
+        info: &l.info,
+        experiments: &l.experiments,
+        workers: common.workers.unwrap_or_else(default_workers),
+        shared_sensors: common.shared_sensors,
+        given_sensors,
+    })
 }
 
 fn problem<'a>(l: &'a Loaded, common: &'a Common) -> Result<Problem<'a>, String> {
-    problem_with(l, common, &l.base)
+    setup(l, common)?.problem(&l.base, None)
 }
 
-fn run_compare(common: &Common, data: &Path) -> Result<(), String> {
+fn run_compare(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     let l = load(common, data)?;
     let p = problem(&l, common)?;
-    let c = compare(&p, &l.base)?;
+    let c = compare(&p, &l.base, &p.instruments)?;
     let mut pending = Pending::new();
     if let Some(r) = &common.report {
         let mut rep = Report {
-            title: format!("eha compare: {}", data.display()),
+            title: format!("eha compare: {}", files_text(data)),
             intro: format!("FMU {}", common.fmu.display()),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &c.prediction, None, &c)?;
+        rep.add_measurement(&l.experiments, &c.prediction, None, &c)?;
         pending.stage(r, rep.html().as_bytes())?;
     }
     pending.commit()?;
@@ -345,7 +427,17 @@ fn run_compare(common: &Common, data: &Path) -> Result<(), String> {
 }
 
 fn print_comparison(c: &Comparison) {
-    match &c.detail {
+    for (f, detail) in c.details.iter().enumerate() {
+        if c.details.len() > 1 {
+            let s = &c.summary.files[f];
+            eprintln!("file {}: {} (cost {})", f + 1, s.file, g(s.cost));
+        }
+        print_detail(c, detail);
+    }
+}
+
+fn print_detail(c: &Comparison, detail: &Detail) {
+    match detail {
         Detail::Series { regimes, worst_windows } => {
             print_summary("model vs measurement", &c.summary);
             eprintln!("error by regime (cost, 1 = noise only):");
@@ -387,8 +479,9 @@ fn print_diagnosis(d: &Diagnosis) {
     for c in d.candidates.iter().take(8) {
         let est: Vec<String> = c.estimate.iter().map(|(k, v)| format!("{k}={}", g(*v))).collect();
         eprintln!(
-            "  {:<28} cost {:<10} explained {:>5.1} %  {}  {}{}",
+            "  {:<28} {:<10} cost {:<10} explained {:>5.1} %  {}  {}{}",
             c.name,
+            belongs_to(c.kind),
             g(c.cost),
             100.0 * c.explained,
             if c.significant { "significant    " } else { "not significant" },
@@ -400,23 +493,26 @@ fn print_diagnosis(d: &Diagnosis) {
             }
         );
     }
-    eprintln!("verdict: {}", d.verdict);
+    match d.verdict_belongs_to {
+        "none" => eprintln!("verdict: none"),
+        w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
+    }
 }
 
-fn run_diagnose(common: &Common, data: &Path) -> Result<(), String> {
+fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
     let d = diagnose(&p, &Options::default(), &prog)?;
     let mut pending = Pending::new();
     if let Some(r) = &common.report {
-        let c = compare(&p, &l.base)?;
+        let c = compare(&p, &l.base, &p.instruments)?;
         let mut rep = Report {
-            title: format!("eha diagnose: {}", data.display()),
+            title: format!("eha diagnose: {}", files_text(data)),
             intro: format!("FMU {}; verdict <b>{}</b>", common.fmu.display(), d.verdict),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &d.baseline_prediction, d.verdict_prediction.as_ref(), &c)?;
+        rep.add_measurement(&l.experiments, &d.baseline_prediction, d.verdict_prediction.as_ref(), &c)?;
         rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
         if let Some(vp) = &d.verdict_prediction {
             let after = p.summary(vp);
@@ -446,78 +542,12 @@ fn channel_pairs(before: &Summary, after: &Summary) -> Vec<(String, f64, f64)> {
         .collect()
 }
 
-/// Fits the named effects' parameters and free parameters on top of `settings`.
-struct FitOutcome {
-    settings: Settings,
-    before: Summary,
-    after: Summary,
-    parameters: Vec<Value>,
-    before_prediction: Vec<Vec<f64>>,
-    after_prediction: Vec<Vec<f64>>,
-}
-
-fn do_fit(
-    p: &Problem,
-    settings: &Settings,
-    enable: &[String],
-    free: &[String],
-    prog: &dyn Fn(&str),
-) -> Result<FitOutcome, String> {
-    let info = p.info;
-    let mut s = settings.clone();
-    let mut names: Vec<String> = Vec::new();
-    for e in enable {
-        let eff = info.effects.iter().find(|x| &x.name == e).ok_or_else(|| {
-            format!(
-                "--enable {e}: no such effect (the FMU has: {})",
-                info.effects.iter().map(|x| x.name.as_str()).collect::<Vec<_>>().join(", ")
-            )
-        })?;
-        s = set(&s, &eff.switch, 1.0);
-        names.extend(eff.fit.iter().cloned());
+fn list_or_none(items: &[String]) -> String {
+    if items.is_empty() {
+        "none".into()
+    } else {
+        items.join(", ")
     }
-    names.extend(free.iter().cloned());
-    names.dedup();
-    if names.is_empty() {
-        return Err("nothing to fit: name effects with --enable or parameters with --free".into());
-    }
-    let frees = names.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?;
-    let start: Vec<f64> = names.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)).collect();
-    let before_prediction = p.predict_many(std::slice::from_ref(settings))?.remove(0)?;
-    prog(&format!("fit: {} parameters", names.len()));
-    let mut r = p.fit(&s, &frees, &start, 25)?;
-    let mut frees = frees;
-    // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
-    let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
-    if r.cost > 2.0 && !fixed.is_empty() {
-        let mut wider = frees.clone();
-        wider.extend(fixed.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?);
-        let mut start = r.values.clone();
-        start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
-        prog(&format!("fit: freeing {} too", fixed.join(", ")));
-        let g = p.fit(&s, &wider, &start, 25)?;
-        if g.cost < 0.9 * r.cost {
-            r = g;
-            frees = wider;
-        }
-    }
-    for (f, v) in frees.iter().zip(&r.values) {
-        s = set(&s, &f.name, *v);
-    }
-    let parameters = frees
-        .iter()
-        .zip(&r.values)
-        .zip(&r.ci95)
-        .map(|((f, v), ci)| json!({"name": f.name, "value": v, "ci95": [ci.0, ci.1]}))
-        .collect();
-    Ok(FitOutcome {
-        settings: s,
-        before: p.summary(&before_prediction),
-        after: p.summary(&r.prediction),
-        parameters,
-        before_prediction,
-        after_prediction: r.prediction,
-    })
 }
 
 fn booleans(info: &FmuInfo, s: &Settings) -> Vec<String> {
@@ -529,7 +559,7 @@ fn booleans(info: &FmuInfo, s: &Settings) -> Vec<String> {
 
 fn run_fit(
     common: &Common,
-    data: &Path,
+    data: &[PathBuf],
     enable: &[String],
     free: &[String],
     out: Option<&Path>,
@@ -537,7 +567,7 @@ fn run_fit(
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
-    let f = do_fit(&p, &l.base, enable, free, &prog)?;
+    let f = fit_named(&p, &l.base, &p.instruments, enable, free, &prog)?;
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
@@ -546,13 +576,13 @@ fn run_fit(
         )?;
     }
     if let Some(r) = &common.report {
-        let c = compare(&p, &f.settings)?;
+        let c = compare(&p, &f.settings, &f.instruments)?;
         let mut rep = Report {
-            title: format!("eha fit: {}", data.display()),
+            title: format!("eha fit: {}", files_text(data)),
             intro: format!("FMU {}", common.fmu.display()),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &f.before_prediction, Some(&f.after_prediction), &c)?;
+        rep.add_measurement(&l.experiments, &f.before_prediction, Some(&f.after_prediction), &c)?;
         rep.add_error_fall(
             &[("before".into(), f.before.cost), ("after fit".into(), f.after.cost)],
             &channel_pairs(&f.before, &f.after),
@@ -567,14 +597,17 @@ fn run_fit(
         "noise_basis": p.noise_basis(),
         "parameters": f.parameters,
         "start_values": settings_json(&l.info, &f.settings),
+        "sensors": p.sensors_json(&f.instruments),
     });
     emit(common.json, &value);
     if !common.json {
         print_summary("before", &f.before);
         print_summary("after", &f.after);
         for v in value["parameters"].as_array().into_iter().flatten() {
+            let name = v["name"].as_str().unwrap_or("");
             eprintln!(
-                "  {} = {}  (95 %: {} .. {})",
+                "  {:<10} {} = {}  (95 %: {} .. {})",
+                if name.starts_with("sensor.") { "instrument" } else { "plant" },
                 v["name"].as_str().unwrap_or(""),
                 g(v["value"].as_f64().unwrap_or(f64::NAN)),
                 g(v["ci95"][0].as_f64().unwrap_or(f64::NAN)),
@@ -585,109 +618,76 @@ fn run_fit(
     Ok(())
 }
 
-fn run_improve(common: &Common, data: &Path, max_rounds: usize, out: Option<&Path>) -> Result<(), String> {
+fn run_improve(
+    common: &Common,
+    data: &[PathBuf],
+    max_rounds: usize,
+    out: Option<&Path>,
+) -> Result<(), String> {
     let l = load(common, data)?;
     let prog = progress();
-    let mut settings = l.base.clone();
-    let mut found: Vec<String> = Vec::new();
-    let mut free_params: Vec<String> = Vec::new();
-    let mut steps: Vec<Value> = Vec::new();
-    let mut costs: Vec<(String, f64)> = Vec::new();
-    let mut first: Option<(Summary, Vec<Vec<f64>>)> = None;
-    let mut last_prediction = None;
-    let mut last_summary = None;
-    let mut diagnoses = Vec::new();
-    for round in 1..=max_rounds {
-        let p = problem_with(&l, common, &settings)?;
-        prog(&format!("improve: round {round}"));
-        let d = diagnose(&p, &Options::default(), &prog)?;
-        if first.is_none() {
-            first = Some((d.baseline.clone(), d.baseline_prediction.clone()));
-            costs.push(("model as it stands".into(), d.baseline.cost));
-        }
-        let verdict = d.verdict.clone();
-        let mut step = json!({"round": round, "verdict": verdict, "before": summary_json(&d.baseline)});
-        if verdict == "none" {
-            steps.push(step);
-            diagnoses.push(d);
-            break;
-        }
-        let kind = d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect");
-        if kind == "effect" {
-            found.push(verdict.clone());
-        } else {
-            free_params.push(verdict.clone());
-        }
-        // Refit everything found so far together, from the diagnosis' estimates.
-        let start = set_all(&settings, &d.verdict_settings);
-        let f = do_fit(&p, &start, &found, &free_params, &prog)?;
-        settings = f.settings.clone();
-        step["after"] = summary_json(&f.after);
-        step["parameters"] = Value::Array(f.parameters.clone());
-        costs.push((format!("+ {verdict}"), f.after.cost));
-        last_summary = Some(f.after.clone());
-        last_prediction = Some(f.after_prediction.clone());
-        steps.push(step);
-        diagnoses.push(d);
-    }
-    let (first_summary, first_prediction) = first.expect("at least one round");
+    let r = improve(&setup(&l, common)?, &l.base, max_rounds, &prog)?;
+    let found = r.verdicts();
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
             o,
-            &write_fmu::fmu_with_start_values(&common.fmu, &settings, &booleans(&l.info, &settings))?,
+            &write_fmu::fmu_with_start_values(&common.fmu, &r.settings, &booleans(&l.info, &r.settings))?,
         )?;
     }
-    if let Some(r) = &common.report {
+    if let Some(rp) = &common.report {
         let p = problem(&l, common)?;
-        let c = compare(&p, &l.base)?;
+        let c = compare(&p, &l.base, &p.instruments)?;
         let mut rep = Report {
-            title: format!("eha improve: {}", data.display()),
+            title: format!("eha improve: {}", files_text(data)),
             intro: format!(
-                "FMU {}; effects added: {}",
+                "FMU {}; found in the plant: {}; found in the instruments: {}",
                 common.fmu.display(),
-                if found.is_empty() && free_params.is_empty() {
-                    "none".to_string()
-                } else {
-                    found.iter().chain(&free_params).cloned().collect::<Vec<_>>().join(", ")
-                }
+                list_or_none(&r.effects.iter().chain(&r.parameters).cloned().collect::<Vec<_>>()),
+                list_or_none(&r.sensors)
             ),
             ..Default::default()
         };
-        rep.add_measurement(&l.experiment, &first_prediction, last_prediction.as_ref(), &c)?;
-        if let Some(d) = diagnoses.first() {
+        rep.add_measurement(&l.experiments, &r.first_prediction, r.last_prediction.as_ref(), &c)?;
+        if let Some(d) = r.diagnoses.first() {
             rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
         }
         rep.add_error_fall(
-            &costs,
-            &channel_pairs(&first_summary, last_summary.as_ref().unwrap_or(&first_summary)),
+            &r.costs,
+            &channel_pairs(&r.first_summary, r.last_summary.as_ref().unwrap_or(&r.first_summary)),
         )?;
-        pending.stage(r, rep.html().as_bytes())?;
+        pending.stage(rp, rep.html().as_bytes())?;
     }
     pending.commit()?;
     let value = json!({
-        "steps": steps,
-        "verdicts": found.iter().chain(&free_params).collect::<Vec<_>>(),
-        "start_values": settings_json(&l.info, &settings),
+        "steps": r.steps,
+        "verdicts": found,
+        "start_values": settings_json(&l.info, &r.settings),
+        "sensors": r.sensors_json,
     });
     emit(common.json, &value);
     if !common.json {
-        for (label, cost) in &costs {
+        for (label, cost) in &r.costs {
             eprintln!("{label:<40} cost {}", g(*cost));
         }
+        let plant: Vec<String> = r.effects.iter().chain(&r.parameters).cloned().collect();
+        eprintln!(
+            "found in the plant: {}",
+            if plant.is_empty() { "nothing".into() } else { plant.join(", ") }
+        );
+        eprintln!(
+            "found in the instruments: {}",
+            if r.sensors.is_empty() { "nothing".into() } else { r.sensors.join(", ") }
+        );
     }
     Ok(())
 }
 
-fn set_all(a: &Settings, b: &Settings) -> Settings {
-    let mut s = a.clone();
-    for (n, v) in b {
-        s = set(&s, n, *v);
-    }
-    s
-}
-
 fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &Path) -> Result<(), String> {
+    no_sensors(common, "synth")?;
+    if !common.column.is_empty() || !common.unit.is_empty() {
+        return Err("synth: --column and --unit apply to data that is read; synth writes SI".into());
+    }
     let fmu = Fmu::load(&common.fmu)?;
     // The model as it stands (--set), then the truth on top of it.
     let base = parse_settings(&fmu.info, &common.set, "--set")?;
@@ -730,7 +730,7 @@ fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &
     if let Some(r) = &common.report {
         let mut rep = Report {
             title: format!("eha synth: {}", out.display()),
-            intro: esc_text(&text.lines().next().unwrap_or("")[2..]),
+            intro: esc(&text.lines().next().unwrap_or("")[2..]),
             ..Default::default()
         };
         let series: Vec<(String, String, Vec<f64>)> = synth::SENSOR_NOISE
@@ -753,10 +753,6 @@ fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &
         eprintln!("wrote {} samples to {}", rows.len(), out.display());
     }
     Ok(())
-}
-
-fn esc_text(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// The file's bytes: gzip for a `.gz` name, else the text itself.

@@ -3,407 +3,20 @@
 //! of the outputs (one FMU run with the candidate slightly on), then, for the leading ones, by a
 //! bounded Levenberg-Marquardt refit. Significance is judged against the noise floor of the data.
 
-use std::path::Path;
-
 use serde::Serialize;
 
-use super::experiment::{Experiment, Kind};
-use super::fmu::{FmuInfo, Pool, Settings, VarInfo};
-use super::metrics::{channel_stats, chi2_quantile, correlation_time, f_quantile};
-
-/// The model as it stands and the data it is compared with.
-pub struct Problem<'a> {
-    pub fmu_path: &'a Path,
-    pub info: &'a FmuInfo,
-    pub experiment: &'a Experiment,
-    /// Start values the model as it stands has (`--set`, and effects added so far).
-    pub base: Settings,
-    /// Noise sigma per channel: the sensor's (estimated from the data, given or assumed) and,
-    /// after `include_numerical_error`, the model's numerical error.
-    pub sigma: Vec<f64>,
-    pub workers: usize,
-    /// Loaded FMUs, one per worker, started at the first run.
-    pool: std::sync::OnceLock<Pool<Job>>,
-}
-
-/// A pool job: start values, the tolerance (None: the FMU's own), and the operating point (steady
-/// experiments run one job per point).
-type Job = (Settings, Option<f64>, usize);
-
-/// Outputs of one run at the measurement times, per channel.
-pub type Prediction = Vec<Vec<f64>>;
-
-#[derive(Clone, Debug, Serialize)]
-pub struct ChannelFit {
-    pub rmse: f64,
-    pub nrmse: f64,
-    pub max_error: f64,
-    pub bias: f64,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct Summary {
-    pub cost: f64,
-    pub channels: std::collections::BTreeMap<String, ChannelFit>,
-}
-
-/// A parameter to estimate, with its bounds and the scale of its steps.
-#[derive(Clone, Debug)]
-pub struct Free {
-    pub name: String,
-    pub lo: f64,
-    pub hi: f64,
-    pub scale: f64,
-}
-
-#[derive(Clone, Debug)]
-pub struct FitResult {
-    pub values: Vec<f64>,
-    pub cost: f64,
-    pub prediction: Prediction,
-    /// 95 % confidence intervals.
-    pub ci95: Vec<(f64, f64)>,
-    /// Runs of the FMU it took.
-    pub runs: usize,
-}
-
-/// `settings` with `name` set to `value` (replacing an earlier value of it).
-pub fn set(settings: &Settings, name: &str, value: f64) -> Settings {
-    let mut s: Settings = settings.iter().filter(|(n, _)| n != name).cloned().collect();
-    s.push((name.to_string(), value));
-    s
-}
-
-/// The value a variable has under `settings` (else its start value).
-pub fn value_of(info: &FmuInfo, settings: &Settings, name: &str) -> Option<f64> {
-    settings
-        .iter()
-        .rev()
-        .find(|(n, _)| n == name)
-        .map(|(_, v)| *v)
-        .or_else(|| info.var(name).and_then(|v| v.start))
-}
-
-impl Problem<'_> {
-    pub fn new<'a>(
-        fmu_path: &'a Path,
-        info: &'a FmuInfo,
-        experiment: &'a Experiment,
-        base: Settings,
-        workers: usize,
-    ) -> Problem<'a> {
-        // The floor: noise-free data must not make the model's own numerical error (rtol 1e-6)
-        // look like a misfit, so sigma is at least 1e-6 of the channel's range.
-        let sigma = experiment
-            .channels
-            .iter()
-            .map(|c| {
-                let lo = c.measured.iter().cloned().fold(f64::INFINITY, f64::min);
-                let hi = c.measured.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-                c.sigma.max(1e-6 * (hi - lo)).max(1e-300)
-            })
-            .collect();
-        Problem { fmu_path, info, experiment, base, sigma, workers, pool: std::sync::OnceLock::new() }
-    }
-
-    /// Adds the model's own numerical error to the noise floor: the RMS difference, per channel,
-    /// between a run at the FMU's tolerance and one at 1e-9. Without it, data with little noise
-    /// (or none) would make integration error look like a missing effect.
-    pub fn include_numerical_error(&mut self) -> Result<(), String> {
-        let jobs = [(self.base.clone(), None), (self.base.clone(), Some(1e-9))];
-        let mut runs = self.predict_with(&jobs).into_iter();
-        let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
-        for ((s, ya), yb) in self.sigma.iter_mut().zip(&a).zip(&b) {
-            let num = (ya.iter().zip(yb).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / ya.len() as f64).sqrt();
-            *s = (*s * *s + num * num).sqrt();
-        }
-        Ok(())
-    }
-
-    fn pool(&self) -> &Pool<Job> {
-        self.pool.get_or_init(|| {
-            let outputs = self.experiment.output_vrs();
-            match &self.experiment.kind {
-                Kind::Series(series) => {
-                    let grid = series.grid.clone();
-                    Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, _): Job| {
-                        fmu.run_with_tolerance(&s, &grid, &outputs, tol)
-                    })
-                }
-                Kind::Steady(steady) => {
-                    let (steady, file) = (steady.clone(), self.experiment.file.clone());
-                    Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, k): Job| {
-                        steady.run_point(fmu, &file, k, &s, &outputs, tol).map(|y| vec![y])
-                    })
-                }
-            }
-        })
-    }
-
-    /// Runs many settings in parallel; a failed run yields an Err in its place.
-    pub fn predict_many(&self, jobs: &[Settings]) -> Result<Vec<Result<Prediction, String>>, String> {
-        let jobs: Vec<(Settings, Option<f64>)> = jobs.iter().map(|s| (s.clone(), None)).collect();
-        Ok(self.predict_with(&jobs))
-    }
-
-    /// Runs (start values, tolerance) jobs in parallel: a time series as one run each, steady
-    /// points as one run per point (a job fails with its first failed point).
-    fn predict_with(&self, jobs: &[(Settings, Option<f64>)]) -> Vec<Result<Prediction, String>> {
-        match &self.experiment.kind {
-            Kind::Series(series) => {
-                let runs = self.pool().run(jobs.iter().map(|(s, t)| (s.clone(), *t, 0)).collect());
-                runs.into_iter().map(|r| r.map(|grid| series.at_measurement_times(&grid))).collect()
-            }
-            Kind::Steady(steady) => {
-                let n = steady.points.len();
-                let runs = self
-                    .pool()
-                    .run(jobs.iter().flat_map(|(s, t)| (0..n).map(move |k| (s.clone(), *t, k))).collect());
-                let mut runs = runs.into_iter();
-                (0..jobs.len())
-                    .map(|_| {
-                        // Every point's result is taken before the first error is returned.
-                        let rows: Vec<Result<Vec<f64>, String>> =
-                            runs.by_ref().take(n).map(|r| r.map(|mut y| y.remove(0))).collect();
-                        let rows: Vec<Vec<f64>> = rows.into_iter().collect::<Result<_, _>>()?;
-                        Ok((0..self.experiment.channels.len())
-                            .map(|c| rows.iter().map(|y| y[c]).collect())
-                            .collect())
-                    })
-                    .collect()
-            }
-        }
-    }
-
-    /// Samples per independent piece of information in the residual of `p`: its correlation time
-    /// averaged over the channels for a time series; 1 for steady points, which are independent.
-    pub fn correlation_time(&self, p: &Prediction) -> f64 {
-        match self.experiment.kind {
-            Kind::Series(_) => {
-                self.normalized_residual(p).iter().map(|c| correlation_time(c)).sum::<f64>()
-                    / self.experiment.channels.len() as f64
-            }
-            Kind::Steady(_) => 1.0,
-        }
-    }
-
-    /// The noise sigma per channel, by name.
-    pub fn noise(&self) -> std::collections::BTreeMap<String, f64> {
-        self.experiment.channels.iter().zip(&self.sigma).map(|(c, s)| (c.name.clone(), *s)).collect()
-    }
-
-    /// Where each channel's sensor noise comes from.
-    pub fn noise_basis(&self) -> std::collections::BTreeMap<String, String> {
-        self.experiment.channels.iter().map(|c| (c.name.clone(), c.sigma_basis.clone())).collect()
-    }
-
-    /// Residuals over the noise, per channel.
-    pub fn normalized_residual(&self, p: &Prediction) -> Vec<Vec<f64>> {
-        self.experiment
-            .channels
-            .iter()
-            .zip(p)
-            .zip(&self.sigma)
-            .map(|((c, y), s)| c.measured.iter().zip(y).map(|(m, y)| (m - y) / s).collect())
-            .collect()
-    }
-
-    /// Mean squared normalized residual, averaged over channels: about 1 when only noise is left.
-    pub fn cost(&self, p: &Prediction) -> f64 {
-        let r = self.normalized_residual(p);
-        r.iter().map(|c| c.iter().map(|v| v * v).sum::<f64>() / c.len() as f64).sum::<f64>() / r.len() as f64
-    }
-
-    /// The weighted residual as one vector whose squared norm is the cost.
-    fn flat_residual(&self, p: &Prediction) -> Vec<f64> {
-        let r = self.normalized_residual(p);
-        let nch = r.len() as f64;
-        r.iter()
-            .flat_map(|c| {
-                let w = 1.0 / (c.len() as f64 * nch).sqrt();
-                c.iter().map(move |v| v * w).collect::<Vec<_>>()
-            })
-            .collect()
-    }
-
-    pub fn summary(&self, p: &Prediction) -> Summary {
-        let channels = self
-            .experiment
-            .channels
-            .iter()
-            .zip(p)
-            .map(|(c, y)| {
-                let s = channel_stats(&c.measured, y);
-                (
-                    c.name.clone(),
-                    ChannelFit { rmse: s.rmse, nrmse: s.nrmse, max_error: s.max_error, bias: s.bias },
-                )
-            })
-            .collect();
-        Summary { cost: self.cost(p), channels }
-    }
-
-    /// The free parameter `name` with bounds from the FMU and a step scale.
-    pub fn free(&self, name: &str) -> Result<Free, String> {
-        let v: &VarInfo =
-            self.info.var(name).ok_or_else(|| format!("--free {name}: no such parameter in the FMU"))?;
-        if v.causality != "parameter" {
-            return Err(format!("--free {name}: is an {}, not a parameter", v.causality));
-        }
-        let current = value_of(self.info, &self.base, name).unwrap_or(0.0);
-        let scale = if current != 0.0 {
-            current.abs()
-        } else {
-            v.start.map(f64::abs).filter(|s| *s > 0.0).unwrap_or(1.0)
-        };
-        Ok(Free {
-            name: name.into(),
-            lo: v.min.unwrap_or(f64::NEG_INFINITY),
-            hi: v.max.unwrap_or(f64::INFINITY),
-            scale,
-        })
-    }
-
-    /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings`; finite-difference
-    /// Jacobians run in parallel on the FMU.
-    pub fn fit(
-        &self,
-        settings: &Settings,
-        free: &[Free],
-        start: &[f64],
-        max_iter: usize,
-    ) -> Result<FitResult, String> {
-        let with = |x: &[f64]| {
-            let mut s = settings.clone();
-            for (f, v) in free.iter().zip(x) {
-                s = set(&s, &f.name, *v);
-            }
-            s
-        };
-        // A hair inside the bounds: FMI's min/max are inclusive, but a parameter declared > 0 is not.
-        let clamp = |x: &mut [f64]| {
-            for (f, v) in free.iter().zip(x.iter_mut()) {
-                let margin = 1e-9 * f.scale;
-                *v = v.clamp(f.lo + margin, f.hi - margin);
-            }
-        };
-        let mut x: Vec<f64> = start.to_vec();
-        clamp(&mut x);
-        let mut runs = 0;
-        let first = self.predict_many(&[with(&x)])?.remove(0)?;
-        runs += 1;
-        let mut pred = first;
-        let mut r = self.flat_residual(&pred);
-        let mut cost: f64 = r.iter().map(|v| v * v).sum();
-        let mut lambda = 1e-3;
-        let n = free.len();
-        // J^T J of the last Jacobian, for the confidence intervals.
-        let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
-        for _ in 0..max_iter {
-            // Forward differences in scaled units, stepping inwards at an upper bound.
-            let steps: Vec<f64> = free
-                .iter()
-                .zip(&x)
-                .map(|(f, v)| {
-                    let h = 1e-3 * f.scale.max(v.abs());
-                    if v + h > f.hi {
-                        -h
-                    } else {
-                        h
-                    }
-                })
-                .collect();
-            let jobs: Vec<Settings> = (0..n)
-                .map(|i| {
-                    let mut xi = x.clone();
-                    xi[i] += steps[i];
-                    with(&xi)
-                })
-                .collect();
-            let preds = self.predict_many(&jobs)?;
-            runs += n;
-            let jac: Vec<Vec<f64>> = preds
-                .into_iter()
-                .zip(&steps)
-                .map(|(p, h)| {
-                    let p = p?;
-                    Ok(self.flat_residual(&p).iter().zip(&r).map(|(a, b)| (a - b) / h).collect())
-                })
-                .collect::<Result<_, String>>()?;
-            // Normal equations J^T J d = -J^T r.
-            let mut jtj = nalgebra::DMatrix::<f64>::zeros(n, n);
-            let mut jtr = nalgebra::DVector::<f64>::zeros(n);
-            for i in 0..n {
-                jtr[i] = jac[i].iter().zip(&r).map(|(a, b)| a * b).sum();
-                for k in 0..=i {
-                    let v: f64 = jac[i].iter().zip(&jac[k]).map(|(a, b)| a * b).sum();
-                    jtj[(i, k)] = v;
-                    jtj[(k, i)] = v;
-                }
-            }
-            last_jtj = Some(jtj.clone());
-            let mut improved = false;
-            for _ in 0..6 {
-                let mut a = jtj.clone();
-                for i in 0..n {
-                    a[(i, i)] += lambda * jtj[(i, i)].max(1e-30);
-                }
-                let Some(d) = a.lu().solve(&(-&jtr)) else { break };
-                let mut trial: Vec<f64> = x.iter().zip(d.iter()).map(|(v, d)| v + d).collect();
-                clamp(&mut trial);
-                let p = self.predict_many(&[with(&trial)])?.remove(0);
-                runs += 1;
-                if let Ok(p) = p {
-                    let rt = self.flat_residual(&p);
-                    let ct: f64 = rt.iter().map(|v| v * v).sum();
-                    if ct < cost {
-                        let rel = (cost - ct) / cost;
-                        let moved = trial
-                            .iter()
-                            .zip(&x)
-                            .zip(free)
-                            .map(|((a, b), f)| (a - b).abs() / f.scale)
-                            .fold(0.0, f64::max);
-                        x = trial;
-                        pred = p;
-                        r = rt;
-                        cost = ct;
-                        lambda = (lambda / 5.0).max(1e-9);
-                        improved = rel > 1e-6 && moved > 1e-6;
-                        break;
-                    }
-                }
-                lambda *= 8.0;
-            }
-            if !improved {
-                break;
-            }
-        }
-        // 95 % intervals from the Gauss-Newton covariance, with the residual's own correlation
-        // time so that correlated residuals do not pretend to be independent samples, and
-        // Student's t for the degrees of freedom left (a few steady points leave few; none, no interval).
-        let nres = r.len() as f64;
-        let tau = self.correlation_time(&pred);
-        let dof = nres / tau - n as f64;
-        let mut ci95 = vec![(f64::NAN, f64::NAN); n];
-        if let Some(jtj) = last_jtj.filter(|_| n > 0 && dof >= 1.0) {
-            if let Some(inv) = jtj.try_inverse() {
-                // Residuals are scaled so that cost = sum r^2 = mean of squares: one sample weighs 1/nres.
-                let s2 = cost / (nres - n as f64) * tau;
-                let t = f_quantile(0.95, 1.0, dof).sqrt();
-                for i in 0..n {
-                    let half = t * (inv[(i, i)] * s2).max(0.0).sqrt();
-                    ci95[i] = (x[i] - half, x[i] + half);
-                }
-            }
-        }
-        Ok(FitResult { values: x, cost, prediction: pred, ci95, runs })
-    }
-}
+use super::experiment::Kind;
+use super::fit::{fixed_params_of, FitResult, Stop};
+use super::fmu_info::{settings_json, value_of};
+use super::problem::{Free, Prediction, Problem, Summary};
+use super::sensors::{Instrument, Param, SensorName, Target};
+use super::settings::{set, Settings};
+use super::stats::{chi2_quantile, f_quantile};
 
 #[derive(Clone, Debug, Serialize)]
 pub struct Candidate {
     pub name: String,
+    /// "effect" or "parameter" (the plant's), or "sensor" (the instrument's).
     pub kind: &'static str,
     pub estimate: std::collections::BTreeMap<String, f64>,
     pub cost: f64,
@@ -421,7 +34,11 @@ pub struct Diagnosis {
     pub noise_basis: std::collections::BTreeMap<String, String>,
     pub candidates: Vec<Candidate>,
     pub verdict: String,
+    /// Whose finding the verdict is: "plant", "instrument", or "none".
+    pub verdict_belongs_to: &'static str,
     pub start_values: serde_json::Map<String, serde_json::Value>,
+    /// The instruments with the verdict: every sensor parameter that is not ideal.
+    pub sensors: serde_json::Map<String, serde_json::Value>,
     #[serde(skip)]
     pub baseline_prediction: Prediction,
     #[serde(skip)]
@@ -429,34 +46,11 @@ pub struct Diagnosis {
     /// The settings of the verdict, on top of the model as it stands.
     #[serde(skip)]
     pub verdict_settings: Settings,
+    /// The instruments of the verdict (one per file).
+    #[serde(skip)]
+    pub verdict_instruments: Vec<Instrument>,
     #[serde(skip)]
     pub runs: usize,
-}
-
-/// What a candidate changes, for JSON: settings as FMI names and values.
-pub fn settings_json(info: &FmuInfo, s: &Settings) -> serde_json::Map<String, serde_json::Value> {
-    let mut m = serde_json::Map::new();
-    for (n, v) in s {
-        let value = match info.var(n).map(|v| v.kind) {
-            Some(super::fmu::VarKind::Boolean) => serde_json::Value::Bool(*v != 0.0),
-            _ => serde_json::json!(v),
-        };
-        m.insert(n.clone(), value);
-    }
-    m
-}
-
-/// The parameters of `effect` that are not estimated by default (its regularisations).
-pub fn fixed_params_of(info: &FmuInfo, effect: &str, fitted: &[Free]) -> Vec<String> {
-    let prefix = format!("{effect}.");
-    info.variables
-        .iter()
-        .filter(|v| {
-            v.causality == "parameter" && v.kind == super::fmu::VarKind::Real && v.name.starts_with(&prefix)
-        })
-        .filter(|v| !fitted.iter().any(|f| f.name == v.name))
-        .map(|v| v.name.clone())
-        .collect()
 }
 
 struct Cand {
@@ -472,15 +66,95 @@ struct Cand {
 }
 
 pub struct Options {
-    /// How many of the leading candidates get a nonlinear refit.
+    /// How many of the leading plant candidates get a nonlinear refit (fewer when one already
+    /// leaves only noise).
     pub refit: usize,
     pub max_iter: usize,
+    /// How many plant parameters, best first by their linear estimate, have it checked by a run.
+    pub check_parameters: usize,
+}
+
+impl Options {
+    /// Candidates are ranked, not reported to many digits: a refit stops when a step gains less
+    /// than 1e-4 of the cost.
+    fn stop(&self) -> Stop {
+        Stop { max_iter: self.max_iter, rel: 1e-4 }
+    }
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { refit: 5, max_iter: 15 }
+        Options { refit: 5, max_iter: 15, check_parameters: 8 }
     }
+}
+
+/// Whose finding a candidate of this kind is.
+pub fn belongs_to(kind: &str) -> &'static str {
+    match kind {
+        "sensor" => "instrument",
+        "none" => "none",
+        _ => "plant",
+    }
+}
+
+/// A cost at the noise floor: nothing can be told beyond it.
+const AT_FLOOR: f64 = 1.05;
+
+/// The sensor candidates: per measured channel an offset, a gain and (for time series) a lag,
+/// and (for time series) the delay; each with one parameter per file unless the sensors are
+/// shared. A sensor given (`--sensor`, `# sensor:`) or already found is not a candidate.
+fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
+    let exps = problem.experiments;
+    let series = |f: usize| matches!(exps[f].kind, Kind::Series(_));
+    let mut targets: Vec<Target> = Vec::new();
+    for e in exps {
+        for c in &e.channels {
+            for p in Param::ALL {
+                let t = Target::Channel(c.name.clone(), p);
+                if !targets.contains(&t) {
+                    targets.push(t);
+                }
+            }
+        }
+    }
+    targets.push(Target::Delay);
+    let mut cands = Vec::new();
+    for t in targets {
+        let files: Vec<usize> = (0..exps.len())
+            .filter(|&f| match &t {
+                Target::Delay => series(f),
+                Target::Channel(ch, p) => {
+                    exps[f].channels.iter().any(|c| &c.name == ch) && (*p != Param::Tau || series(f))
+                }
+            })
+            .collect();
+        if files.is_empty() {
+            continue;
+        }
+        let base = SensorName { target: t.clone(), file: None };
+        let known = problem.fixed_sensors.iter().any(|s| s.target == t)
+            || files.iter().any(|&f| problem.instruments[f].get(&t) != base.ideal());
+        if known {
+            continue;
+        }
+        let names: Vec<SensorName> = if problem.shared_sensors || exps.len() == 1 {
+            vec![base.clone()]
+        } else {
+            files.iter().map(|&f| SensorName { target: t.clone(), file: Some(f) }).collect()
+        };
+        let free: Vec<Free> = names.into_iter().map(|n| problem.free_sensor(n)).collect::<Result<_, _>>()?;
+        let start = free.iter().map(|f| f.sensor.as_ref().map_or(0.0, |s| s.ideal())).collect();
+        cands.push(Cand {
+            name: base.base(),
+            kind: "sensor",
+            on: problem.base.clone(),
+            free,
+            start,
+            probe: 0,
+            delta: 0.0,
+        });
+    }
+    Ok(cands)
 }
 
 pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
@@ -515,11 +189,20 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             delta: 0.01 * current.abs(),
         });
     }
+    let plant_count = cands.len();
+    cands.extend(sensor_candidates(problem)?);
 
-    // Baseline and one probe run per candidate.
-    progress(&format!("diagnose: baseline and {} sensitivity runs", cands.len()));
-    let mut jobs = vec![base.clone()];
-    for c in &cands {
+    // Baseline (shared with the numerical-error run when there was one) and one probe run per
+    // plant candidate; the sensor candidates act on the baseline's outputs and need no run.
+    progress(&format!(
+        "diagnose: baseline and {plant_count} sensitivity runs ({} sensor candidates need none)",
+        cands.len() - plant_count
+    ));
+    let mut jobs = Vec::new();
+    if problem.base_raw.is_none() {
+        jobs.push(base.clone());
+    }
+    for c in &cands[..plant_count] {
         let mut s = c.on.clone();
         for (k, f) in c.free.iter().enumerate() {
             let v = if k == c.probe {
@@ -535,9 +218,13 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
         jobs.push(s);
     }
-    let mut preds = problem.predict_many(&jobs)?;
+    let mut preds = problem.predict_raw_many(&jobs);
     let mut runs = jobs.len();
-    let baseline = preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?;
+    let baseline_raw = match &problem.base_raw {
+        Some(b) => b.clone(),
+        None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+    };
+    let baseline = problem.recorded(&baseline_raw);
     let r0 = problem.flat_residual(&baseline);
     let c0: f64 = r0.iter().map(|v| v * v).sum();
 
@@ -548,7 +235,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     for (c, p) in cands.iter().zip(preds) {
         match p {
             Ok(p) => {
-                let rp = problem.flat_residual(&p);
+                let rp = problem.flat_residual(&problem.recorded(&p));
                 // dy = -(dr): the change of the model output, in residual units, per unit of the parameter.
                 let s: Vec<f64> = r0.iter().zip(&rp).map(|(a, b)| (a - b) / c.delta).collect();
                 let ss: f64 = s.iter().map(|v| v * v).sum();
@@ -575,57 +262,126 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
     }
 
+    for _ in plant_count..cands.len() {
+        linear.push((0.0, f64::INFINITY));
+        linear_step.push(0.0);
+        sens.push(None);
+    }
+
     // The outputs are far from linear in an effect's magnitude (friction decides when relief
     // valves open, which moves the rod for good), so the linear estimate is checked by real runs,
-    // together with a coarse scan of magnitudes around the library's value.
-    let mut scan_jobs: Vec<Settings> = Vec::new();
-    let mut scan_of: Vec<(usize, f64)> = Vec::new();
-    for (i, c) in cands.iter().enumerate() {
-        let f = &c.free[c.probe];
-        let mut points = vec![linear[i].0];
-        if c.kind == "effect" {
-            let d = c.start[c.probe];
-            points.extend([0.2 * d, d, 5.0 * d].into_iter().filter(|v| *v > f.lo && *v < f.hi));
+    // together with a coarse scan of magnitudes around the library's value. Of the plant
+    // parameters, the best by their linear estimate are checked.
+    let mut by_linear: Vec<usize> = (0..plant_count).filter(|&i| cands[i].kind == "parameter").collect();
+    by_linear.sort_by(|&a, &b| linear[a].1.total_cmp(&linear[b].1));
+    let checked: Vec<usize> = (0..plant_count)
+        .filter(|i| {
+            cands[*i].kind == "effect" || by_linear.iter().take(opts.check_parameters).any(|j| j == i)
+        })
+        .collect();
+    let mut best_point: Vec<(f64, f64)> =
+        cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
+    let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
+    let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
+    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run.
+    for i in plant_count..cands.len() {
+        let c = &cands[i];
+        let f = problem.fit(
+            base,
+            &problem.instruments,
+            &c.free,
+            &c.start,
+            opts.stop(),
+            Some(baseline_raw.clone()),
+        )?;
+        // What it changes, in residual units: the change of the outputs, along its fitted step.
+        let rf = problem.flat_residual(&f.prediction);
+        sens[i] = Some(r0.iter().zip(&rf).map(|(a, b)| a - b).collect());
+        linear_step[i] = 1.0;
+        best_point[i] = (f.values[0], f.cost);
+        linear[i] = best_point[i];
+        results[i] = Some(f);
+    }
+
+    progress(&format!("diagnose: {} sensor candidates fitted (no run)", cands.len() - plant_count));
+    // Stage 1: the linear estimates; stage 2, for the effects, the scan of magnitudes, unless a
+    // candidate already explains nearly all (95 %) of the residual above the noise: a scan
+    // could then not find one that does better by more than the noise.
+    let nearly_all = |best: f64| best <= 1.0 + 0.05 * (c0 - 1.0) || best <= AT_FLOOR;
+    for stage in [1, 2] {
+        let best_so_far = best_point.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
+        if stage == 2 && nearly_all(best_so_far) {
+            progress(&format!(
+                "diagnose: no scan of magnitudes: a candidate explains {:.1} % already",
+                100.0 * (c0 - best_so_far) / (c0 - 1.0)
+            ));
+            break;
         }
-        for v in points {
-            if !v.is_finite() || (c.kind == "effect" && v <= 0.0) {
-                continue;
+        let mut scan_jobs: Vec<Settings> = Vec::new();
+        let mut scan_of: Vec<(usize, f64)> = Vec::new();
+        for &i in &checked {
+            let c = &cands[i];
+            let f = &c.free[c.probe];
+            let points = match (stage, c.kind) {
+                (1, _) => vec![linear[i].0],
+                (_, "effect") => {
+                    let d = c.start[c.probe];
+                    [0.2 * d, d, 5.0 * d].into_iter().filter(|v| *v > f.lo && *v < f.hi).collect()
+                }
+                _ => Vec::new(),
+            };
+            for v in points {
+                if !v.is_finite() || (c.kind == "effect" && v <= 0.0) {
+                    continue;
+                }
+                let mut s = c.on.clone();
+                for (k, fk) in c.free.iter().enumerate() {
+                    s = set(&s, &fk.name, if k == c.probe { v } else { c.start[k] });
+                }
+                scan_jobs.push(s);
+                scan_of.push((i, v));
             }
-            let mut s = c.on.clone();
-            for (k, fk) in c.free.iter().enumerate() {
-                s = set(&s, &fk.name, if k == c.probe { v } else { c.start[k] });
+        }
+        progress(&format!(
+            "diagnose: {} runs to {}",
+            scan_jobs.len(),
+            if stage == 1 { "check the linear estimates" } else { "scan the effects' magnitudes" }
+        ));
+        let scanned = problem.predict_raw_many(&scan_jobs);
+        runs += scan_jobs.len();
+        for ((i, v), p) in scan_of.iter().zip(scanned) {
+            if let Ok(p) = p {
+                let cost = problem.cost(&problem.recorded(&p));
+                if cost < best_point[*i].1 {
+                    best_point[*i] = (*v, cost);
+                    best_raw[*i] = Some(p);
+                }
             }
-            scan_jobs.push(s);
-            scan_of.push((i, v));
         }
     }
-    progress(&format!("diagnose: {} runs to check the linear estimates", scan_jobs.len()));
-    let scanned = problem.predict_many(&scan_jobs)?;
-    runs += scan_jobs.len();
-    let mut best_point: Vec<(f64, f64)> = cands.iter().map(|c| (c.start[c.probe], f64::INFINITY)).collect();
-    for ((i, v), p) in scan_of.iter().zip(scanned) {
-        if let Ok(p) = p {
-            let cost = problem.cost(&p);
-            if cost < best_point[*i].1 {
-                best_point[*i] = (*v, cost);
-            }
+    // Unchecked parameters keep their linear prediction.
+    for i in 0..plant_count {
+        if !best_point[i].1.is_finite() && !checked.contains(&i) {
+            best_point[i] = linear[i];
         }
     }
 
-    // Nonlinear refit of the leading candidates, from their best point.
-    let mut order: Vec<usize> = (0..cands.len()).collect();
+    // Nonlinear refit of the leading plant candidates, best first, from their best point; none
+    // is needed once a candidate leaves only noise (nothing could then do better).
+    let mut order: Vec<usize> = (0..plant_count).collect();
     order.sort_by(|&a, &b| best_point[a].1.total_cmp(&best_point[b].1));
-    let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
     let mut extended: Vec<(usize, Vec<Free>, Vec<f64>)> = Vec::new();
+    let mut best_fitted = results.iter().flatten().map(|f| f.cost).fold(f64::INFINITY, f64::min);
     for &i in order.iter().take(opts.refit) {
         let c = &cands[i];
-        if best_point[i].1 >= c0 {
+        if best_point[i].1 >= c0 || best_fitted <= AT_FLOOR {
             continue;
         }
         progress(&format!("diagnose: refitting {}", c.name));
         let mut start = c.start.clone();
         start[c.probe] = best_point[i].0;
-        match problem.fit(&c.on, &c.free, &start, opts.max_iter) {
+        let raw = best_raw[i].take();
+        match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw) {
             Ok(mut f) => {
                 runs += f.runs;
                 // The true law may differ from the library's: when much is left over, the
@@ -638,7 +394,14 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                     let mut start = f.values.clone();
                     start.extend(fixed.iter().map(|n| value_of(info, &c.on, n).unwrap_or(0.0)));
                     progress(&format!("diagnose: refitting {} with its regularising parameters", c.name));
-                    if let Ok(g) = problem.fit(&c.on, &free, &start, opts.max_iter) {
+                    if let Ok(g) = problem.fit(
+                        &c.on,
+                        &problem.instruments,
+                        &free,
+                        &start,
+                        opts.stop(),
+                        Some(f.raw.clone()),
+                    ) {
                         runs += g.runs;
                         if g.cost < 0.9 * f.cost {
                             f = g;
@@ -646,6 +409,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                         }
                     }
                 }
+                best_fitted = best_fitted.min(f.cost);
                 results[i] = Some(f);
             }
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
@@ -656,21 +420,18 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         cands[i].start = start;
     }
     // Where no refit was made, the checked point stands in for the estimate.
-    for i in 0..cands.len() {
+    for i in 0..plant_count {
         if best_point[i].1.is_finite() {
             linear[i] = best_point[i];
         }
     }
 
     let n = r0.len();
+    let steady = problem.experiments.iter().all(|e| matches!(e.kind, Kind::Steady(_)));
     // Nothing is a cause while the model already sits at the noise floor: its cost more than 5 %
     // above it, and for steady points, whose noise is given or assumed rather than estimated and
     // few, also beyond what noise gives in 999 of 1000 cases (chi-square over the n values).
-    let above_floor = c0 > 1.05
-        && match problem.experiment.kind {
-            Kind::Series(_) => true,
-            Kind::Steady(_) => c0 * n as f64 > chi2_quantile(0.999, n as f64),
-        };
+    let above_floor = c0 > AT_FLOOR && (!steady || c0 * n as f64 > chi2_quantile(0.999, n as f64));
     let mut candidates: Vec<Candidate> = Vec::new();
     for (i, c) in cands.iter().enumerate() {
         let (values, cost, refitted) = match &results[i] {
@@ -686,12 +447,12 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             Some(f) if f.cost < c0 => {
                 // The F test with the degrees of freedom there are: n / tau independent values
                 // less the k estimated; with none left, the candidate cannot be told on this data.
-                let dof = n as f64 / problem.correlation_time(&f.prediction) - k as f64;
-                let f_stat = ((c0 - f.cost) / k as f64) / (f.cost / dof);
-                above_floor
-                    && dof >= 1.0
-                    && f_stat > f_quantile(0.999, k as f64, dof)
-                    && (c0 - f.cost) / c0 > 0.01
+                // (The cheap conditions first: the correlation time costs a pass over the lags.)
+                above_floor && (c0 - f.cost) / c0 > 0.01 && {
+                    let dof = n as f64 / problem.correlation_time(&f.prediction) - k as f64;
+                    let f_stat = ((c0 - f.cost) / k as f64) / (f.cost / dof);
+                    dof >= 1.0 && f_stat > f_quantile(0.999, k as f64, dof)
+                }
             }
             _ => false,
         };
@@ -711,20 +472,25 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     }
     // Candidate j cannot be told apart from i when j, fitted in i's place, reproduces what i
     // changes to within the noise: |d_i S_i|^2 (1 - rho_ij^2) below 25 noise variances over the
-    // N samples (the flat residual is scaled so that one sample of noise weighs 1/N).
+    // N samples (the flat residual is scaled so that one sample of noise weighs 1/N). Asked of
+    // the candidates that were fitted (the others are not in the running).
+    let norms: Vec<f64> =
+        sens.iter().map(|s| s.as_ref().map_or(0.0, |a| a.iter().map(|x| x * x).sum())).collect();
     for i in 0..cands.len() {
+        if results[i].is_none() || linear_step[i] == 0.0 {
+            continue;
+        }
         for j in 0..cands.len() {
             if i == j {
                 continue;
             }
             if let (Some(a), Some(b)) = (&sens[i], &sens[j]) {
-                let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
-                let aa: f64 = a.iter().map(|x| x * x).sum();
-                let bb: f64 = b.iter().map(|x| x * x).sum();
+                let (aa, bb) = (norms[i], norms[j]);
                 if aa > 0.0 && bb > 0.0 {
+                    let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
                     let rho2 = ab * ab / (aa * bb);
                     let unexplained = linear_step[i].powi(2) * aa * (1.0 - rho2);
-                    if unexplained * (n as f64) < 25.0 && linear_step[i] != 0.0 {
+                    if unexplained * (n as f64) < 25.0 {
                         candidates[i].confounded_with.push(cands[j].name.clone());
                     }
                 }
@@ -734,18 +500,20 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let mut idx: Vec<usize> = (0..candidates.len()).collect();
     idx.sort_by(|&a, &b| candidates[a].cost.total_cmp(&candidates[b].cost));
     let best = idx.iter().copied().find(|&i| candidates[i].significant);
-    let (verdict, verdict_settings, verdict_prediction) = match best {
+    let (verdict, kind, verdict_settings, verdict_instruments, verdict_prediction) = match best {
         Some(i) => {
-            let c = &cands[i];
-            let mut s = c.on.clone();
-            for (f, v) in c.free.iter().zip(results[i].as_ref().map(|r| r.values.clone()).unwrap_or_default())
-            {
-                s = set(&s, &f.name, v);
-            }
-            (c.name.clone(), s, results[i].as_ref().map(|r| r.prediction.clone()))
+            let f = results[i].as_ref().expect("a significant candidate was fitted");
+            (
+                cands[i].name.clone(),
+                cands[i].kind,
+                f.settings.clone(),
+                f.instruments.clone(),
+                Some(f.prediction.clone()),
+            )
         }
-        None => ("none".to_string(), base.clone(), None),
+        None => ("none".to_string(), "none", base.clone(), problem.instruments.clone(), None),
     };
+    progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();
     let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
     Ok(Diagnosis {
@@ -754,10 +522,13 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         noise_basis: problem.noise_basis(),
         candidates: sorted,
         verdict,
+        verdict_belongs_to: belongs_to(kind),
         start_values: settings_json(info, &verdict_settings),
+        sensors: problem.sensors_json(&verdict_instruments),
         baseline_prediction: baseline,
         verdict_prediction,
         verdict_settings,
+        verdict_instruments,
         runs,
     })
 }

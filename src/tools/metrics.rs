@@ -47,6 +47,110 @@ pub fn noise_sigma(x: &[f64]) -> f64 {
     1.4826 * median(&mut d) / 6f64.sqrt()
 }
 
+/// The sensor noise of a channel as the data show it: its standard deviation and, for coloured
+/// or filtered noise, its correlation from one sample to the next as an AR(1) process.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoiseModel {
+    pub sigma: f64,
+    /// AR(1) coefficient (0: white noise).
+    pub phi: f64,
+}
+
+impl NoiseModel {
+    /// Samples per independent one: (1 + phi) / (1 - phi).
+    pub fn correlation_time(&self) -> f64 {
+        (1.0 + self.phi) / (1.0 - self.phi)
+    }
+}
+
+/// The noise of a smooth signal plus stationary noise, from the data alone. Second differences
+/// at lag h, x[k+h] - 2x[k] + x[k-h], remove the smooth signal; their robust variance (MAD) is
+/// sigma^2 (6 - 8 rho(h) + 2 rho(2h)) for noise of autocorrelation rho, plus what is left of the
+/// signal, which grows as h^4. With rho(h) = phi^h (AR(1); white noise is phi = 0) the curve over
+/// h = 1 .. 64 tells sigma and phi apart from the signal: the best fit over a grid of phi, each
+/// with (sigma^2, the signal's h^4 weight) by non-negative least squares in relative error.
+pub fn noise_model(x: &[f64]) -> NoiseModel {
+    const LAGS: [usize; 12] = [1, 2, 3, 4, 6, 8, 11, 16, 23, 32, 45, 64];
+    let lags: Vec<usize> = LAGS.iter().copied().filter(|&h| 8 * h < x.len()).collect();
+    if lags.len() < 4 {
+        return NoiseModel { sigma: noise_sigma(x), phi: 0.0 };
+    }
+    let v: Vec<f64> = lags
+        .iter()
+        .map(|&h| {
+            let mut d: Vec<f64> = (h..x.len() - h).map(|k| x[k + h] - 2.0 * x[k] + x[k - h]).collect();
+            let med = median(&mut d.clone());
+            for e in d.iter_mut() {
+                *e = (*e - med).abs();
+            }
+            (1.4826 * median(&mut d)).powi(2)
+        })
+        .collect();
+    if v.iter().any(|x| x.is_nan() || *x <= 0.0) {
+        return NoiseModel { sigma: noise_sigma(x), phi: 0.0 };
+    }
+    let mut best = (f64::INFINITY, NoiseModel { sigma: (v[0] / 6.0).sqrt(), phi: 0.0 });
+    // phi = 0 and phi = exp(-lambda) for lambda from 1e-3 (correlation over ~2000 samples) to 5.
+    let grid =
+        std::iter::once(0.0).chain((0..240).map(|i| (-(10f64.powf(-3.0 + 3.7 * i as f64 / 239.0))).exp()));
+    for phi in grid {
+        let g: Vec<f64> =
+            lags.iter().map(|&h| 6.0 - 8.0 * phi.powi(h as i32) + 2.0 * phi.powi(2 * h as i32)).collect();
+        let q: Vec<f64> = lags.iter().map(|&h| (h as f64).powi(4)).collect();
+        // Weighted least squares of a g + c q on v, weights 1 / v^2 (relative error), a, c >= 0.
+        let (mut gg, mut gq, mut qq, mut gv, mut qv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for k in 0..lags.len() {
+            let w = 1.0 / (v[k] * v[k]);
+            gg += w * g[k] * g[k];
+            gq += w * g[k] * q[k];
+            qq += w * q[k] * q[k];
+            gv += w * g[k] * v[k];
+            qv += w * q[k] * v[k];
+        }
+        let det = gg * qq - gq * gq;
+        let (mut a, mut c) =
+            if det > 0.0 { ((gv * qq - qv * gq) / det, (qv * gg - gv * gq) / det) } else { (-1.0, -1.0) };
+        if c < 0.0 || a < 0.0 {
+            c = 0.0;
+            a = gv / gg;
+        }
+        if a <= 0.0 {
+            continue;
+        }
+        let score: f64 = (0..lags.len()).map(|k| ((a * g[k] + c * q[k]) / v[k]).ln().powi(2)).sum();
+        if score < best.0 {
+            best = (score, NoiseModel { sigma: a.sqrt(), phi });
+        }
+    }
+    // What is left of the signal (or of a misfit, in a residual) weighs most at the long lags:
+    // sigma is taken again from the lags over which the noise itself still decorrelates (to
+    // three correlation lengths, at least the first three), with the signal's term.
+    let phi = best.1.phi;
+    let reach = if phi > 0.0 { 3.0 / -phi.ln() } else { 0.0 };
+    let near: Vec<usize> = (0..lags.len()).filter(|&k| k < 3 || lags[k] as f64 <= reach).collect();
+    let (mut gg, mut gq, mut qq, mut gv, mut qv) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for &k in &near {
+        let h = lags[k];
+        let g = 6.0 - 8.0 * phi.powi(h as i32) + 2.0 * phi.powi(2 * h as i32);
+        let q = (h as f64).powi(4);
+        let w = 1.0 / (v[k] * v[k]);
+        gg += w * g * g;
+        gq += w * g * q;
+        qq += w * q * q;
+        gv += w * g * v[k];
+        qv += w * q * v[k];
+    }
+    let det = gg * qq - gq * gq;
+    let a = match det > 0.0 {
+        true if (qv * gg - gv * gq) / det >= 0.0 => (gv * qq - qv * gq) / det,
+        _ => gv / gg,
+    };
+    if a > 0.0 {
+        best.1.sigma = a.sqrt();
+    }
+    best.1
+}
+
 pub fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
@@ -58,154 +162,37 @@ pub fn median(v: &mut [f64]) -> f64 {
 }
 
 /// Integrated autocorrelation time of a residual (1 for white noise), summed to the first
-/// non-positive lag: N / tau samples carry independent information.
+/// non-positive lag: N / tau samples carry independent information. The autocorrelation is
+/// taken at every lag up to 16 and then at lags 6 % apart, integrated by the trapezoid rule
+/// between them: the sum of every lag, at a small share of its cost for a long correlation.
 pub fn correlation_time(r: &[f64]) -> f64 {
     let n = r.len();
     if n < 10 {
         return 1.0;
     }
     let mean = r.iter().sum::<f64>() / n as f64;
-    let var = r.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
+    let d: Vec<f64> = r.iter().map(|v| v - mean).collect();
+    let var = d.iter().map(|v| v * v).sum::<f64>();
     if var == 0.0 {
         return 1.0;
     }
+    let acf = |lag: usize| d[..n - lag].iter().zip(&d[lag..]).map(|(a, b)| a * b).sum::<f64>() / var;
+    let max_lag = (n / 4).min(2000);
     let mut tau = 1.0;
-    for lag in 1..(n / 4).min(2000) {
-        let c: f64 = (0..n - lag).map(|k| (r[k] - mean) * (r[k + lag] - mean)).sum::<f64>() / var;
+    let (mut lag, mut c_prev) = (0usize, 1.0);
+    while lag + 1 < max_lag {
+        let next = if lag < 16 { lag + 1 } else { ((lag as f64 * 1.06).ceil() as usize).min(max_lag - 1) };
+        let c = acf(next);
         if c <= 0.0 {
             break;
         }
-        tau += 2.0 * c;
+        // The lags lag+1 ..= next, each counted twice (both sides of zero), linear in between.
+        let span = (next - lag) as f64;
+        tau += 2.0 * (span * c_prev + (c - c_prev) * (span + 1.0) / 2.0);
+        lag = next;
+        c_prev = c;
     }
     tau
-}
-
-/// ln Gamma(x) for x > 0 (Lanczos, g = 7, 9 terms: about 15 digits).
-fn ln_gamma(x: f64) -> f64 {
-    const C: [f64; 9] = [
-        0.999_999_999_999_809_9,
-        676.5203681218851,
-        -1259.1392167224028,
-        771.323_428_777_653_1,
-        -176.615_029_162_140_6,
-        12.507343278686905,
-        -0.13857109526572012,
-        9.984_369_578_019_572e-6,
-        1.5056327351493116e-7,
-    ];
-    if x < 0.5 {
-        // Reflection.
-        return (std::f64::consts::PI / (std::f64::consts::PI * x).sin()).ln() - ln_gamma(1.0 - x);
-    }
-    let x = x - 1.0;
-    let t = x + 7.5;
-    let a = C[1..].iter().enumerate().fold(C[0], |a, (i, c)| a + c / (x + i as f64 + 1.0));
-    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
-}
-
-/// The regularized incomplete beta function I_x(a, b) (continued fraction, modified Lentz).
-fn incomplete_beta(a: f64, b: f64, x: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    if x >= 1.0 {
-        return 1.0;
-    }
-    // The fraction converges fast for x below the mean; use the symmetry above it.
-    if x > (a + 1.0) / (a + b + 2.0) {
-        return 1.0 - incomplete_beta(b, a, 1.0 - x);
-    }
-    let front = (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
-    let tiny = 1e-300;
-    let (mut c, mut d) = (1.0, 1.0 - (a + b) * x / (a + 1.0));
-    d = 1.0 / if d.abs() < tiny { tiny } else { d };
-    let mut h = d;
-    for m in 1..10_000 {
-        let m = m as f64;
-        for num in [
-            m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m)),
-            -(a + m) * (a + b + m) * x / ((a + 2.0 * m) * (a + 2.0 * m + 1.0)),
-        ] {
-            d = 1.0 + num * d;
-            d = 1.0 / if d.abs() < tiny { tiny } else { d };
-            c = 1.0 + num / c;
-            c = if c.abs() < tiny { tiny } else { c };
-            h *= c * d;
-        }
-        if (c * d - 1.0).abs() < 1e-15 {
-            break;
-        }
-    }
-    front * h
-}
-
-/// The p-quantile of Fisher's F distribution with (d1, d2) degrees of freedom, whose distribution
-/// function is I_{d1 x / (d1 x + d2)}(d1 / 2, d2 / 2).
-pub fn f_quantile(p: f64, d1: f64, d2: f64) -> f64 {
-    quantile(p, |x| incomplete_beta(d1 / 2.0, d2 / 2.0, d1 * x / (d1 * x + d2)))
-}
-
-/// The regularized lower incomplete gamma function P(a, x) (series below a + 1, continued
-/// fraction above).
-fn incomplete_gamma(a: f64, x: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    let front = (a * x.ln() - x - ln_gamma(a)).exp();
-    if x < a + 1.0 {
-        let (mut term, mut sum) = (1.0 / a, 1.0 / a);
-        for n in 1..100_000 {
-            term *= x / (a + n as f64);
-            sum += term;
-            if term.abs() < 1e-16 * sum.abs() {
-                break;
-            }
-        }
-        front * sum
-    } else {
-        let tiny = 1e-300;
-        let mut b = x + 1.0 - a;
-        let (mut c, mut d) = (1.0 / tiny, 1.0 / b);
-        let mut h = d;
-        for i in 1..100_000 {
-            let an = -(i as f64) * (i as f64 - a);
-            b += 2.0;
-            d = an * d + b;
-            d = 1.0 / if d.abs() < tiny { tiny } else { d };
-            c = b + an / c;
-            c = if c.abs() < tiny { tiny } else { c };
-            h *= d * c;
-            if (d * c - 1.0).abs() < 1e-16 {
-                break;
-            }
-        }
-        1.0 - front * h
-    }
-}
-
-/// The p-quantile of a distribution function (increasing, from 0 at 0) by bisection.
-fn quantile(p: f64, cdf: impl Fn(f64) -> f64) -> f64 {
-    let (mut lo, mut hi) = (0.0, 1.0);
-    while cdf(hi) < p {
-        hi *= 2.0;
-    }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if cdf(mid) < p {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo <= 1e-12 * hi {
-            break;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
-/// The p-quantile of the chi-square distribution with k degrees of freedom.
-pub fn chi2_quantile(p: f64, k: f64) -> f64 {
-    quantile(p, |x| incomplete_gamma(k / 2.0, x / 2.0))
 }
 
 /// A time window where the model fails most.
@@ -356,32 +343,52 @@ mod tests {
         assert!((s / 5e3 - 1.0).abs() < 0.05, "{s}");
     }
 
+    /// AR(1) noise of marginal sigma from the generator's white noise.
+    fn ar1(n: usize, sigma: f64, phi: f64) -> Vec<f64> {
+        let w = noise(n, sigma * (1.0 - phi * phi).sqrt());
+        let mut e = vec![0.0; n];
+        for k in 1..n {
+            e[k] = phi * e[k - 1] + w[k];
+        }
+        e
+    }
+
+    #[test]
+    fn the_noise_model_tells_white_from_coloured_noise_under_a_signal() {
+        // A signal of the kind a plant gives: slow moves and a step smoothed over 50 ms.
+        let signal = |k: usize| {
+            let t = k as f64 * 1e-3;
+            1e6 * (0.7 * t).sin() + 4e5 * (1.0 / (1.0 + (-(t - 10.0) / 0.01).exp()))
+        };
+        let white = noise(20000, 5e3);
+        let x: Vec<f64> = (0..20000).map(|k| signal(k) + white[k]).collect();
+        let m = noise_model(&x);
+        assert!((m.sigma / 5e3 - 1.0).abs() < 0.05 && m.phi < 0.1, "{m:?}");
+        for phi in [0.5, 0.8, 0.9] {
+            let e = ar1(20000, 5e3, phi);
+            let x: Vec<f64> = (0..20000).map(|k| signal(k) + e[k]).collect();
+            let m = noise_model(&x);
+            // Second differences alone see a fraction of it: sqrt((6 - 8 phi + 2 phi^2) / 6).
+            assert!((m.sigma / 5e3 - 1.0).abs() < 0.1, "phi {phi}: {m:?}, lag-1 {}", noise_sigma(&x));
+            assert!((m.phi - phi).abs() < 0.1, "phi {phi}: {m:?}");
+        }
+    }
+
+    #[test]
+    fn the_correlation_time_of_ar1_noise_is_its_own() {
+        // AR(1): rho(k) = phi^k, tau = 1 + 2 sum phi^k = (1 + phi) / (1 - phi): 19 for 0.9, 199 for 0.99.
+        for phi in [0.9, 0.99] {
+            let tau = correlation_time(&ar1(200_000, 1.0, phi));
+            let exact = (1.0 + phi) / (1.0 - phi);
+            assert!((tau / exact - 1.0).abs() < 0.15, "phi {phi}: {tau} vs {exact}");
+        }
+    }
+
     #[test]
     fn white_noise_has_unit_correlation_time_and_a_sine_does_not() {
         assert!((correlation_time(&noise(20000, 1.0)) - 1.0).abs() < 0.2);
         let slow: Vec<f64> = (0..20000).map(|k| (k as f64 * 1e-3).sin()).collect();
         assert!(correlation_time(&slow) > 100.0);
-    }
-
-    #[test]
-    fn f_and_chi_square_quantiles_match_the_tables() {
-        // Tables of the 0.999 and 0.95 quantiles (e.g. NIST/SEMATECH e-Handbook, 1.3.6.7).
-        for (p, d1, d2, q) in [
-            (0.999, 1.0, 10.0, 21.04),
-            (0.999, 2.0, 20.0, 9.953),
-            (0.999, 1.0, 120.0, 11.38),
-            (0.95, 1.0, 10.0, 4.965),
-            (0.95, 3.0, 5.0, 5.409),
-        ] {
-            let f = f_quantile(p, d1, d2);
-            assert!((f / q - 1.0).abs() < 1e-3, "F({d1}, {d2}) at {p}: {f}, table {q}");
-        }
-        // F(k, d2) tends to chi2(k) / k: the large-sample thresholds of the time-series test.
-        assert!((f_quantile(0.999, 2.0, 1e6) / (13.816 / 2.0) - 1.0).abs() < 1e-3);
-        for (k, q) in [(1.0, 10.828), (6.0, 22.458), (24.0, 51.179)] {
-            let c = chi2_quantile(0.999, k);
-            assert!((c / q - 1.0).abs() < 1e-3, "chi2({k}): {c}, table {q}");
-        }
     }
 
     #[test]

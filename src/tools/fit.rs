@@ -1,0 +1,325 @@
+//! Bounded Levenberg-Marquardt over effect and plant parameters, and fitting named effects.
+
+use super::fmu_info::{value_of, FmuInfo, VarKind};
+use super::problem::{Free, Prediction, Problem, Summary};
+use super::sensors::Instrument;
+use super::settings::{set, Settings};
+use super::stats::f_quantile;
+
+#[derive(Clone, Debug)]
+pub struct FitResult {
+    pub values: Vec<f64>,
+    pub cost: f64,
+    /// What the instruments record at the fitted values.
+    pub prediction: Prediction,
+    /// The plant's outputs at the fitted values (before the instruments).
+    pub raw: Prediction,
+    /// The start values and the instruments at the fitted values.
+    pub settings: Settings,
+    pub instruments: Vec<Instrument>,
+    /// J^T J of the last Jacobian, for the confidence intervals (`Problem::intervals`).
+    pub jtj: Option<nalgebra::DMatrix<f64>>,
+    /// Runs of the FMU it took.
+    pub runs: usize,
+}
+
+/// The parameters of `effect` that are not estimated by default (its regularisations).
+pub fn fixed_params_of(info: &FmuInfo, effect: &str, fitted: &[Free]) -> Vec<String> {
+    let prefix = format!("{effect}.");
+    info.variables
+        .iter()
+        .filter(|v| v.causality == "parameter" && v.kind == VarKind::Real && v.name.starts_with(&prefix))
+        .filter(|v| !fitted.iter().any(|f| f.name == v.name))
+        .map(|v| v.name.clone())
+        .collect()
+}
+
+/// When Levenberg-Marquardt stops: after `max_iter` iterations, or when a step lowers the cost
+/// by less than the share `rel` (or moves the parameters by less than 1e-6 of their scales).
+#[derive(Clone, Copy, Debug)]
+pub struct Stop {
+    pub max_iter: usize,
+    pub rel: f64,
+}
+
+/// The fits that print their results: to 1e-6 of the cost.
+pub const PRECISE: Stop = Stop { max_iter: 25, rel: 1e-6 };
+
+impl Problem<'_> {
+    /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings` and
+    /// `instruments`; the finite-difference Jacobian's columns of FMU parameters run in parallel
+    /// on the FMU, those of sensor parameters need no run. `start_raw`, when given, is the plant's
+    /// output at the start (saves its run).
+    pub fn fit(
+        &self,
+        settings: &Settings,
+        instruments: &[Instrument],
+        free: &[Free],
+        start: &[f64],
+        stop: Stop,
+        start_raw: Option<Prediction>,
+    ) -> Result<FitResult, String> {
+        let with = |x: &[f64]| {
+            let mut s = settings.clone();
+            for (f, v) in free.iter().zip(x) {
+                if f.sensor.is_none() {
+                    s = set(&s, &f.name, *v);
+                }
+            }
+            s
+        };
+        let instruments_at = |x: &[f64]| {
+            let mut ins = instruments.to_vec();
+            for (f, v) in free.iter().zip(x) {
+                if let Some(sn) = &f.sensor {
+                    self.set_sensor(&mut ins, sn, *v);
+                }
+            }
+            ins
+        };
+        let plant_free = free.iter().any(|f| f.sensor.is_none());
+        // A hair inside the bounds: FMI's min/max are inclusive, but a parameter declared > 0 is not.
+        let clamp = |x: &mut [f64]| {
+            for (f, v) in free.iter().zip(x.iter_mut()) {
+                let margin = 1e-9 * f.scale;
+                *v = v.clamp(f.lo + margin, f.hi - margin);
+            }
+        };
+        let mut x: Vec<f64> = start.to_vec();
+        clamp(&mut x);
+        let mut runs = 0;
+        let mut raw = match start_raw {
+            Some(r) => r,
+            None => {
+                runs += 1;
+                self.predict_raw_many(&[with(&x)]).remove(0)?
+            }
+        };
+        let mut pred = self.recorded_by(&raw, &instruments_at(&x));
+        let mut r = self.flat_residual(&pred);
+        let mut cost: f64 = r.iter().map(|v| v * v).sum();
+        let mut lambda = 1e-3;
+        let n = free.len();
+        // J^T J of the last Jacobian, for the confidence intervals.
+        let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
+        for _ in 0..stop.max_iter {
+            // Forward differences in scaled units, stepping inwards at an upper bound.
+            let steps: Vec<f64> = free
+                .iter()
+                .zip(&x)
+                .map(|(f, v)| {
+                    let h = 1e-3 * f.scale.max(v.abs());
+                    if v + h > f.hi {
+                        -h
+                    } else {
+                        h
+                    }
+                })
+                .collect();
+            let plant: Vec<usize> = (0..n).filter(|&i| free[i].sensor.is_none()).collect();
+            let jobs: Vec<Settings> = plant
+                .iter()
+                .map(|&i| {
+                    let mut xi = x.clone();
+                    xi[i] += steps[i];
+                    with(&xi)
+                })
+                .collect();
+            let mut plant_runs = self.predict_raw_many(&jobs).into_iter();
+            runs += jobs.len();
+            let ins_x = instruments_at(&x);
+            let jac: Vec<Vec<f64>> = (0..n)
+                .map(|i| {
+                    let mut xi = x.clone();
+                    xi[i] += steps[i];
+                    let p = if free[i].sensor.is_none() {
+                        let raw_i = plant_runs.next().expect("one run per plant column")?;
+                        self.recorded_by(&raw_i, &ins_x)
+                    } else {
+                        self.recorded_by(&raw, &instruments_at(&xi))
+                    };
+                    Ok(self.flat_residual(&p).iter().zip(&r).map(|(a, b)| (a - b) / steps[i]).collect())
+                })
+                .collect::<Result<_, String>>()?;
+            // Normal equations J^T J d = -J^T r.
+            let mut jtj = nalgebra::DMatrix::<f64>::zeros(n, n);
+            let mut jtr = nalgebra::DVector::<f64>::zeros(n);
+            for i in 0..n {
+                jtr[i] = jac[i].iter().zip(&r).map(|(a, b)| a * b).sum();
+                for k in 0..=i {
+                    let v: f64 = jac[i].iter().zip(&jac[k]).map(|(a, b)| a * b).sum();
+                    jtj[(i, k)] = v;
+                    jtj[(k, i)] = v;
+                }
+            }
+            last_jtj = Some(jtj.clone());
+            let mut improved = false;
+            for _ in 0..6 {
+                let mut a = jtj.clone();
+                for i in 0..n {
+                    a[(i, i)] += lambda * jtj[(i, i)].max(1e-30);
+                }
+                let Some(d) = a.lu().solve(&(-&jtr)) else { break };
+                let mut trial: Vec<f64> = x.iter().zip(d.iter()).map(|(v, d)| v + d).collect();
+                clamp(&mut trial);
+                let trial_raw = if plant_free {
+                    runs += 1;
+                    self.predict_raw_many(&[with(&trial)]).remove(0)
+                } else {
+                    Ok(raw.clone())
+                };
+                let p = trial_raw.map(|tr| {
+                    let p = self.recorded_by(&tr, &instruments_at(&trial));
+                    (tr, p)
+                });
+                if let Ok((tr, p)) = p {
+                    let rt = self.flat_residual(&p);
+                    let ct: f64 = rt.iter().map(|v| v * v).sum();
+                    if ct < cost {
+                        let rel = (cost - ct) / cost;
+                        let moved = trial
+                            .iter()
+                            .zip(&x)
+                            .zip(free)
+                            .map(|((a, b), f)| (a - b).abs() / f.scale)
+                            .fold(0.0, f64::max);
+                        x = trial;
+                        pred = p;
+                        raw = tr;
+                        r = rt;
+                        cost = ct;
+                        lambda = (lambda / 5.0).max(1e-9);
+                        improved = rel > stop.rel && moved > 1e-6;
+                        break;
+                    }
+                }
+                lambda *= 8.0;
+            }
+            if !improved {
+                break;
+            }
+        }
+        let (settings, instruments) = (with(&x), instruments_at(&x));
+        Ok(FitResult { values: x, cost, prediction: pred, raw, settings, instruments, jtj: last_jtj, runs })
+    }
+
+    /// 95 % intervals of a fit from the Gauss-Newton covariance, with the residual's own
+    /// correlation time so that correlated residuals do not pretend to be independent samples,
+    /// and Student's t for the degrees of freedom left (a few steady points leave few; none, no
+    /// interval: NaN).
+    pub fn intervals(&self, f: &FitResult) -> Vec<(f64, f64)> {
+        let n = f.values.len();
+        let nres = self.flat_residual(&f.prediction).len() as f64;
+        let tau = self.correlation_time(&f.prediction);
+        let dof = nres / tau - n as f64;
+        let mut ci95 = vec![(f64::NAN, f64::NAN); n];
+        if let Some(jtj) = f.jtj.as_ref().filter(|_| n > 0 && dof >= 1.0) {
+            if let Some(inv) = jtj.clone().try_inverse() {
+                // Residuals are scaled so that cost = sum r^2 = mean of squares: one sample weighs 1/nres.
+                let s2 = f.cost / (nres - n as f64) * tau;
+                let t = f_quantile(0.95, 1.0, dof).sqrt();
+                for i in 0..n {
+                    let half = t * (inv[(i, i)] * s2).max(0.0).sqrt();
+                    ci95[i] = (f.values[i] - half, f.values[i] + half);
+                }
+            }
+        }
+        ci95
+    }
+}
+
+/// One fitted parameter: its value and 95 % confidence interval (NaN when there is none).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Fitted {
+    pub name: String,
+    pub value: f64,
+    pub ci95: [f64; 2],
+}
+
+/// The named effects and free parameters fitted on top of the model as it stood.
+pub struct FitOutcome {
+    pub settings: Settings,
+    pub instruments: Vec<Instrument>,
+    pub before: Summary,
+    pub after: Summary,
+    pub parameters: Vec<Fitted>,
+    pub before_prediction: Prediction,
+    pub after_prediction: Prediction,
+}
+
+/// Switches the effects `enable` on and fits their parameters and the parameters `free` (plant
+/// and sensor parameters) on top of `settings` and `instruments`; when much is left over, the
+/// effects' regularising parameters are freed too.
+pub fn fit_named(
+    p: &Problem,
+    settings: &Settings,
+    instruments: &[Instrument],
+    enable: &[String],
+    free: &[String],
+    prog: &dyn Fn(&str),
+) -> Result<FitOutcome, String> {
+    let info = p.info;
+    let mut s = settings.clone();
+    let mut names: Vec<String> = Vec::new();
+    for e in enable {
+        let eff = info.effects.iter().find(|x| &x.name == e).ok_or_else(|| {
+            format!(
+                "--enable {e}: no such effect (the FMU has: {})",
+                info.effects.iter().map(|x| x.name.as_str()).collect::<Vec<_>>().join(", ")
+            )
+        })?;
+        s = set(&s, &eff.switch, 1.0);
+        names.extend(eff.fit.iter().cloned());
+    }
+    names.extend(free.iter().cloned());
+    names.dedup();
+    if names.is_empty() {
+        return Err("nothing to fit: name effects with --enable or parameters with --free".into());
+    }
+    let mut frees: Vec<Free> = Vec::new();
+    for n in &names {
+        for f in p.frees(n)? {
+            if !frees.iter().any(|g| g.name == f.name) {
+                frees.push(f);
+            }
+        }
+    }
+    let start_of = |f: &Free, s: &Settings| match &f.sensor {
+        Some(sn) => p.sensor_value(instruments, sn),
+        None => value_of(info, s, &f.name).unwrap_or(0.0),
+    };
+    let start: Vec<f64> = frees.iter().map(|f| start_of(f, &s)).collect();
+    let before_raw = p.predict_raw_many(std::slice::from_ref(settings)).remove(0)?;
+    let before_prediction = p.recorded_by(&before_raw, instruments);
+    prog(&format!("fit: {} parameters", frees.len()));
+    let mut r = p.fit(&s, instruments, &frees, &start, PRECISE, None)?;
+    // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
+    let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
+    if r.cost > 2.0 && !fixed.is_empty() {
+        let mut wider = frees.clone();
+        wider.extend(fixed.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?);
+        let mut start = r.values.clone();
+        start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
+        prog(&format!("fit: freeing {} too", fixed.join(", ")));
+        let g = p.fit(&s, instruments, &wider, &start, PRECISE, None)?;
+        if g.cost < 0.9 * r.cost {
+            r = g;
+            frees = wider;
+        }
+    }
+    let parameters = frees
+        .iter()
+        .zip(&r.values)
+        .zip(&p.intervals(&r))
+        .map(|((f, v), ci)| Fitted { name: f.name.clone(), value: *v, ci95: [ci.0, ci.1] })
+        .collect();
+    Ok(FitOutcome {
+        settings: r.settings,
+        instruments: r.instruments,
+        before: p.summary(&before_prediction),
+        after: p.summary(&r.prediction),
+        parameters,
+        before_prediction,
+        after_prediction: r.prediction,
+    })
+}

@@ -1,0 +1,171 @@
+//! `improve`: diagnose, fit the verdict together with what was found before, and repeat until the
+//! verdict is `none` (or the rounds run out).
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use super::diagnosis::{diagnose, Diagnosis, Options};
+use super::experiment::Experiment;
+use super::fit::{fit_named, Fitted};
+use super::fmu_info::FmuInfo;
+use super::problem::{Prediction, Problem, Summary};
+use super::sensors::{Instrument, SensorName};
+use super::settings::{set_all, Settings};
+
+/// One round: its verdict, the model before it and, when something was fitted, after.
+#[derive(Clone, Debug, Serialize)]
+pub struct Step {
+    pub round: usize,
+    pub verdict: String,
+    pub before: Summary,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub after: Option<Summary>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<Vec<Fitted>>,
+}
+
+pub struct Improvement {
+    pub steps: Vec<Step>,
+    /// The effects found, in the order found.
+    pub effects: Vec<String>,
+    /// The plant parameters found.
+    pub parameters: Vec<String>,
+    /// The sensor parameters found (the instrument's findings).
+    pub sensors: Vec<String>,
+    /// The start values at the end: the model as it stood and everything fitted.
+    pub settings: Settings,
+    /// The instruments at the end, as JSON (every parameter that is not ideal).
+    pub sensors_json: serde_json::Map<String, serde_json::Value>,
+    /// (label, cost) after each step, the model as it stood first.
+    pub costs: Vec<(String, f64)>,
+    pub first_summary: Summary,
+    pub first_prediction: Prediction,
+    pub last_summary: Option<Summary>,
+    pub last_prediction: Option<Prediction>,
+    pub diagnoses: Vec<Diagnosis>,
+}
+
+impl Improvement {
+    /// Everything found, in the order found.
+    pub fn verdicts(&self) -> Vec<String> {
+        self.steps.iter().filter(|s| s.verdict != "none").map(|s| s.verdict.clone()).collect()
+    }
+}
+
+/// What every round's problem shares: the FMU, the data, and how the instruments are treated.
+pub struct Setup<'a> {
+    pub fmu_path: &'a Path,
+    pub info: &'a FmuInfo,
+    pub experiments: &'a [Experiment],
+    pub workers: usize,
+    pub shared_sensors: bool,
+    /// Sensor parameters given on the command line (over the files' own `# sensor:` lines).
+    pub given_sensors: Vec<(SensorName, f64)>,
+}
+
+impl<'a> Setup<'a> {
+    /// The problem of the model under `base` and the instruments `instruments` (None: as the
+    /// data and the command line state them), its noise floor including the model's numerical
+    /// error.
+    pub fn problem(
+        &self,
+        base: &Settings,
+        instruments: Option<&[Instrument]>,
+    ) -> Result<Problem<'a>, String> {
+        let mut p = Problem::new(self.fmu_path, self.info, self.experiments, base.clone(), self.workers);
+        p.shared_sensors = self.shared_sensors;
+        for (s, v) in &self.given_sensors {
+            let free = p.free_sensor(s.clone()).map_err(|e| format!("--sensor {e}"))?;
+            if *v < free.lo || *v > free.hi {
+                return Err(format!("--sensor {}={v}: outside [{}, {}]", s.display(), free.lo, free.hi));
+            }
+            let mut ins = std::mem::take(&mut p.instruments);
+            p.set_sensor(&mut ins, s, *v);
+            p.instruments = ins;
+            p.fixed_sensors.push(s.clone());
+        }
+        if let Some(ins) = instruments {
+            p.instruments = ins.to_vec();
+        }
+        p.include_numerical_error()?;
+        Ok(p)
+    }
+}
+
+pub fn improve(
+    setup: &Setup,
+    base: &Settings,
+    max_rounds: usize,
+    prog: &dyn Fn(&str),
+) -> Result<Improvement, String> {
+    let mut settings = base.clone();
+    let mut instruments: Option<Vec<Instrument>> = None;
+    let mut effects: Vec<String> = Vec::new();
+    let mut parameters: Vec<String> = Vec::new();
+    let mut sensors: Vec<String> = Vec::new();
+    let mut steps: Vec<Step> = Vec::new();
+    let mut costs: Vec<(String, f64)> = Vec::new();
+    let mut first: Option<(Summary, Prediction)> = None;
+    let mut last_prediction = None;
+    let mut last_summary = None;
+    let mut diagnoses = Vec::new();
+    let mut sensors_json = serde_json::Map::new();
+    for round in 1..=max_rounds.max(1) {
+        let p = setup.problem(&settings, instruments.as_deref())?;
+        prog(&format!("improve: round {round}"));
+        let d = diagnose(&p, &Options::default(), prog)?;
+        if first.is_none() {
+            first = Some((d.baseline.clone(), d.baseline_prediction.clone()));
+            costs.push(("model as it stands".into(), d.baseline.cost));
+            sensors_json = p.sensors_json(&p.instruments);
+        }
+        let verdict = d.verdict.clone();
+        let mut step = Step {
+            round,
+            verdict: verdict.clone(),
+            before: d.baseline.clone(),
+            after: None,
+            parameters: None,
+        };
+        if verdict == "none" {
+            steps.push(step);
+            diagnoses.push(d);
+            break;
+        }
+        match d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect") {
+            "effect" => effects.push(verdict.clone()),
+            "sensor" => sensors.push(verdict.clone()),
+            _ => parameters.push(verdict.clone()),
+        }
+        // Refit everything found so far together, from the diagnosis' estimates.
+        let start = set_all(&settings, &d.verdict_settings);
+        let free: Vec<String> = parameters.iter().chain(&sensors).cloned().collect();
+        let f = fit_named(&p, &start, &d.verdict_instruments, &effects, &free, prog)?;
+        settings = f.settings.clone();
+        sensors_json = p.sensors_json(&f.instruments);
+        instruments = Some(f.instruments.clone());
+        step.after = Some(f.after.clone());
+        step.parameters = Some(f.parameters.clone());
+        costs.push((format!("+ {verdict}"), f.after.cost));
+        last_summary = Some(f.after.clone());
+        last_prediction = Some(f.after_prediction.clone());
+        steps.push(step);
+        diagnoses.push(d);
+    }
+    let (first_summary, first_prediction) = first.expect("at least one round");
+    Ok(Improvement {
+        steps,
+        effects,
+        parameters,
+        sensors,
+        settings,
+        sensors_json,
+        costs,
+        first_summary,
+        first_prediction,
+        last_summary,
+        last_prediction,
+        diagnoses,
+    })
+}
