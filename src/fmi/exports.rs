@@ -37,7 +37,7 @@ pub unsafe fn with_instance<M: FmuModel>(
     let inst = &mut *(c as *mut Instance<M>);
     match catch_unwind(AssertUnwindSafe(|| {
         let status = f(&mut *inst);
-        inst.log_call(|| format!("{function}({}) -> {status:?}", args()));
+        inst.log_call(status, || format!("{function}({}) -> {status:?}", args()));
         status
     })) {
         Ok(s) => s.code(),
@@ -74,6 +74,64 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     } else {
         Some(std::slice::from_raw_parts_mut(p, n))
     }
+}
+
+/// `ProcessPrng` for std, without bcryptprimitives.dll. Rust's standard library for Windows
+/// imports `ProcessPrng` from bcryptprimitives.dll (for HashMap's random seeds), which Windows
+/// before 10 and Wine 8 lack, so the DLL would not load there. The FMU code uses no HashMap, but
+/// the precompiled std object that holds the seed function is linked all the same, and with it
+/// the import. Defining the two symbols the import library would provide (the function and its
+/// import-table slot) here, in the crate's own object, keeps the linker from pulling in the
+/// import: std's call lands in BCryptGenRandom of bcrypt.dll (Windows Vista and later, Wine).
+/// tests/python/test_win64_dll.py checks that the import is gone and runs the DLL under Wine.
+#[cfg(all(windows, target_env = "gnu", target_arch = "x86_64"))]
+mod process_prng {
+    #[link(name = "bcrypt")]
+    extern "system" {
+        fn BCryptGenRandom(algorithm: *mut core::ffi::c_void, buffer: *mut u8, len: u32, flags: u32) -> i32;
+    }
+
+    const BCRYPT_USE_SYSTEM_PREFERRED_RNG: u32 = 2;
+
+    /// BOOL ProcessPrng(PBYTE pbData, SIZE_T cbData): documented to always return TRUE; std
+    /// treats anything else as fatal, so a failure of the system RNG aborts there as it would.
+    unsafe extern "system" fn process_prng(data: *mut u8, len: usize) -> i32 {
+        let mut done = 0;
+        while done < len {
+            let n = (len - done).min(u32::MAX as usize);
+            // SAFETY: std passes a writable buffer of `len` bytes.
+            if unsafe {
+                BCryptGenRandom(
+                    core::ptr::null_mut(),
+                    data.add(done),
+                    n as u32,
+                    BCRYPT_USE_SYSTEM_PREFERRED_RNG,
+                )
+            } < 0
+            {
+                return 0;
+            }
+            done += n;
+        }
+        1
+    }
+
+    // The import-table slot std calls through, and the thunk it may call directly; global, so
+    // that the linker resolves std's references here, and not exported (rustc lists only Rust
+    // items in the DLL's export table).
+    core::arch::global_asm!(
+        ".section .rdata,\"dr\"",
+        ".globl __imp_ProcessPrng",
+        ".p2align 3",
+        "__imp_ProcessPrng:",
+        ".quad {f}",
+        ".text",
+        ".globl ProcessPrng",
+        ".p2align 4",
+        "ProcessPrng:",
+        "jmp qword ptr [rip + __imp_ProcessPrng]",
+        f = sym process_prng,
+    );
 }
 
 /// Generates the `#[no_mangle]` FMI 2.0 functions for the model type `$model`.
@@ -512,7 +570,10 @@ macro_rules! export_fmi2 {
                 _value: *mut sys::fmi2Status,
             ) -> sys::fmi2Status {
                 // Only meaningful after an fmi2Pending, which this FMU never returns.
-                with_instance::<M>(c, "fmi2GetStatus", String::new, |_| Status::Discard)
+                with_instance::<M>(c, "fmi2GetStatus", String::new, |i| match i.require_status_query("fmi2GetStatus") {
+                    Ok(()) => Status::Discard,
+                    Err(s) => s,
+                })
             }
 
             #[no_mangle]
@@ -522,6 +583,9 @@ macro_rules! export_fmi2 {
                 value: *mut sys::fmi2Real,
             ) -> sys::fmi2Status {
                 with_instance::<M>(c, "fmi2GetRealStatus", String::new, |i| {
+                    if let Err(s) = i.require_status_query("fmi2GetRealStatus") {
+                        return s;
+                    }
                     if kind == sys::fmi2StatusKind_fmi2LastSuccessfulTime && !value.is_null() {
                         *value = i.last_successful_time();
                         Status::Ok
@@ -537,7 +601,10 @@ macro_rules! export_fmi2 {
                 _kind: sys::fmi2StatusKind,
                 _value: *mut sys::fmi2Integer,
             ) -> sys::fmi2Status {
-                with_instance::<M>(c, "fmi2GetIntegerStatus", String::new, |_| Status::Discard)
+                with_instance::<M>(c, "fmi2GetIntegerStatus", String::new, |i| match i.require_status_query("fmi2GetIntegerStatus") {
+                    Ok(()) => Status::Discard,
+                    Err(s) => s,
+                })
             }
 
             #[no_mangle]
@@ -546,7 +613,10 @@ macro_rules! export_fmi2 {
                 kind: sys::fmi2StatusKind,
                 value: *mut sys::fmi2Boolean,
             ) -> sys::fmi2Status {
-                with_instance::<M>(c, "fmi2GetBooleanStatus", String::new, |_| {
+                with_instance::<M>(c, "fmi2GetBooleanStatus", String::new, |i| {
+                    if let Err(s) = i.require_status_query("fmi2GetBooleanStatus") {
+                        return s;
+                    }
                     if kind == sys::fmi2StatusKind_fmi2Terminated && !value.is_null() {
                         // The model never asks the master to end the simulation.
                         *value = 0;
@@ -563,7 +633,10 @@ macro_rules! export_fmi2 {
                 _kind: sys::fmi2StatusKind,
                 _value: *mut sys::fmi2String,
             ) -> sys::fmi2Status {
-                with_instance::<M>(c, "fmi2GetStringStatus", String::new, |_| Status::Discard)
+                with_instance::<M>(c, "fmi2GetStringStatus", String::new, |i| match i.require_status_query("fmi2GetStringStatus") {
+                    Ok(()) => Status::Discard,
+                    Err(s) => s,
+                })
             }
         }
     };
@@ -581,7 +654,8 @@ mod tests {
     use std::path::{Path, PathBuf};
     use std::sync::Mutex;
 
-    /// dx/dt = -x; `do_step` fails past t = 1 and panics past t = 2.
+    /// dx/dt = -x; `do_step` fails past t = 1 and panics past t = 2; a step of exactly 0.125
+    /// overflows x (to +inf), and a start time below 0 leaves it undefined (NaN).
     #[derive(Clone, Serialize, Deserialize)]
     struct Toy {
         t: f64,
@@ -613,6 +687,9 @@ mod tests {
                 Some(n) => Ok(Some(ToyConfig { id: "toy_resources", n })),
                 None => Err(format!("{}:1: n: expected `n = <count>` with a count > 0", file.display())),
             }
+        }
+        fn description_file() -> Option<&'static str> {
+            Some("toy.txt")
         }
         fn variant(c: &ToyConfig) -> Variant {
             Variant { model_identifier: c.id.into(), model_name: "toy".into(), description: "toy".into() }
@@ -655,6 +732,7 @@ mod tests {
         }
         fn initialize(&mut self, t0: f64, _: Option<f64>) -> Result<(), String> {
             self.t = t0;
+            self.x = if t0 < 0.0 { f64::NAN } else { 1.0 };
             Ok(())
         }
         fn do_step(&mut self, h: f64) -> Result<(), String> {
@@ -664,7 +742,7 @@ mod tests {
             if self.t >= 1.0 {
                 return Err(format!("cannot meet the tolerance at t = {}, x = {}", self.t, self.x));
             }
-            self.x *= (-h).exp();
+            self.x = if h == 0.125 { f64::INFINITY } else { self.x * (-h).exp() };
             self.t += h;
             Ok(())
         }
@@ -832,6 +910,186 @@ mod tests {
             let Err(InstantiateError(e)) = instantiate("{other}", dir.as_deref()) else { panic!() };
             assert!(e.contains(&format!("toy {builtin})")) && !e.contains("toy_resources"), "{e}");
         }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    fn logged(needle: &str) -> Vec<(u32, String)> {
+        LOG.lock().unwrap().iter().filter(|(_, m)| m.contains(needle)).cloned().collect()
+    }
+
+    fn running(i: &mut Instance<Toy>) {
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn a_state_of_another_model_is_refused_and_changes_nothing() {
+        let dir = resources("foreign-state", "n = 3\n");
+        let described = guid::<Toy>(&Toy::from_resources(&dir).unwrap().unwrap());
+        let Ok(mut other) = instantiate(&described, Some(&dir)) else { panic!("not instantiated") };
+        running(&mut other);
+        assert_eq!(other.do_step(0.0, 0.5), Status::Ok);
+        let foreign = other.get_state().ok().unwrap();
+        let mut i = instance();
+        running(&mut i);
+        assert_eq!(i.do_step(0.0, 0.25), Status::Ok);
+        let mut before = [0.0];
+        assert_eq!(i.get_real(&[0], &mut before), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.set_state(&foreign)), sys::fmi2Status_fmi2Error);
+        let m = logged("fmi2SetFMUstate: the FMU state belongs to the model toy_resources");
+        assert!(
+            m.iter().any(|(_, m)| m.contains(&described) && m.contains("this instance's model toy (GUID")),
+            "{m:?}"
+        );
+        let mut after = [0.0];
+        assert_eq!(i.get_real(&[0], &mut after), Status::Ok);
+        assert_eq!((i.mode(), i.last_successful_time(), after), (Mode::StepComplete, 0.25, before));
+        // Nor can it be serialized under this model's GUID; its own model takes it back.
+        assert!(i.serialize(&foreign).is_err());
+        assert_eq!(other.set_state(&foreign), Status::Ok);
+        // A state of another instance of the same model is this model's.
+        let mut twin = instance();
+        assert_eq!(twin.set_state(&i.get_state().ok().unwrap()), Status::Ok);
+        assert_eq!(twin.last_successful_time(), 0.25);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn a_step_past_the_stop_time_is_refused() {
+        let mut i = instance();
+        assert_eq!(i.setup_experiment(None, 0.0, Some(0.5)), Status::Ok);
+        running(&mut i);
+        assert_eq!(i.do_step(0.0, 0.25), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.do_step(0.25, 0.3)), sys::fmi2Status_fmi2Error);
+        assert!(!logged("past the stopTime = 0.5").is_empty());
+        assert_eq!((i.mode(), i.last_successful_time()), (Mode::StepComplete, 0.25), "nothing changed");
+        // Up to the stop time, and round-off beyond it (1e-12 s), is allowed.
+        assert_eq!(i.do_step(0.25, 0.25 + 1e-12), Status::Ok);
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn after_a_failed_step_only_what_fmi_allows_in_the_error_state() {
+        let mut i = instance();
+        running(&mut i);
+        let before_failure = i.get_state().ok().unwrap();
+        assert_eq!(i.do_step(0.0, 1.0), Status::Ok);
+        assert_eq!(i.do_step(1.0, 0.1), Status::Error);
+        assert_eq!(i.mode(), Mode::Error);
+        // Refused: terminate, another step, setting values, the status queries.
+        assert_eq!(call(&mut i, |i| i.terminate()), sys::fmi2Status_fmi2Error);
+        assert!(logged("fmi2Terminate: illegal call sequence: not allowed in state Error").len() >= 1);
+        assert_eq!(i.do_step(1.0, 0.1), Status::Error);
+        assert_eq!(i.require_status_query("fmi2GetRealStatus"), Err(Status::Error));
+        assert_eq!(i.mode(), Mode::Error);
+        // Allowed: the getters, debug logging, the FMU-state functions, reset.
+        let mut y = [0.0];
+        assert_eq!(i.get_real(&[0], &mut y), Status::Ok);
+        assert_eq!(i.set_debug_logging(true, &[]), Status::Ok);
+        let failed = i.get_state().ok().unwrap();
+        assert!(i.serialize(&failed).is_ok());
+        assert_eq!(i.set_state(&before_failure), Status::Ok);
+        assert_eq!((i.mode(), i.last_successful_time()), (Mode::StepComplete, 0.0));
+        assert_eq!(i.set_state(&failed), Status::Ok);
+        assert_eq!(i.mode(), Mode::Error);
+        assert_eq!(i.reset(), Status::Ok);
+        assert_eq!(i.mode(), Mode::Instantiated);
+        // Terminate is for a run that completed its steps.
+        running(&mut i);
+        assert_eq!(i.terminate(), Status::Ok);
+        assert_eq!(i.mode(), Mode::Terminated);
+        assert_eq!(i.require_status_query("fmi2GetBooleanStatus"), Ok(()));
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn no_non_finite_value_with_ok() {
+        // After a step that overflows, fmi2GetReal is an error naming the variable and value.
+        let mut i = instance();
+        running(&mut i);
+        assert_eq!(i.do_step(0.0, 0.125), Status::Ok);
+        let mut y = [0.0];
+        assert_eq!(call(&mut i, |i| i.get_real(&[0], &mut y)), sys::fmi2Status_fmi2Error);
+        assert!(!logged("fmi2GetReal: x0 = inf is not finite at t = 0.125 s").is_empty());
+        // Initialization that leaves a variable undefined is refused; the instance stays in
+        // initialization mode and can be repaired (here: by the start time, after a reset).
+        let mut i = instance();
+        assert_eq!(i.setup_experiment(None, -1.0, None), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.exit_initialization_mode()), sys::fmi2Status_fmi2Error);
+        assert!(!logged("fmi2ExitInitializationMode: x0 = NaN is not finite").is_empty());
+        assert_eq!(i.mode(), Mode::InitializationMode);
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn a_serialized_state_with_a_non_finite_number_is_refused() {
+        let mut i = instance();
+        running(&mut i);
+        assert_eq!(i.do_step(0.0, 0.25), Status::Ok);
+        let state = i.get_state().ok().unwrap();
+        let good = i.serialize(&state).unwrap();
+        assert!(i.deserialize(&good).is_ok());
+        // x = exp(-0.25) is in the payload as 8 little-endian bytes: put NaN, then infinity,
+        // there and give the blob a correct checksum.
+        let x = (-0.25f64).exp().to_le_bytes();
+        let at = good.windows(8).position(|w| w == x).expect("x in the payload");
+        for bad in [f64::NAN, f64::NEG_INFINITY] {
+            let mut b = good.clone();
+            b[at..at + 8].copy_from_slice(&bad.to_le_bytes());
+            let n = b.len() - 4;
+            let crc = crc32fast::hash(&b[..n]);
+            b[n..].copy_from_slice(&crc.to_le_bytes());
+            assert_eq!(call(&mut i, |i| i.deserialize(&b).err().unwrap()), sys::fmi2Status_fmi2Error);
+        }
+        assert!(!logged("the serialized FMU state holds a non-finite number (model.x = NaN)").is_empty());
+        assert!(!logged("(model.x = -inf)").is_empty());
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn the_log_calls_line_has_the_status_of_the_call() {
+        let mut i = Box::new(
+            Instance::<Toy>::new(
+                "calls".into(),
+                guid::<Toy>(&Toy::builtin()[0]),
+                None,
+                logging_callbacks(),
+                true,
+            )
+            .ok()
+            .unwrap(),
+        );
+        let c = &mut *i as *mut Instance<Toy> as sys::fmi2Component;
+        let s = unsafe { with_instance::<Toy>(c, "fmi2DoStep", || "wrong".into(), |i| i.do_step(0.0, 0.1)) };
+        assert_eq!(s, sys::fmi2Status_fmi2Error);
+        let line = logged("fmi2DoStep(wrong) -> Error");
+        assert_eq!(line.len(), 1, "{line:?}");
+        assert_eq!(line[0].0, sys::fmi2Status_fmi2Error, "the line's status is the call's");
+        let s = unsafe { with_instance::<Toy>(c, "fmi2Reset", || "right".into(), |i| i.reset()) };
+        assert_eq!(s, 0);
+        assert_eq!(logged("fmi2Reset(right) -> Ok")[0].0, sys::fmi2Status_fmi2OK);
+    }
+
+    #[test]
+    fn a_missing_description_is_named_with_where_it_was_looked_for() {
+        let dir = resources("missing-description", "n = 2\n");
+        let described = guid::<Toy>(&Toy::from_resources(&dir).unwrap().unwrap());
+        std::fs::remove_file(dir.join("toy.txt")).unwrap();
+        let Err(InstantiateError(e)) = instantiate(&described, Some(&dir)) else { panic!("instantiated") };
+        assert!(e.contains(&format!("the resources folder {} holds no toy.txt", dir.display())), "{e}");
+        assert!(!e.contains("toy_resources"), "{e}");
+        let gone = dir.join("gone");
+        let Err(InstantiateError(e)) = instantiate(&described, Some(&gone)) else { panic!("instantiated") };
+        assert!(e.contains(&format!("the resources folder {} does not exist", gone.display())), "{e}");
+        let Err(InstantiateError(e)) = instantiate(&described, None) else { panic!("instantiated") };
+        assert!(e.contains("the importer gave no fmuResourceLocation"), "{e}");
+        // Unreadable: a folder where the file should be.
+        std::fs::create_dir(dir.join("toy.txt")).unwrap();
+        let Err(InstantiateError(e)) = instantiate(&described, Some(&dir)) else { panic!("instantiated") };
+        assert!(e.starts_with(&format!("fmi2Instantiate: {}", dir.join("toy.txt").display())), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

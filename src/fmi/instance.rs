@@ -3,6 +3,7 @@
 //! no global mutable state, so instances in several threads do not interfere.
 
 use std::ffi::{CStr, CString};
+use std::sync::Arc;
 
 use fmi_sys::fmi2 as sys;
 use serde::{Deserialize, Serialize};
@@ -33,14 +34,17 @@ impl Status {
     }
 }
 
-/// The states of the FMI 2.0 Co-Simulation call sequence (asynchronous steps are not offered).
+/// The states of the FMI 2.0 Co-Simulation call sequence (asynchronous steps are not offered, and
+/// a step never ends in fmi2Discard, so stepInProgress, stepCanceled and stepFailed do not occur).
+/// docs/fmi.md has the table of which function is allowed in which state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
     Instantiated,
     InitializationMode,
     StepComplete,
     Terminated,
-    /// An fmi2Error from a step: only reading values, restoring a state, reset and free remain.
+    /// An fmi2Error from a step: only the getters, the FMU-state functions, reset, debug logging
+    /// and free remain (FMI 2.0, 4.2.4).
     Error,
     Fatal,
 }
@@ -50,10 +54,30 @@ use Mode::*;
 const ANY_BUT_FATAL: &[Mode] = &[Instantiated, InitializationMode, StepComplete, Terminated, Error];
 const READABLE: &[Mode] = &[InitializationMode, StepComplete, Terminated, Error];
 const SETTABLE: &[Mode] = &[Instantiated, InitializationMode, StepComplete];
+/// fmi2Get*Status (the standard also has stepInProgress and stepFailed, which do not occur here).
+const STATUS_READABLE: &[Mode] = &[StepComplete, Terminated];
+
+/// The model an instance runs, as far as its FMU states must match: a state of another model
+/// (another variant, another described plant) would be misread.
+#[derive(Debug, Default, PartialEq, Eq)]
+pub struct Identity {
+    guid: String,
+    model_identifier: String,
+}
+
+impl std::fmt::Display for Identity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} (GUID {})", self.model_identifier, self.guid)
+    }
+}
 
 /// What an FMU state (fmi2FMUstate) holds: everything needed to continue bit-identically.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot<M> {
+    /// Whose state this is. Not in the byte form: its header carries the GUID, checked before the
+    /// payload is read, and the deserializing instance puts its own identity in.
+    #[serde(skip)]
+    identity: Arc<Identity>,
     mode: Mode,
     start_time: f64,
     tolerance: Option<f64>,
@@ -65,7 +89,7 @@ pub struct Instance<M: FmuModel> {
     name: CString,
     /// The model the GUID selected, kept for fmi2Reset.
     config: M::Config,
-    guid: String,
+    identity: Arc<Identity>,
     /// As the importer passed it (read at instantiation only).
     #[allow(dead_code)]
     resource_location: Option<String>,
@@ -203,12 +227,13 @@ impl<M: FmuModel> Instance<M> {
                 .map_err(|e| InstantiateError(format!("fmi2Instantiate: {e}")))?,
             None => Vec::new(),
         };
-        let s = Self::fresh(&config, &vars, &start_values)
+        let identity = Arc::new(Identity { model_identifier: M::variant(&config).model_identifier, guid });
+        let s = Self::fresh(&identity, &config, &vars, &start_values)
             .map_err(|e| InstantiateError(format!("fmi2Instantiate: {e}")))?;
         Ok(Self {
             name,
             config,
-            guid,
+            identity,
             resource_location,
             callbacks,
             logging_on,
@@ -221,11 +246,13 @@ impl<M: FmuModel> Instance<M> {
 
     /// The model whose GUID is the importer's: the one the resources folder describes, if it
     /// does (it is this FMU's own, so it wins over a built-in model with the same interface), or a
-    /// built-in one.
+    /// built-in one. When none matches, the message says why: the description could not be read,
+    /// it (or the resources folder) is missing, or the files come from different builds.
     fn select(guid: &str, resources: Option<&std::path::Path>) -> Result<M::Config, InstantiateError> {
         let mut candidates = Vec::new();
         let mut resource_error = None;
-        match resources.filter(|dir| dir.is_dir()).map(M::from_resources) {
+        let folder_exists = resources.is_some_and(|dir| dir.is_dir());
+        match resources.filter(|_| folder_exists).map(M::from_resources) {
             Some(Ok(Some(config))) => candidates.push((config, " (described by the resources)")),
             Some(Err(e)) => resource_error = Some(e),
             Some(Ok(None)) | None => {}
@@ -241,15 +268,30 @@ impl<M: FmuModel> Instance<M> {
             known.push(format!("{} {g}{origin}", M::variant(&config).model_identifier));
         }
         let known = known.join(", ");
-        Err(InstantiateError(match resource_error {
+        let file = M::description_file();
+        let what = file.map_or("a model description".to_string(), |f| format!("the plant description {f}"));
+        Err(InstantiateError(match (resource_error, resources, file) {
             // A description that cannot be read is the likely reason nothing matches: it comes first.
-            Some(e) => format!(
+            (Some(e), _, _) => format!(
                 "fmi2Instantiate: {e}; so GUID {guid} matches none of the models this binary implements ({known})"
             ),
-            None if described => format!(
+            _ if described => format!(
                 "fmi2Instantiate: GUID {guid} does not match this binary (it implements {known}); the modelDescription.xml, the resources' model description and the binary do not belong together"
             ),
-            None => format!(
+            // No description was read: the GUID is presumably that of a described plant whose
+            // description is missing; a mismatch of builds is the other possibility.
+            (None, None, Some(_)) => format!(
+                "fmi2Instantiate: GUID {guid} is none of the built-in models ({known}), and the importer gave no fmuResourceLocation (a file: URI) to read {what} from; if this is an FMU of a described plant, its resources/ are needed, else the modelDescription.xml and the binary come from different builds"
+            ),
+            (None, Some(dir), Some(f)) if !folder_exists => format!(
+                "fmi2Instantiate: GUID {guid} is none of the built-in models ({known}), and the resources folder {} does not exist, so {what} was not found there; if this is an FMU of a described plant, its resources/{f} is missing, else the modelDescription.xml and the binary come from different builds",
+                dir.display()
+            ),
+            (None, Some(dir), Some(f)) => format!(
+                "fmi2Instantiate: GUID {guid} is none of the built-in models ({known}), and the resources folder {} holds no {f}; if this is an FMU of a described plant, its resources/{f} is missing, else the modelDescription.xml and the binary come from different builds",
+                dir.display()
+            ),
+            (None, _, None) => format!(
                 "fmi2Instantiate: GUID {guid} does not match this binary (it implements {known}); the modelDescription.xml and the binary come from different builds"
             ),
         }))
@@ -257,6 +299,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// The model as instantiated: its own defaults, then the resource start values.
     fn fresh(
+        identity: &Arc<Identity>,
         config: &M::Config,
         vars: &[Variable],
         start_values: &[(usize, f64)],
@@ -269,7 +312,14 @@ impl<M: FmuModel> Instance<M> {
             }
             .map_err(|e| format!("{START_VALUES_FILE}: {e}"))?;
         }
-        Ok(Snapshot { mode: Instantiated, start_time: 0.0, tolerance: None, stop_time: None, model })
+        Ok(Snapshot {
+            identity: identity.clone(),
+            mode: Instantiated,
+            start_time: 0.0,
+            tolerance: None,
+            stop_time: None,
+            model,
+        })
     }
 
     pub fn model(&self) -> &M {
@@ -293,9 +343,10 @@ impl<M: FmuModel> Instance<M> {
         Status::Error
     }
 
-    pub fn log_call(&self, message: impl FnOnce() -> String) {
+    /// The logCalls line of a call, labelled with the status the call returns.
+    pub fn log_call(&self, status: Status, message: impl FnOnce() -> String) {
         if self.logging_on && self.categories[CAT_CALLS] {
-            self.log(Status::Ok, CAT_CALLS, &message());
+            log_raw(&self.callbacks, &self.name, status, LOG_CATEGORIES[CAT_CALLS].0, &message());
         }
     }
 
@@ -395,17 +446,38 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.require("fmi2ExitInitializationMode", &[InitializationMode]) {
             return s;
         }
-        match self.s.model.initialize(self.s.start_time, self.s.tolerance) {
-            Ok(()) => {
-                self.s.mode = StepComplete;
-                Status::Ok
-            }
-            Err(e) => self.error(&format!("fmi2ExitInitializationMode: {e}")),
+        if let Err(e) = self.s.model.initialize(self.s.start_time, self.s.tolerance) {
+            return self.error(&format!("fmi2ExitInitializationMode: {e}"));
         }
+        // Parameters that are each admissible can still overflow together (1e308 somewhere): the
+        // initial state and every Real variable must be finite, or the run cannot start. Like an
+        // inconsistent parameter, this keeps the instance in initialization mode to be repaired.
+        if let Some(e) = self.non_finite() {
+            return self.error(&format!(
+                "fmi2ExitInitializationMode: {e}; the instance stays in initialization mode"
+            ));
+        }
+        self.s.mode = StepComplete;
+        Status::Ok
+    }
+
+    /// The first non-finite Real variable, or else the first non-finite number of the model's
+    /// state, described for a message.
+    fn non_finite(&self) -> Option<String> {
+        for (i, v) in self.vars.iter().enumerate() {
+            if v.var_type == VarType::Real {
+                let x = self.s.model.get_real(i);
+                if !x.is_finite() {
+                    return Some(format!("{} = {x} is not finite", v.name));
+                }
+            }
+        }
+        serialize::first_non_finite(&self.s.model)
+            .map(|(path, x)| format!("the model's state is not finite ({path} = {x})"))
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.require("fmi2Terminate", &[StepComplete, Error]) {
+        if let Err(s) = self.require("fmi2Terminate", &[StepComplete]) {
             return s;
         }
         self.s.mode = Terminated;
@@ -416,7 +488,7 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.require("fmi2Reset", ANY_BUT_FATAL) {
             return s;
         }
-        match Self::fresh(&self.config, &self.vars, &self.start_values) {
+        match Self::fresh(&self.identity, &self.config, &self.vars, &self.start_values) {
             Ok(s) => {
                 self.s = s;
                 Status::Ok
@@ -445,7 +517,18 @@ impl<M: FmuModel> Instance<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.variable("fmi2GetReal", *vr, VarType::Real) {
-                Ok(i) => *o = self.s.model.get_real(i),
+                Ok(i) => {
+                    *o = self.s.model.get_real(i);
+                    // One comparison per value: an overflow is an error, never a value with OK.
+                    if !o.is_finite() {
+                        return self.error(&format!(
+                            "fmi2GetReal: {} = {} is not finite at t = {} s: the model overflowed (a parameter or input too large for its physics?)",
+                            self.vars[i].name,
+                            *o,
+                            self.s.model.time()
+                        ));
+                    }
+                }
                 Err(s) => return s,
             }
         }
@@ -545,6 +628,11 @@ impl<M: FmuModel> Instance<M> {
         SETTABLE
     }
 
+    /// The fmi2Get*Status functions are allowed after a step and after fmi2Terminate only.
+    pub fn require_status_query(&self, function: &str) -> Result<(), Status> {
+        self.require(function, STATUS_READABLE)
+    }
+
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         if let Err(s) = self.require("fmi2DoStep", &[StepComplete]) {
             return s;
@@ -557,6 +645,16 @@ impl<M: FmuModel> Instance<M> {
             return self.error(&format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} differs from the FMU's time {now}"
             ));
+        }
+        if let Some(stop) = self.s.stop_time {
+            // FMI 2.0: no step past a defined stop time; the tolerance absorbs round-off of
+            // communication points summed by the master.
+            if now + h > stop + 1e-9 * stop.abs().max(h).max(1.0) {
+                return self.error(&format!(
+                    "fmi2DoStep: the step from t = {t} with h = {h} ends at {}, past the stopTime = {stop} given to fmi2SetupExperiment",
+                    now + h
+                ));
+            }
         }
         match self.s.model.do_step(h) {
             Ok(()) => {
@@ -601,19 +699,46 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.require("fmi2SetFMUstate", ANY_BUT_FATAL) {
             return s;
         }
-        self.s = from.clone();
+        if !Arc::ptr_eq(&from.identity, &self.identity) && *from.identity != *self.identity {
+            return self.error(&format!(
+                "fmi2SetFMUstate: the FMU state belongs to the model {}, not to this instance's model {}; the instance is unchanged",
+                from.identity, self.identity
+            ));
+        }
+        self.s.clone_from(from);
         Status::Ok
+    }
+
+    /// Whether a state is this model's (for states that are overwritten in place).
+    pub fn owns(&self, state: &Snapshot<M>) -> bool {
+        *state.identity == *self.identity
     }
 
     pub fn serialize(&self, state: &Snapshot<M>) -> Result<Vec<u8>, Status> {
         self.require("fmi2SerializeFMUstate", ANY_BUT_FATAL)?;
-        serialize::to_bytes(&self.guid, state).map_err(|e| self.error(&format!("fmi2SerializeFMUstate: {e}")))
+        if !self.owns(state) {
+            return Err(self.error(&format!(
+                "fmi2SerializeFMUstate: the FMU state belongs to the model {}, not to this instance's model {}",
+                state.identity, self.identity
+            )));
+        }
+        serialize::to_bytes(&self.identity.guid, state)
+            .map_err(|e| self.error(&format!("fmi2SerializeFMUstate: {e}")))
     }
 
+    /// The state in the bytes, if they are one of this model's: the header, the checksum, and
+    /// then every number (a crafted payload with a correct checksum can hold NaN).
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, Status> {
         self.require("fmi2DeSerializeFMUstate", ANY_BUT_FATAL)?;
-        serialize::from_bytes(&self.guid, bytes)
-            .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))
+        let mut state: Snapshot<M> = serialize::from_bytes(&self.identity.guid, bytes)
+            .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
+        if let Some((path, x)) = serialize::first_non_finite(&state) {
+            return Err(self.error(&format!(
+                "fmi2DeSerializeFMUstate: the serialized FMU state holds a non-finite number ({path} = {x}): it is no state this FMU can have written"
+            )));
+        }
+        state.identity = self.identity.clone();
+        Ok(state)
     }
 
     pub fn warn(&self, message: &str) {
@@ -624,6 +749,32 @@ impl<M: FmuModel> Instance<M> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every state a model of this binary can be in holds finite numbers only, so the check of
+    /// deserialized states refuses no real one: the built-in variants and every preset, after
+    /// initialization and after 0.2 s at rest.
+    #[test]
+    fn the_states_of_the_models_hold_no_non_finite_number() {
+        use crate::model::{Config, Model};
+        let mut configs = Model::builtin();
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("presets");
+        let mut presets: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+        presets.retain(|p| p.extension().is_some_and(|x| x == "toml"));
+        assert!(!presets.is_empty());
+        for p in presets {
+            configs.push(Config::from_description(&p).unwrap());
+        }
+        for config in configs {
+            let id = Model::variant(&config).model_identifier;
+            let mut m = Model::new(&config);
+            m.initialize(0.0, None).unwrap();
+            assert_eq!(serialize::first_non_finite(&m), None, "{id} after initialization");
+            for _ in 0..200 {
+                m.do_step(1e-3).unwrap();
+            }
+            assert_eq!(serialize::first_non_finite(&m), None, "{id} after 0.2 s");
+        }
+    }
 
     #[test]
     fn file_uris_become_paths() {

@@ -92,6 +92,11 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn from_resources(_resources: &std::path::Path) -> Result<Option<Self::Config>, String> {
         Ok(None)
     }
+    /// The file in the resources folder that `from_resources` reads (for the message when it is
+    /// missing). Default: None, no such file.
+    fn description_file() -> Option<&'static str> {
+        None
+    }
     fn variant(config: &Self::Config) -> Variant;
     fn new(config: &Self::Config) -> Self;
     fn variables(config: &Self::Config) -> Vec<Variable>;

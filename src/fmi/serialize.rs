@@ -3,8 +3,14 @@
 //!
 //! Layout (little endian): magic "EHAFMUST" | format version u32 | GUID length u16 | GUID |
 //! payload length u64 | payload (postcard) | CRC-32 of everything before it.
+//!
+//! A checksum only says the bytes are the ones written; [`first_non_finite`] says whether the
+//! numbers in them can be a state at all (a crafted blob with a correct checksum can hold NaN).
 
-use serde::{de::DeserializeOwned, Serialize};
+use std::fmt;
+
+use serde::de::DeserializeOwned;
+use serde::ser::{self, Serialize};
 
 const MAGIC: &[u8; 8] = b"EHAFMUST";
 pub const FORMAT_VERSION: u32 = 1;
@@ -78,6 +84,255 @@ pub fn from_bytes<T: DeserializeOwned>(guid: &str, bytes: &[u8]) -> Result<T, St
     postcard::from_bytes(payload).map_err(|e| format!("serialized FMU state cannot be decoded: {e}"))
 }
 
+/// One step of the path to a number: a field of a struct, an element of a sequence or an entry
+/// of a map.
+#[derive(Clone, Copy)]
+enum Step {
+    Field(&'static str),
+    Index(usize),
+    Entry,
+}
+
+/// Walks a value's `Serialize` form and stops at the first NaN or infinity.
+struct Walker {
+    path: Vec<Step>,
+    found: Option<(String, f64)>,
+}
+
+/// Stops the walk (at a non-finite number); also what a failing `Serialize` impl gives.
+#[derive(Debug)]
+struct Stop;
+
+impl fmt::Display for Stop {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("stopped")
+    }
+}
+
+impl std::error::Error for Stop {}
+
+impl ser::Error for Stop {
+    fn custom<T: fmt::Display>(_: T) -> Self {
+        Stop
+    }
+}
+
+/// The first NaN or infinity in a value (its fields, elements and entries, in `Serialize`
+/// order), with the path that leads to it (`model.sim.y[3]`), or None if every number is finite.
+pub fn first_non_finite<T: Serialize + ?Sized>(value: &T) -> Option<(String, f64)> {
+    let mut w = Walker { path: Vec::new(), found: None };
+    let _ = value.serialize(&mut w);
+    w.found
+}
+
+impl Walker {
+    fn number(&mut self, v: f64) -> Result<(), Stop> {
+        if v.is_finite() {
+            return Ok(());
+        }
+        let mut path = String::new();
+        for step in &self.path {
+            match step {
+                Step::Field(name) => {
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(name);
+                }
+                Step::Index(i) => path.push_str(&format!("[{i}]")),
+                Step::Entry => path.push_str("[..]"),
+            }
+        }
+        self.found = Some((path, v));
+        Err(Stop)
+    }
+
+    fn at<T: Serialize + ?Sized>(&mut self, step: Step, value: &T) -> Result<(), Stop> {
+        self.path.push(step);
+        let r = value.serialize(&mut *self);
+        self.path.pop();
+        r
+    }
+}
+
+/// A sequence, tuple, map or struct being walked; `next` numbers the elements.
+struct Compound<'a> {
+    w: &'a mut Walker,
+    next: usize,
+}
+
+impl Compound<'_> {
+    fn element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        let i = self.next;
+        self.next += 1;
+        self.w.at(Step::Index(i), value)
+    }
+}
+
+macro_rules! finite_integers {
+    ($($f:ident: $t:ty),*) => {
+        $(fn $f(self, _: $t) -> Result<(), Stop> { Ok(()) })*
+    };
+}
+
+impl<'a> ser::Serializer for &'a mut Walker {
+    type Ok = ();
+    type Error = Stop;
+    type SerializeSeq = Compound<'a>;
+    type SerializeTuple = Compound<'a>;
+    type SerializeTupleStruct = Compound<'a>;
+    type SerializeTupleVariant = Compound<'a>;
+    type SerializeMap = Compound<'a>;
+    type SerializeStruct = Compound<'a>;
+    type SerializeStructVariant = Compound<'a>;
+
+    finite_integers!(serialize_bool: bool, serialize_i8: i8, serialize_i16: i16, serialize_i32: i32,
+        serialize_i64: i64, serialize_i128: i128, serialize_u8: u8, serialize_u16: u16,
+        serialize_u32: u32, serialize_u64: u64, serialize_u128: u128, serialize_char: char,
+        serialize_str: &str, serialize_bytes: &[u8]);
+
+    fn serialize_f32(self, v: f32) -> Result<(), Stop> {
+        self.number(v as f64)
+    }
+    fn serialize_f64(self, v: f64) -> Result<(), Stop> {
+        self.number(v)
+    }
+    fn serialize_none(self) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_some<T: Serialize + ?Sized>(self, value: &T) -> Result<(), Stop> {
+        value.serialize(self)
+    }
+    fn serialize_unit(self) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_unit_struct(self, _: &'static str) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_unit_variant(self, _: &'static str, _: u32, _: &'static str) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_newtype_struct<T: Serialize + ?Sized>(self, _: &'static str, value: &T) -> Result<(), Stop> {
+        value.serialize(self)
+    }
+    fn serialize_newtype_variant<T: Serialize + ?Sized>(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        value: &T,
+    ) -> Result<(), Stop> {
+        self.at(Step::Field(variant), value)
+    }
+    fn serialize_seq(self, _: Option<usize>) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_tuple(self, _: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_tuple_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        _: usize,
+    ) -> Result<Compound<'a>, Stop> {
+        self.path.push(Step::Field(variant));
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_map(self, _: Option<usize>) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, next: 0 })
+    }
+    fn serialize_struct_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        _: usize,
+    ) -> Result<Compound<'a>, Stop> {
+        self.path.push(Step::Field(variant));
+        Ok(Compound { w: self, next: 0 })
+    }
+}
+
+/// The compounds whose elements are numbered: sequences, tuples and tuple structs.
+macro_rules! numbered {
+    ($($tr:ident::$method:ident),*) => {
+        $(impl ser::$tr for Compound<'_> {
+            type Ok = ();
+            type Error = Stop;
+            fn $method<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+                self.element(value)
+            }
+            fn end(self) -> Result<(), Stop> {
+                Ok(())
+            }
+        })*
+    };
+}
+
+numbered!(
+    SerializeSeq::serialize_element,
+    SerializeTuple::serialize_element,
+    SerializeTupleStruct::serialize_field
+);
+
+/// A variant's compound pushed the variant's name: `end` takes it off again.
+impl ser::SerializeTupleVariant for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        self.w.path.pop();
+        Ok(())
+    }
+}
+
+impl ser::SerializeMap for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), Stop> {
+        self.w.at(Step::Entry, key)
+    }
+    fn serialize_value<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.w.at(Step::Entry, value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeStruct for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(&mut self, key: &'static str, value: &T) -> Result<(), Stop> {
+        self.w.at(Step::Field(key), value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeStructVariant for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(&mut self, key: &'static str, value: &T) -> Result<(), Stop> {
+        self.w.at(Step::Field(key), value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        self.w.path.pop();
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -102,6 +357,39 @@ mod tests {
             c[i] ^= 0x40;
             assert!(from_bytes::<(f64, u32)>(G, &c).is_err(), "flip at {i}");
         }
+    }
+
+    #[derive(serde::Serialize)]
+    struct Inner {
+        y: Vec<f64>,
+    }
+
+    #[derive(serde::Serialize)]
+    enum Either {
+        A(Inner),
+    }
+
+    #[derive(serde::Serialize)]
+    struct Outer {
+        t: f64,
+        n: u32,
+        stop: Option<f64>,
+        inner: Either,
+    }
+
+    #[test]
+    fn the_first_non_finite_number_is_found_with_its_path() {
+        let mut v = Outer { t: 1.0, n: 3, stop: None, inner: Either::A(Inner { y: vec![0.0, -2.5, 1e300] }) };
+        assert!(first_non_finite(&v).is_none());
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let Either::A(inner) = &mut v.inner;
+            inner.y[2] = bad;
+            let (path, x) = first_non_finite(&v).unwrap();
+            assert_eq!(path, "inner.A.y[2]");
+            assert!(x.is_nan() == bad.is_nan() && (x.is_nan() || x == bad));
+        }
+        v.stop = Some(f64::NAN);
+        assert_eq!(first_non_finite(&v).unwrap().0, "stop", "the first one in field order");
     }
 
     #[test]

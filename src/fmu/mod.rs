@@ -60,10 +60,15 @@ impl FmuModel for Model {
 
     fn from_resources(resources: &std::path::Path) -> Result<Option<Config>, String> {
         let file = resources.join(PLANT_FILE);
-        if !file.is_file() {
+        // Only a missing file means "no description"; one that cannot be read is an error.
+        if !file.exists() {
             return Ok(None);
         }
         Config::from_description(&file).map(Some)
+    }
+
+    fn description_file() -> Option<&'static str> {
+        Some(PLANT_FILE)
     }
 
     fn variant(config: &Config) -> Variant {

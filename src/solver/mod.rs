@@ -631,6 +631,11 @@ impl Integrator {
                             }
                         }
                         w.g.copy_within((s - 1) * nq..s * nq, 0);
+                        // An integral that overflowed (finite states, absurd parameters) is as
+                        // unusable as a non-finite state.
+                        if !all_finite(q) {
+                            return Err(self.fail(SolverFailure::NonFiniteState, t + h_step, h_step, y));
+                        }
                     }
                     t = if last { t1 } else { t + h_step };
                     self.stats.steps += 1;

@@ -750,3 +750,262 @@ def test_cavitation_is_a_warning(new_slave):
     assert all("cavitate" in m for m in messages), messages
     assert all(m.endswith("-> Ok") for k, m in enumerate(calls) if k not in warned)
     assert min(p_a) < 0, "the model goes on below zero: hence the warning"
+
+
+# ----------------------------------------------------------------------------------------------
+# hardening (issue 10): the identity of FMU states, no non-finite value with OK, the stop time,
+# the error state, crafted states, missing resources, the status of the logCalls line
+# ----------------------------------------------------------------------------------------------
+
+def _any_slave(ident, tmp_path_factory, name, logging_on=False):
+    """A Slave of fmu/<ident>.fmu, extracted into a folder of its own."""
+    import fmpy
+    from fmpy import read_model_description
+
+    fmu = helpers.require_fmu(helpers.FMU_DIR / f"{ident}.fmu")
+    d = tmp_path_factory.mktemp(f"{ident}-{name}")
+    fmpy.extract(str(fmu), unzipdir=str(d))
+    return Slave(d, read_model_description(str(fmu)), instance_name=name, logging_on=logging_on)
+
+
+def _readable_reals(s):
+    return [v.name for v in s.md.modelVariables if v.type == "Real" and v.causality in ("output", "local")]
+
+
+STATE_PAIRS = [("eha_crane", "eha_crane_torque"), ("eha_crane_torque", "eha_crane"),
+               ("hst", "loader_lift"), ("loader_lift", "hst")]
+
+
+@pytest.mark.parametrize("ident,other", STATE_PAIRS, ids=[f"{a}<-{b}" for a, b in STATE_PAIRS])
+def test_in_memory_state_of_another_model_refused(ident, other, tmp_path_factory):
+    """The fuzzing found a crane taking a torque model's state, hst taking loader_lift's (NaN
+    with OK) and loader_lift taking hst's (a panic). A state carries its model's identity: another
+    model refuses it with fmi2Error naming both, and nothing changes."""
+    name = f"foreign-{ident}-{other}"
+    s = _any_slave(ident, tmp_path_factory, name, logging_on=True)
+    o = _any_slave(other, tmp_path_factory, f"{name}-other")
+    try:
+        for x in (s, o):
+            x.initialize()
+            for _ in range(10):
+                x.step(1e-3)
+        foreign = o.fmu.getFMUstate()
+        reals = _readable_reals(s)
+        before = s.get(reals)
+        with capture_log(name) as log:
+            expect_error(s.fmu.setFMUstate, foreign)
+        errors = [m for st, _, m in log if st >= FMI2_ERROR]
+        assert any(f"belongs to the model {other} " in m and f"this instance's model {ident} " in m
+                   for m in errors), errors
+        assert s.get(reals) == before
+        s.step(1e-3)  # still running as itself
+        assert all(math.isfinite(v) for v in s.get(reals))
+        o.fmu.freeFMUstate(foreign)
+    finally:
+        s.free()
+        o.free()
+
+
+# Values that made variables non-finite with fmi2OK (issue 10: "What the fuzzing found", 2-4).
+# Each is set on the speed-driven crane (effect switches first); the run then steps 100 ms with
+# the motor at 100 rad/s against 2 kN.
+OVERFLOWS = {
+    "d_piston": {"d_piston": 1e308},
+    "D_A_rev": {"D_A_rev": 1e308},
+    "D_B_rev": {"D_B_rev": 1e308},
+    "K_leak_A": {"K_leak_A": 1e308},
+    "p_R0": {"p_R0": 1e308},
+    "B_pump": {"B_pump": 1e308},
+    "k_pf": {"cylinder_pressure_friction.enabled": True, "cylinder_pressure_friction.k_pf": 1e308},
+    "K_i": {"cross_piston_leakage.enabled": True, "cross_piston_leakage.K_i": 1e308},
+    "K_e": {"rod_seal_leakage.enabled": True, "rod_seal_leakage.K_e": 1e308},
+    "K_t": {"turbulent_pump_leakage.enabled": True, "turbulent_pump_leakage.K_t": 1e308},
+    "C2": {"speed_dependent_leakage.enabled": True, "speed_dependent_leakage.C2": 1e308},
+    "T_c": {"pump_coulomb_torque.enabled": True, "pump_coulomb_torque.T_c": 1e308},
+    "c_p": {"pump_pressure_torque.enabled": True, "pump_pressure_torque.c_p": 1e308},
+    "T0=1K": {"thermal_viscosity.enabled": True, "thermal_viscosity.T0": 1.0},
+    "T0=20K": {"thermal_viscosity.enabled": True, "thermal_viscosity.T0": 20.0},
+    "motor_speed": {"motor_speed": 1e308},
+    "load_force+pressure_friction": {"cylinder_pressure_friction.enabled": True, "load_force": 1e308},
+}
+
+
+@pytest.mark.parametrize("case", list(OVERFLOWS))
+def test_overflow_is_an_error_never_ok_with_a_non_finite_value(case, new_slave):
+    """Each case either is refused where the value is set, or fails later (exit of initialization,
+    a step, a read) with fmi2Error and a message naming a variable; no call returns fmi2OK with a
+    non-finite value. (The parameter ranges refuse most of them at fmi2SetReal; either is right.)"""
+    inst = f"overflow-{case}"
+    s = new_slave(inst, logging_on=True)
+    values = OVERFLOWS[case]
+    inputs = {"motor_speed": 100.0, "load_force": 2000.0}
+    inputs.update({k: v for k, v in values.items() if k in inputs})
+    params = {k: v for k, v in values.items() if k not in inputs}
+    reals = _readable_reals(s)
+    names = {v.name for v in s.md.modelVariables}
+    failed_at = None
+    with capture_log(inst) as log:
+        try:
+            s.fmu.setupExperiment(startTime=0.0)
+            s.set(params)
+            s.fmu.enterInitializationMode()
+            s.set(inputs)
+            s.fmu.exitInitializationMode()
+            for name, v in zip(reals, s.get(reals)):
+                assert math.isfinite(v), f"{name} = {v} with fmi2OK after initialization"
+            for k in range(100):
+                s.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+                for name, v in zip(reals, s.get(reals)):
+                    assert math.isfinite(v), f"{name} = {v} with fmi2OK at t = {(k + 1) * 1e-3} s"
+        except FMICallException as e:
+            assert e.status == FMI2_ERROR, f"{e.function} returned {e.status}"
+            failed_at = e.function
+    errors = [m for st, _, m in log if st >= FMI2_ERROR]
+    assert failed_at is not None, f"{case}: ran 100 steps with finite values: nothing overflowed?"
+    named = [m for m in errors if any(n in m for n in names)]
+    assert named, f"{case}: {failed_at} failed without a message naming a variable: {errors}"
+
+
+def test_stop_time_enforced(new_slave):
+    """FMI 2.0: with stopTimeDefined, a step past the stop time is an error (issue 10, 5)."""
+    inst = "stop-time"
+    s = new_slave(inst, logging_on=True)
+    s.initialize(stop_time=1.0)
+    with capture_log(inst) as log:
+        expect_error(s.fmu.doStep, 0.0, 2.0)
+    assert any("past the stopTime = 1" in m for st, _, m in log if st >= FMI2_ERROR), log
+    for k in range(4):
+        s.fmu.doStep(currentCommunicationPoint=k * 0.25, communicationStepSize=0.25)  # to exactly 1 s
+    expect_error(s.fmu.doStep, 1.0, 1e-3)
+    assert s.fmu.getRealStatus(2) == 1.0  # fmi2LastSuccessfulTime: the refused step changed nothing
+    s.fmu.reset()  # a new experiment without a stop time runs on
+    s.initialize()
+    s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=2.0)
+    assert s.fmu.getRealStatus(2) == 2.0
+
+
+def _failed_step(s):
+    """Makes one step fail with fmi2Error: a relative tolerance of 1e-300 is out of the solver's
+    reach (the tolerance is accepted: it lies in (0, 1))."""
+    s.initialize(tolerance=1e-300, inputs={"motor_speed": 100.0})
+    expect_error(s.fmu.doStep, 0.0, 1e-3)
+
+
+def test_error_state_allows_only_what_fmi_allows(new_slave):
+    """FMI 2.0, 4.2.4: after fmi2Error from a step, the getters, the FMU-state functions, reset,
+    debug logging and free; fmi2Terminate is refused (issue 10, 6)."""
+    s = new_slave("error-state")
+    _failed_step(s)
+    expect_error(s.fmu.terminate)
+    expect_error(s.fmu.doStep, 0.0, 1e-3)
+    expect_error(s.fmu.setReal, [s.vr("motor_speed")], [0.0])
+    with pytest.raises(FMICallException):
+        s.fmu.getRealStatus(2)
+    s.get(["x_rod"])  # allowed
+    s.fmu.setDebugLogging(True, [])
+    st = s.fmu.getFMUstate()
+    s.fmu.serializeFMUstate(st)
+    s.fmu.setFMUstate(st)
+    s.fmu.freeFMUstate(st)
+    expect_error(s.fmu.terminate)  # restored: still the error state
+    s.fmu.reset()
+    s.initialize()
+    s.step(1e-3)
+    s.fmu.terminate()
+
+
+def _blob_with(blob: bytes, at: int, value: float) -> bytes:
+    """The blob with the 8 bytes at `at` replaced by `value` and a correct CRC-32 at its end."""
+    import struct
+    import zlib
+
+    b = bytearray(blob)
+    b[at:at + 8] = struct.pack("<d", value)
+    b[-4:] = struct.pack("<I", zlib.crc32(bytes(b[:-4])))
+    return bytes(b)
+
+
+@pytest.mark.parametrize("ident", ["eha_crane", "hst"])
+def test_crafted_state_with_non_finite_payload_refused(ident, tmp_path_factory):
+    """A blob with a correct CRC and a NaN (or infinite) number is refused at
+    fmi2DeSerializeFMUstate with a message (issue 10, 7). The number replaced is an output's
+    value, found in the payload by its 8 bytes."""
+    import struct
+
+    inst = f"crafted-{ident}"
+    s = _any_slave(ident, tmp_path_factory, inst, logging_on=True)
+    try:
+        s.initialize(inputs={"motor_speed": 50.0} if ident == "eha_crane" else None)
+        for _ in range(20):
+            s.step(1e-3)
+        st = s.fmu.getFMUstate()
+        blob = s.fmu.serializeFMUstate(st)
+        s.fmu.freeFMUstate(st)
+        reals = _readable_reals(s)
+        found = [(n, v) for n, v in zip(reals, s.get(reals)) if v != 0 and blob.count(struct.pack("<d", v)) == 1]
+        assert found, "no output value in the payload"
+        name, v = found[0]
+        at = blob.index(struct.pack("<d", v))
+        st = s.fmu.deSerializeFMUstate(_blob_with(blob, at, v))  # the same value: accepted
+        s.fmu.freeFMUstate(st)
+        for bad in (float("nan"), float("inf"), float("-inf")):
+            with capture_log(inst) as log:
+                expect_error(s.fmu.deSerializeFMUstate, _blob_with(blob, at, bad))
+            assert any("non-finite number" in m for st_, _, m in log if st_ >= FMI2_ERROR), (name, log)
+    finally:
+        s.free()
+
+
+@pytest.mark.parametrize("damage", ["missing", "folder", "not-utf8", "no-resources"])
+def test_missing_or_unreadable_plant_description_is_named(damage, tmp_path_factory):
+    """A preset whose resources/plant.toml is missing or unreadable fails to instantiate with a
+    message naming the resource and where it was looked for, not "different builds" (issue 10, 8)."""
+    import fmpy
+    import shutil
+    from fmpy import read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = helpers.require_fmu(helpers.FMU_DIR / "hst.fmu")
+    d = tmp_path_factory.mktemp(f"hst-{damage}")
+    fmpy.extract(str(fmu), unzipdir=str(d))
+    res = d / "resources"
+    plant = res / "plant.toml"
+    if damage == "missing":
+        plant.unlink()
+    elif damage == "folder":
+        plant.unlink()
+        plant.mkdir()
+    elif damage == "not-utf8":
+        plant.write_bytes(b"\xff\xfe not text")
+    else:
+        shutil.rmtree(res)
+    md = read_model_description(str(fmu))
+    inst = f"hst-{damage}"
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier="hst", instanceName=inst)
+    with capture_log(inst) as log:
+        with pytest.raises(Exception, match="Failed to instantiate"):
+            slave.instantiate(callbacks=helpers.CALLBACKS, loggingOn=True)
+    slave.freeLibrary()
+    text = " ".join(m for st, _, m in log if st >= FMI2_ERROR)
+    assert "plant.toml" in text and str(res) in text, text
+    expected = {
+        "missing": f"the resources folder {res} holds no plant.toml",
+        "no-resources": f"the resources folder {res} does not exist",
+        "folder": f"fmi2Instantiate: {plant}: ",  # the file and why it cannot be read
+        "not-utf8": f"fmi2Instantiate: {plant}: ",
+    }[damage]
+    assert expected in text, text
+
+
+def test_log_calls_line_has_the_call_status(new_slave):
+    """The logCalls line of a refused call is labelled with the call's status (issue 10, 9)."""
+    inst = "calls-status"
+    s = new_slave(inst, logging_on=True)
+    s.fmu.setDebugLogging(True, ["logCalls"])
+    with capture_log(inst) as log:
+        expect_error(s.fmu.setReal, [s.vr("mass")], [-1.0])
+        s.fmu.setReal([s.vr("mass")], [120.0])
+    calls = [(st, m) for st, cat, m in log if cat == "logCalls"]
+    vr = s.vr("mass")
+    assert (FMI2_ERROR, f"fmi2SetReal(vr = [{vr}]) -> Error") in calls, calls
+    assert (0, f"fmi2SetReal(vr = [{vr}]) -> Ok") in calls, calls
