@@ -1,0 +1,368 @@
+"""A seeded fuzz test of the FMI 2.0 Co-Simulation interface: random call sequences against
+eha_crane, eha_crane_torque, hst and loader_lift, each sequence in a child process so that a
+crash (a signal, an abort) or a hang (a timeout) fails the test instead of taking the suite down.
+
+The child drives the FMU through fmpy's low-level FMU2Slave and keeps its own model of the FMI
+2.0 CS state machine (FMI 2.0, 4.2.4; docs/fmi.md has the table). For every call it checks:
+- a call the state does not allow returns fmi2Error and changes nothing;
+- an allowed call returns fmi2OK or fmi2Warning, or fmi2Error where its arguments are bad (a wrong
+  communication point, a value the model refuses, a state of another model, a crafted blob);
+  never fmi2Discard or fmi2Fatal (fmi2Get*Status may answer fmi2Discard for kinds it does not
+  know);
+- a failed step with good arguments puts the instance in the error state;
+- no fmi2GetReal returns fmi2OK with a NaN or an infinity; after initialization and after every
+  step every Real variable is read.
+"Changes nothing" is checked by reading every Real variable before and after a refused call
+(where reading is allowed).
+
+Run as `python test_fuzz.py --child FMU OTHER_FMU SEED CALLS` for one sequence; it prints one JSON
+line: {"calls": n, "violations": [...]}.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+# The models under test, each with the FMU whose states it must refuse; the seeds and the number
+# of calls per sequence bound the run (40 sequences of 80 operations, about 3,500 FMI calls with
+# the reads after each step: about 20 s).
+TARGETS = {
+    "eha_crane": "eha_crane_torque",
+    "eha_crane_torque": "eha_crane",
+    "hst": "loader_lift",
+    "loader_lift": "hst",
+}
+SEQUENCES = 10
+CALLS = 80
+TIMEOUT_S = 120
+
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
+
+# FMI 2.0 CS, the states that occur here (docs/fmi.md): which call is allowed where.
+INSTANTIATED, INIT, STEP, TERMINATED, ERROR_STATE = "instantiated", "initializationMode", "stepComplete", "terminated", "error"
+ANY = {INSTANTIATED, INIT, STEP, TERMINATED, ERROR_STATE}
+ALLOWED = {
+    "setupExperiment": {INSTANTIATED},
+    "enterInitializationMode": {INSTANTIATED},
+    "exitInitializationMode": {INIT},
+    "terminate": {STEP},
+    "reset": ANY,
+    "setDebugLogging": ANY,
+    "getReal": {INIT, STEP, TERMINATED, ERROR_STATE},
+    "getBoolean": {INIT, STEP, TERMINATED, ERROR_STATE},
+    "setReal": {INSTANTIATED, INIT, STEP},
+    "setBoolean": {INSTANTIATED, INIT, STEP},
+    "doStep": {STEP},
+    "getFMUstate": ANY,
+    "setFMUstate": ANY,
+    "serialize": ANY,
+    "deserialize": ANY,
+    "getRealStatus": {STEP, TERMINATED},
+    "getBooleanStatus": {STEP, TERMINATED},
+    "cancelStep": set(),  # stepInProgress only, which never occurs
+}
+
+
+def _child(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
+    import ctypes
+    import random
+    import struct
+    import tempfile
+    import zlib
+
+    import fmpy
+    from fmpy import read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave
+
+    import helpers
+
+    rng = random.Random(seed)
+    tmp = Path(tempfile.mkdtemp(prefix="eha-fuzz-"))
+    violations: list[str] = []
+    calls = 0
+    seen: dict[str, int] = {}  # "op in state -> status": how often, for the coverage summary
+
+    def load(path, name):
+        md = read_model_description(path)
+        d = tmp / name
+        fmpy.extract(path, unzipdir=str(d))
+        s = FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=name)
+        s.instantiate(callbacks=helpers.CALLBACKS, loggingOn=False)
+        return s, md
+
+    fmu, md = load(fmu_path, "target")
+    other, _ = load(other_path, "other")
+    reals = [v for v in md.modelVariables if v.type == "Real"]
+    bools = [v for v in md.modelVariables if v.type == "Boolean"]
+    real_vrs = [v.valueReference for v in reals]
+    n_vars = len(md.modelVariables)
+
+    # A state of the other model, in memory and serialized.
+    other.setupExperiment(startTime=0.0)
+    other.enterInitializationMode()
+    other.exitInitializationMode()
+    other.doStep(0.0, 1e-3)
+    foreign_state = other.getFMUstate()
+    foreign_blob = other.serializeFMUstate(foreign_state)
+
+    # The model of the FMU's state machine: its state, time, stop time; and saved FMU states.
+    m = {"state": INSTANTIATED, "t": 0.0, "stop": None}
+    saved: list[tuple] = []  # (pointer, copy of m)
+    blobs: list[tuple] = []  # (bytes, copy of m, the Real variables then or None)
+
+    def invoke(name, f):
+        """(status, result) of one call; fmpy raises for statuses above fmi2Warning."""
+        nonlocal calls
+        calls += 1
+        try:
+            return OK, f()
+        except FMICallException as e:
+            return e.status, None
+
+    def read_all(where):
+        """Every Real variable, if reading is allowed: fmi2OK with finite values, or fmi2Error."""
+        if m["state"] not in ALLOWED["getReal"]:
+            return None
+        status, values = invoke("getReal", lambda: fmu.getReal(real_vrs))
+        if status == OK:
+            bad = [(v.name, x) for v, x in zip(reals, values) if not math.isfinite(x)]
+            if bad:
+                violations.append(f"{where}: getReal returned fmi2OK with {bad[:3]}")
+            return values
+        if status != ERROR:
+            violations.append(f"{where}: getReal of all variables returned {status}")
+        return None
+
+    def value():
+        return rng.choice([0.0, 1.0, -1.0, 100.0, 2e3, 1e-9, 1e308, -1e308, float("nan"), float("inf"),
+                           rng.uniform(-1e3, 1e3), rng.uniform(0, 1e6)])
+
+    def crafted():
+        """One of our blobs with a number of the state set to NaN or an infinity, and a correct
+        CRC: to be refused. The number is a variable's value when the state was taken, found in
+        the payload by its 8 bytes (so it is a number of the state, not 8 bytes across fields)."""
+        if not blobs:
+            return None
+        blob, _, values = rng.choice(blobs)
+        spots = [blob.find(struct.pack("<d", v)) for v in values or [] if math.isfinite(v) and v != 0.0]
+        spots = [k for k in spots if k >= 0]
+        if not spots:
+            return None
+        b = bytearray(blob)
+        struct.pack_into("<d", b, rng.choice(spots), rng.choice([float("nan"), float("inf"), float("-inf")]))
+        struct.pack_into("<I", b, len(b) - 4, zlib.crc32(bytes(b[:-4])))
+        return bytes(b)
+
+    ops = ["setupExperiment", "enterInitializationMode", "exitInitializationMode", "terminate", "reset",
+           "setDebugLogging", "getReal", "getBoolean", "setReal", "setBoolean", "doStep", "doStep", "doStep",
+           "doStep", "getFMUstate", "setFMUstate", "serialize", "deserialize", "getRealStatus",
+           "getBooleanStatus", "cancelStep"]
+
+    # Half the calls move the run on (so that the sequences reach the later states, the error
+    # state among them), half are any call at all.
+    onward = {INSTANTIATED: ["setupExperiment", "enterInitializationMode", "setReal"],
+              INIT: ["exitInitializationMode", "setReal", "setBoolean"],
+              STEP: ["doStep", "doStep", "doStep", "setReal", "terminate", "serialize", "getFMUstate"],
+              TERMINATED: ["reset", "getReal", "setFMUstate"],
+              ERROR_STATE: ["setFMUstate", "reset", "getReal", "terminate", "doStep"]}
+
+    for k in range(n_calls):
+        state = m["state"]
+        op = rng.choice(onward[state]) if rng.random() < 0.5 else rng.choice(ops)
+        allowed = state in ALLOWED[op]
+        before = read_all(f"call {k} ({op}), before") if rng.random() < 0.3 else None
+        expect_change = False
+        good_args = True
+        if op == "setupExperiment":
+            stop = rng.choice([None, None, 0.05, 0.5, 2.0])
+            # 1e-300 is a tolerance no step can meet: the steps fail, to the error state.
+            tol = rng.choice([None, None, 1e-6, 1e-4, 1e-300])
+            status, _ = invoke(op, lambda: fmu.setupExperiment(tolerance=tol, startTime=0.0, stopTime=stop))
+            if status == OK:
+                m["stop"] = stop
+        elif op == "enterInitializationMode":
+            status, _ = invoke(op, fmu.enterInitializationMode)
+            if status == OK:
+                m["state"] = INIT
+        elif op == "exitInitializationMode":
+            status, _ = invoke(op, fmu.exitInitializationMode)
+            good_args = False  # parameters set at random may be inconsistent: fmi2Error is allowed
+            if status in (OK, WARNING):
+                m["state"] = STEP
+                read_all(f"call {k}: after exitInitializationMode")
+        elif op == "terminate":
+            status, _ = invoke(op, fmu.terminate)
+            if status == OK:
+                m["state"] = TERMINATED
+        elif op == "reset":
+            status, _ = invoke(op, fmu.reset)
+            if status == OK:
+                m.update(state=INSTANTIATED, t=0.0, stop=None)
+        elif op == "setDebugLogging":
+            status, _ = invoke(op, lambda: fmu.setDebugLogging(rng.random() < 0.5, []))
+        elif op == "getReal":
+            vrs = [rng.choice(real_vrs + [n_vars + 5]) for _ in range(rng.randint(1, 4))]
+            good_args = all(vr in real_vrs for vr in vrs)
+            status, values = invoke(op, lambda: fmu.getReal(vrs))
+            if status == OK and any(not math.isfinite(x) for x in values):
+                violations.append(f"call {k}: getReal({vrs}) returned fmi2OK with {values}")
+            if status == ERROR:
+                good_args = False  # a non-finite variable is an error, named in the log
+        elif op == "getBoolean":
+            vrs = [rng.choice([b.valueReference for b in bools] or [0])]
+            good_args = bool(bools)
+            status, _ = invoke(op, lambda: fmu.getBoolean(vrs))
+        elif op == "setReal":
+            var = rng.choice(reals + [None])
+            vr = var.valueReference if var is not None else n_vars + 5
+            good_args = False  # causality, variability and the model's checks decide
+            status, _ = invoke(op, lambda: fmu.setReal([vr], [value()]))
+        elif op == "setBoolean":
+            good_args = False
+            vr = rng.choice([b.valueReference for b in bools] or [0])
+            status, _ = invoke(op, lambda: fmu.setBoolean([vr], [rng.random() < 0.5]))
+        elif op == "doStep":
+            t = m["t"] if rng.random() < 0.9 else m["t"] + rng.choice([0.5, -1e-3, float("nan")])
+            h = rng.choice([1e-3, 1e-3, 1e-2, 0.1, 0.3, 1e-6, 0.0, -1e-3, float("inf")])
+            good_args = (math.isfinite(t) and abs(t - m["t"]) <= 1e-9 * max(1.0, abs(m["t"]))
+                         and math.isfinite(h) and h > 0
+                         and (m["stop"] is None or m["t"] + h <= m["stop"] + 1e-9 * max(1.0, m["stop"], h)))
+            status, _ = invoke(op, lambda: fmu.doStep(t, h))
+            if allowed and status in (OK, WARNING):
+                if not good_args:
+                    violations.append(f"call {k}: doStep({t}, {h}) with bad arguments returned {status}")
+                m["t"] = m["t"] + h
+                read_all(f"call {k}: after doStep to t = {m['t']}")
+            elif allowed and status == ERROR and good_args:
+                m["state"] = ERROR_STATE  # a step that failed
+                expect_change = True
+        elif op == "getFMUstate":
+            status, st = invoke(op, fmu.getFMUstate)
+            if status == OK:
+                saved.append((st, dict(m)))
+        elif op == "setFMUstate":
+            choice = rng.random()
+            if saved and choice < 0.6:
+                st, sm = rng.choice(saved)
+                status, _ = invoke(op, lambda: fmu.setFMUstate(st))
+                if status == OK:
+                    m.update(sm)
+            elif blobs and choice < 0.8:
+                blob, sm, _ = rng.choice(blobs)
+                status, st = invoke("deserialize", lambda: fmu.deSerializeFMUstate(blob))
+                if allowed and status != OK:
+                    violations.append(f"call {k}: deserializing our own blob returned {status}")
+                if status == OK:
+                    status, _ = invoke(op, lambda: fmu.setFMUstate(st))
+                    if status == OK:
+                        m.update(sm)
+                    fmu.freeFMUstate(st)
+            else:
+                good_args = False
+                status, _ = invoke(op, lambda: fmu.setFMUstate(foreign_state))
+                if status != ERROR:
+                    violations.append(f"call {k}: setFMUstate with a state of another model returned {status}")
+        elif op == "serialize":
+            values = read_all(f"call {k} ({op})")
+            status, st = invoke("getFMUstate", fmu.getFMUstate)
+            if status == OK:
+                status, blob = invoke(op, lambda: fmu.serializeFMUstate(st))
+                if status == OK:
+                    blobs.append((blob, dict(m), values))
+                fmu.freeFMUstate(st)
+        elif op == "deserialize":
+            good_args = False
+            bad = crafted() if rng.random() < 0.6 else foreign_blob
+            if bad is None:
+                continue
+            status, st = invoke(op, lambda: fmu.deSerializeFMUstate(bad))
+            if status != ERROR:
+                violations.append(f"call {k}: a {'foreign' if bad is foreign_blob else 'crafted'} blob "
+                                  f"deserialized with {status}")
+                if status == OK:
+                    fmu.freeFMUstate(st)
+        elif op == "getRealStatus":
+            status, _ = invoke(op, lambda: fmu.getRealStatus(2))  # fmi2LastSuccessfulTime
+        elif op == "getBooleanStatus":
+            status, _ = invoke(op, lambda: fmu.getBooleanStatus(3))  # fmi2Terminated
+        elif op == "cancelStep":
+            status, _ = invoke(op, fmu.cancelStep)
+        else:
+            raise AssertionError(op)
+
+        key = f"{op} in {state} -> {status}"
+        seen[key] = seen.get(key, 0) + 1
+        if not allowed:
+            if status != ERROR:
+                violations.append(f"call {k}: {op} in state {state} returned {status}, not fmi2Error")
+            if m["state"] != state:
+                violations.append(f"call {k}: the refused {op} changed the model's state")
+                m["state"] = state
+        else:
+            if status in (DISCARD, FATAL) or status > FATAL:
+                violations.append(f"call {k}: {op} in state {state} returned {status}")
+            elif status == ERROR and good_args and not expect_change:
+                violations.append(f"call {k}: {op} in state {state} with good arguments returned fmi2Error")
+        if before is not None and status == ERROR and not expect_change:
+            after = read_all(f"call {k} ({op}), after")
+            if after is not None and after != before and not all(
+                    (math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(after, before)):
+                changed = [v.name for v, a, b in zip(reals, after, before) if a != b][:3]
+                violations.append(f"call {k}: the refused {op} (state {state}) changed {changed}")
+        if len(violations) > 20:
+            break
+
+    for st, _ in saved:
+        fmu.freeFMUstate(st)
+    other.freeFMUstate(foreign_state)
+    fmu.freeInstance()
+    other.freeInstance()
+    return {"calls": calls, "violations": violations, "seen": seen}
+
+
+CASES = [(ident, seed) for ident in TARGETS for seed in range(SEQUENCES)]
+
+
+@pytest.mark.parametrize("ident,seed", CASES, ids=[f"{i}-seed{s}" for i, s in CASES])
+def test_random_call_sequences(ident, seed):
+    import helpers
+
+    fmu = helpers.require_fmu(helpers.FMU_DIR / f"{ident}.fmu")
+    other = helpers.require_fmu(helpers.FMU_DIR / f"{TARGETS[ident]}.fmu")
+    # The seed differs per model and sequence, and is fixed: a failure is reproduced by the
+    # command in its message.
+    full_seed = 1000 * list(TARGETS).index(ident) + seed
+    cmd = [sys.executable, __file__, "--child", str(fmu), str(other), str(full_seed), str(CALLS)]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, cwd=HERE)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"hung (no answer within {TIMEOUT_S} s): {' '.join(cmd)}", pytrace=False)
+    if r.returncode != 0:
+        how = f"signal {-r.returncode}" if r.returncode < 0 else f"exit code {r.returncode}"
+        pytest.fail(f"the child crashed ({how}): {' '.join(cmd)}\n{r.stderr[-3000:]}", pytrace=False)
+    lines = [line for line in r.stdout.splitlines() if line.startswith("{")]
+    assert lines, f"no result from the child: {' '.join(cmd)}\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    result = json.loads(lines[-1])
+    assert result["calls"] >= CALLS // 2, result
+    assert not result["violations"], f"{' '.join(cmd)}:\n  " + "\n  ".join(result["violations"])
+
+
+if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] == "--child":
+    # The FMU's messages go to the helpers' dispatcher, which prints them: stdout is ours.
+    out = _child(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+    sys.stdout.flush()
+    print(json.dumps(out))
+    sys.stdout.flush()
+    os._exit(0)
