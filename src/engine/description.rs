@@ -51,6 +51,16 @@ impl Source<'_> {
 
 type Entry<'i> = (&'i Spanned<std::borrow::Cow<'i, str>>, &'i Spanned<DeValue<'i>>);
 
+/// A table's entries in the order they were written. `toml` is built without `preserve_order`:
+/// its IndexMap seeds a std RandomState, which pulls the OS's random source (ProcessPrng of
+/// bcryptprimitives.dll, absent before Windows 10 and in Wine 8) into the FMU binary. Its tables
+/// are then sorted by key, and the keys' spans give back the order of the document.
+fn in_order<'i>(t: &'i DeTable<'i>) -> Vec<Entry<'i>> {
+    let mut entries: Vec<Entry> = t.iter().collect();
+    entries.sort_by_key(|(k, _)| k.span().start);
+    entries
+}
+
 fn number(src: &Source, value: &Spanned<DeValue>, key: &str) -> Result<f64, DescriptionError> {
     let x = match value.get_ref() {
         DeValue::Float(f) => f.as_str().replace('_', "").parse::<f64>().ok(),
@@ -155,7 +165,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
     let mut components = None;
     let mut connects = None;
     let mut thermal: Option<(&DeTable, Range<usize>)> = None;
-    for (k, v) in doc.iter() {
+    for (k, v) in in_order(&doc) {
         match k.get_ref().as_ref() {
             "plant" => plant = Some(table(&src, v, "plant")?),
             "fluid" => fluid = Some((table(&src, v, "fluid")?, v.span())),
@@ -179,7 +189,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
     let mut name = None;
     let mut description = String::new();
     let mut experiment = Experiment { stop_time: 10.0, step_size: 1e-3, tolerance: 1e-6 };
-    for (k, v) in plant.iter() {
+    for (k, v) in in_order(plant) {
         let key = format!("plant.{}", k.get_ref());
         match k.get_ref().as_ref() {
             "name" => {
@@ -215,14 +225,14 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
     // [fluid]
     let specs: Vec<_> = FLUID.iter().map(|s| (*s, false)).collect();
     let fluid = match fluid {
-        Some((t, span)) => params(&src, &t.iter().collect::<Vec<_>>(), &specs, "fluid.", span)?,
+        Some((t, span)) => params(&src, &in_order(t), &specs, "fluid.", span)?,
         None => FLUID.iter().map(|s| s.default).collect(),
     };
 
     // [thermal]
     let specs: Vec<_> = THERMAL.iter().map(|s| (*s, false)).collect();
     let thermal = match thermal {
-        Some((t, span)) => Some(params(&src, &t.iter().collect::<Vec<_>>(), &specs, "thermal.", span)?),
+        Some((t, span)) => Some(params(&src, &in_order(t), &specs, "thermal.", span)?),
         None => None,
     };
 
@@ -231,7 +241,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
         components.ok_or_else(|| src.error(whole.clone(), "components", "missing section [components]"))?;
     let mut comps: Vec<Component> = Vec::new();
     let mut comp_spans: Vec<Range<usize>> = Vec::new();
-    for (k, v) in ctable.iter() {
+    for (k, v) in in_order(ctable) {
         let cname = k.get_ref().to_string();
         if !is_identifier(&cname) {
             return Err(src.error(
@@ -258,12 +268,12 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
         let mut options: Vec<Option<usize>> = vec![None; decl.options.len()];
         let mut terms = Vec::new();
         let mut inputs = vec![0.0; decl.inputs.len()];
-        for (pk, pv) in t.iter() {
+        for (pk, pv) in in_order(t) {
             let key = format!("{cname}.{}", pk.get_ref());
             match pk.get_ref().as_ref() {
                 "type" => {}
                 "terms" => {
-                    for (tk, tv) in table(&src, pv, &key)?.iter() {
+                    for (tk, tv) in in_order(table(&src, pv, &key)?) {
                         let tkey = format!("{key}.{}", tk.get_ref());
                         let term = decl.term(tk.get_ref()).ok_or_else(|| {
                             let known: Vec<&str> = decl.terms.iter().map(|t| t.name).collect();
@@ -278,7 +288,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
                         })?;
                         let mut enabled = true;
                         let mut entries = Vec::new();
-                        for e in table(&src, tv, &tkey)?.iter() {
+                        for e in in_order(table(&src, tv, &tkey)?) {
                             if e.0.get_ref() == "enabled" {
                                 enabled = e.1.get_ref().as_bool().ok_or_else(|| {
                                     src.error(
@@ -360,7 +370,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
         let key = format!("connect[{}]", g + 1);
         let t = table(&src, c, &key)?;
         let (mut gname, mut volume, mut p0, mut ports) = (None, 0.0, None, None);
-        for (k, v) in t.iter() {
+        for (k, v) in in_order(t) {
             let kkey = format!("{key}.{}", k.get_ref());
             match k.get_ref().as_ref() {
                 "name" => {
