@@ -2,6 +2,11 @@
 //! its own target directory), asks it for each variant's modelDescription.xml, and zips both into
 //! `fmu/<modelIdentifier>.fmu`. Adds the win64 DLL when the x86_64-pc-windows-gnu target and the
 //! mingw-w64 linker are installed.
+//!
+//! The linux64 binary is linked against glibc 2.17 (the manylinux2014 floor: RHEL 7 and later)
+//! with cargo-zigbuild and zig, both from PyPI into `.venv` (scripts/setup.sh installs them), so it
+//! loads on the older distributions that simulation tools run on. Without them the binary is built
+//! by plain cargo against the build machine's glibc, with a warning.
 
 use std::env;
 use std::fs;
@@ -11,6 +16,9 @@ use std::process::Command;
 
 const WIN_TARGET: &str = "x86_64-pc-windows-gnu";
 const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
+/// The linux64 target with the glibc version to link against (cargo-zigbuild's suffix).
+const LINUX_TARGET: &str = "x86_64-unknown-linux-gnu";
+const GLIBC_FLOOR: &str = "2.17";
 
 fn main() {
     for p in ["src", "presets", "build.rs", "Cargo.toml", "Cargo.lock"] {
@@ -18,6 +26,7 @@ fn main() {
     }
     println!("cargo:rerun-if-env-changed=EHA_FMU_NESTED");
     println!("cargo:rerun-if-env-changed=EHA_SKIP_FMU");
+    println!("cargo:rerun-if-env-changed=EHA_PLAIN_LINUX_BUILD");
     // The nested build compiles this same crate: it must not package again.
     if env::var_os("EHA_FMU_NESTED").is_some() {
         return;
@@ -38,16 +47,61 @@ fn main() {
     }
 }
 
+/// How the nested build is run: plain cargo, or cargo-zigbuild (with the PATH that finds the
+/// Python whose ziglang package provides zig).
+enum Builder {
+    Cargo,
+    Zig { program: PathBuf, path: std::ffi::OsString },
+}
+
+/// cargo-zigbuild and zig from `.venv`, if both are there and work.
+fn zig_builder(root: &Path) -> Result<Builder, String> {
+    let bin = root.join(".venv").join("bin");
+    let program = bin.join("cargo-zigbuild");
+    if !program.is_file() {
+        return Err(format!("{} is missing", program.display()));
+    }
+    // cargo-zigbuild runs `python3 -m ziglang` when no zig is on PATH: the venv's python first.
+    let mut dirs = vec![bin.clone()];
+    dirs.extend(env::split_paths(&env::var_os("PATH").unwrap_or_default()));
+    let path = env::join_paths(dirs).map_err(|e| e.to_string())?;
+    let zig = Command::new(bin.join("python3")).args(["-m", "ziglang", "version"]).output();
+    match zig {
+        Ok(out) if out.status.success() => Ok(Builder::Zig { program, path }),
+        _ => Err(format!("{} -m ziglang does not run (pip package ziglang)", bin.join("python3").display())),
+    }
+}
+
 fn nested_cargo(
     root: &Path,
     target_dir: &Path,
     args: &[&str],
     envs: &[(&str, String)],
 ) -> Result<(), String> {
+    nested_build(&Builder::Cargo, root, target_dir, args, envs)
+}
+
+fn nested_build(
+    builder: &Builder,
+    root: &Path,
+    target_dir: &Path,
+    args: &[&str],
+    envs: &[(&str, String)],
+) -> Result<(), String> {
     let cargo = env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = Command::new(cargo);
+    let mut cmd = match builder {
+        Builder::Cargo => Command::new(&cargo),
+        Builder::Zig { program, path } => {
+            let mut c = Command::new(program);
+            c.env("PATH", path).env("CARGO", &cargo);
+            c
+        }
+    };
     cmd.current_dir(root)
-        .arg("build")
+        .arg(match builder {
+            Builder::Cargo => "build",
+            Builder::Zig { .. } => "zigbuild",
+        })
         .args(["--release", "--no-default-features", "--target-dir"])
         .arg(target_dir)
         .args(args)
@@ -75,7 +129,7 @@ fn nested_cargo(
     if status.success() {
         Ok(())
     } else {
-        Err(format!("nested `cargo build {}` failed ({status})", args.join(" ")))
+        Err(format!("nested build `{:?}` failed ({status})", cmd))
     }
 }
 
@@ -94,8 +148,39 @@ fn windows_target_installed() -> bool {
 
 fn package(root: &Path) -> Result<(), String> {
     let target_dir = root.join("target").join("fmu-build");
-    nested_cargo(root, &target_dir, &["--lib", "--bin", "eha-model-description"], &[])?;
-    let release = target_dir.join("release");
+    let zig = if env::var_os("EHA_PLAIN_LINUX_BUILD").is_some() {
+        Err("EHA_PLAIN_LINUX_BUILD is set".to_string())
+    } else {
+        zig_builder(root)
+    };
+    let release = match zig {
+        Ok(builder) => {
+            let target = format!("{LINUX_TARGET}.{GLIBC_FLOOR}");
+            // With an explicit --target, bindgen (fmi-sys) finds no system headers (stddef.h,
+            // stdlib.h): the host's (the bindings are the FMI types, the same for any glibc).
+            let include = Command::new("cc")
+                .arg("-print-file-name=include")
+                .output()
+                .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+                .unwrap_or_default();
+            nested_build(
+                &builder,
+                root,
+                &target_dir,
+                &["--lib", "--bin", "eha-model-description", "--target", &target],
+                &[(
+                    "BINDGEN_EXTRA_CLANG_ARGS_x86_64-unknown-linux-gnu",
+                    format!("-I{include} -I/usr/include/x86_64-linux-gnu -I/usr/include"),
+                )],
+            )?;
+            target_dir.join(LINUX_TARGET).join("release")
+        }
+        Err(why) => {
+            println!("cargo:warning=linux64 binary built against this machine's glibc, not glibc {GLIBC_FLOOR}: {why} (scripts/setup.sh installs cargo-zigbuild and ziglang into .venv)");
+            nested_cargo(root, &target_dir, &["--lib", "--bin", "eha-model-description"], &[])?;
+            target_dir.join("release")
+        }
+    };
     let so = release.join("libeha.so");
     let generator = release.join("eha-model-description");
 

@@ -13,8 +13,9 @@ trap 'say "FAILED at line $LINENO: $BASH_COMMAND"' ERR
 #   libclang-dev          bindgen (fmi-sys) needs libclang
 #   gcc-mingw-w64-x86-64  linker of the win64 DLL; brings binutils-mingw-w64 (objdump for the tests)
 #   chromium              headless browser for looking at generated pages and plots
-#   binutils              nm, for the export check of the linux64 library
-APT_PACKAGES=(libclang-dev gcc-mingw-w64-x86-64 chromium binutils)
+#   binutils              nm and objdump, for the export and glibc checks of the linux64 library
+#   wine64                runs the win64 DLL in the tests (tests/python/test_win64_dll.py)
+APT_PACKAGES=(libclang-dev gcc-mingw-w64-x86-64 chromium binutils wine64)
 python3 -c 'import ensurepip, venv' 2>/dev/null || APT_PACKAGES+=(python3-venv)
 
 missing=()
