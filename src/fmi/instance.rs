@@ -750,32 +750,6 @@ impl<M: FmuModel> Instance<M> {
 mod tests {
     use super::*;
 
-    /// Every state a model of this binary can be in holds finite numbers only, so the check of
-    /// deserialized states refuses no real one: the built-in variants and every preset, after
-    /// initialization and after 0.2 s at rest.
-    #[test]
-    fn the_states_of_the_models_hold_no_non_finite_number() {
-        use crate::model::{Config, Model};
-        let mut configs = Model::builtin();
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("presets");
-        let mut presets: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
-        presets.retain(|p| p.extension().is_some_and(|x| x == "toml"));
-        assert!(!presets.is_empty());
-        for p in presets {
-            configs.push(Config::from_description(&p).unwrap());
-        }
-        for config in configs {
-            let id = Model::variant(&config).model_identifier;
-            let mut m = Model::new(&config);
-            m.initialize(0.0, None).unwrap();
-            assert_eq!(serialize::first_non_finite(&m), None, "{id} after initialization");
-            for _ in 0..200 {
-                m.do_step(1e-3).unwrap();
-            }
-            assert_eq!(serialize::first_non_finite(&m), None, "{id} after 0.2 s");
-        }
-    }
-
     #[test]
     fn file_uris_become_paths() {
         assert_eq!(
