@@ -165,7 +165,7 @@ pub fn parse(file: &str, text: &str) -> Result<Network, DescriptionError> {
     let mut components = None;
     let mut connects = None;
     let mut thermal: Option<(&DeTable, Range<usize>)> = None;
-    for (k, v) in in_order(&doc) {
+    for (k, v) in in_order(doc) {
         match k.get_ref().as_ref() {
             "plant" => plant = Some(table(&src, v, "plant")?),
             "fluid" => fluid = Some((table(&src, v, "fluid")?, v.span())),

@@ -980,7 +980,7 @@ mod tests {
         assert_eq!(i.mode(), Mode::Error);
         // Refused: terminate, another step, setting values, the status queries.
         assert_eq!(call(&mut i, |i| i.terminate()), sys::fmi2Status_fmi2Error);
-        assert!(logged("fmi2Terminate: illegal call sequence: not allowed in state Error").len() >= 1);
+        assert!(!logged("fmi2Terminate: illegal call sequence: not allowed in state Error").is_empty());
         assert_eq!(i.do_step(1.0, 0.1), Status::Error);
         assert_eq!(i.require_status_query("fmi2GetRealStatus"), Err(Status::Error));
         assert_eq!(i.mode(), Mode::Error);
