@@ -866,6 +866,28 @@ def test_overflow_is_an_error_never_ok_with_a_non_finite_value(case, new_slave):
     assert named, f"{case}: {failed_at} failed without a message naming a variable: {errors}"
 
 
+@pytest.mark.parametrize("energy", [False, True], ids=["energy-off", "energy-on"])
+def test_overflow_after_initialization_is_an_error(energy, new_slave):
+    """B_pump = 1e308 initializes finite at rest (its torque is B_pump times the speed, 0); the
+    motor started after initialization makes motor_torque infinite. Without the energy counters
+    the step succeeds (the state is finite) and reading motor_torque is fmi2Error naming it; with
+    them the integrator meets the overflow in the energy integrals and the step fails."""
+    inst = f"overflow-later-{energy}"
+    s = new_slave(inst, logging_on=True)
+    s.initialize(start_values={"B_pump": 1e308, "energy.enabled": energy})
+    s.set({"motor_speed": 100.0})
+    with capture_log(inst) as log:
+        if energy:
+            expect_error(s.fmu.doStep, 0.0, 1e-3)
+        else:
+            s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+            expect_error(s.fmu.getReal, [s.vr("motor_torque")])
+            assert s.get(["x_rod"])[0] == pytest.approx(0.1, abs=1e-3)  # the finite ones read
+    errors = [m for st, _, m in log if st >= FMI2_ERROR and "->" not in m]
+    expected = "fmi2DoStep from t = 0" if energy else "fmi2GetReal: motor_torque = inf is not finite"
+    assert any(expected in m for m in errors), errors
+
+
 def test_stop_time_enforced(new_slave):
     """FMI 2.0: with stopTimeDefined, a step past the stop time is an error (issue 10, 5)."""
     inst = "stop-time"

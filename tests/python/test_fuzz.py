@@ -34,8 +34,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 # The models under test, each with the FMU whose states it must refuse; the seeds and the number
-# of calls per sequence bound the run (40 sequences of 80 operations, about 3,500 FMI calls with
-# the reads after each step: about 20 s).
+# of operations per sequence bound the run (40 sequences of 80 operations: about 4,700 FMI calls
+# with the reads before and after them, 15 to 30 s).
 TARGETS = {
     "eha_crane": "eha_crane_torque",
     "eha_crane_torque": "eha_crane",
