@@ -874,7 +874,14 @@ def test_overflow_after_initialization_is_an_error(energy, new_slave):
     them the integrator meets the overflow in the energy integrals and the step fails."""
     inst = f"overflow-later-{energy}"
     s = new_slave(inst, logging_on=True)
-    s.initialize(start_values={"B_pump": 1e308, "energy.enabled": energy})
+    with capture_log(inst) as log:
+        try:
+            s.initialize(start_values={"B_pump": 1e308, "energy.enabled": energy})
+        except FMICallException as e:
+            # A range on B_pump refuses the value where it is set: as good, if it says so.
+            assert e.function == "fmi2SetReal", e.function
+            assert any("B_pump" in m for st, _, m in log if st >= FMI2_ERROR), log
+            return
     s.set({"motor_speed": 100.0})
     with capture_log(inst) as log:
         if energy:
