@@ -556,6 +556,11 @@ impl Integrator {
                             }
                         }
                     }
+                    // An integral that overflowed (finite states, absurd parameters) is as
+                    // unusable as a non-finite state.
+                    if !all_finite(q) {
+                        return Err(self.fail(SolverFailure::NonFiniteState, t + h_step, h_step, y));
+                    }
                     t = if last { t1 } else { t + h_step };
                     self.stats.steps += 1;
                     k1_exact = false;

@@ -5,7 +5,9 @@ use std::ops::Range;
 
 use toml::de::DeTable;
 
-use super::syntax::{effect_table, is_identifier, number, params, string, table, DescriptionError, Source};
+use super::syntax::{
+    effect_table, in_order, is_identifier, number, params, string, table, DescriptionError, Source,
+};
 use crate::engine::library::{self, TermSetting, TYPES};
 use crate::engine::network::Component;
 
@@ -17,7 +19,7 @@ pub fn read(
 ) -> Result<(Vec<Component>, Vec<Range<usize>>), DescriptionError> {
     let mut comps: Vec<Component> = Vec::new();
     let mut spans: Vec<Range<usize>> = Vec::new();
-    for (k, v) in ctable.iter() {
+    for (k, v) in in_order(ctable) {
         let cname = k.get_ref().to_string();
         if !is_identifier(&cname) {
             return Err(src.error(
@@ -45,12 +47,12 @@ pub fn read(
         let mut options: Vec<Option<usize>> = decl.options.iter().map(|o| o.default).collect();
         let mut terms = Vec::new();
         let mut inputs = vec![0.0; decl.inputs.len()];
-        for (pk, pv) in t.iter() {
+        for (pk, pv) in in_order(t) {
             let key = format!("{cname}.{}", pk.get_ref());
             match pk.get_ref().as_ref() {
                 "type" => {}
                 "terms" | "effects" => {
-                    for (tk, tv) in table(src, pv, &key)?.iter() {
+                    for (tk, tv) in in_order(table(src, pv, &key)?) {
                         let tkey = format!("{key}.{}", tk.get_ref());
                         let term = decl.effect(tk.get_ref()).ok_or_else(|| {
                             let known: Vec<&str> = decl.effects().map(|e| library_name(e)).collect();

@@ -6,7 +6,7 @@
 
 use toml::de::DeTable;
 
-use super::syntax::{boolean, string, table, DescriptionError, Source};
+use super::syntax::{boolean, in_order, string, table, DescriptionError, Source};
 use crate::engine::interface::{self, parse_sum, Declared, Interface};
 use crate::engine::network::Network;
 
@@ -15,7 +15,7 @@ pub fn read(src: &Source, t: &DeTable, net: &Network) -> Result<Interface, Descr
     let mut description = net.description.clone();
     let mut declared = Vec::new();
     let mut spans = Vec::new();
-    for (k, v) in t.iter() {
+    for (k, v) in in_order(t) {
         let key = format!("interface.{}", k.get_ref());
         match k.get_ref().as_ref() {
             "model_name" => model_name = string(src, v, &key)?.to_string(),
@@ -50,7 +50,7 @@ fn entry(
     span: std::ops::Range<usize>,
 ) -> Result<Declared, DescriptionError> {
     let (mut name, mut of, mut description, mut fixed) = (None, None, None, false);
-    for (k, v) in t.iter() {
+    for (k, v) in in_order(t) {
         let kkey = format!("{key}.{}", k.get_ref());
         match k.get_ref().as_ref() {
             "name" => name = Some(string(src, v, &kkey)?.to_string()),

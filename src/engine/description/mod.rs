@@ -16,7 +16,7 @@ use std::ops::Range;
 use toml::de::DeTable;
 
 pub use syntax::DescriptionError;
-use syntax::{boolean, effect_table, is_identifier, number, params, string, table, Source};
+use syntax::{boolean, effect_table, in_order, is_identifier, number, params, string, table, Source};
 
 use super::fluid::{Fluid, FluidEffectSetting, FLUID, FLUID_EFFECTS};
 use super::interface::Interface;
@@ -39,7 +39,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     let doc = doc.get_ref();
     let (mut plant, mut fluid, mut components, mut connects, mut thermal, mut iface) =
         (None, None, None, None, None, None);
-    for (k, v) in doc.iter() {
+    for (k, v) in in_order(doc) {
         match k.get_ref().as_ref() {
             "plant" => plant = Some(table(&src, v, "plant")?),
             "fluid" => fluid = Some((table(&src, v, "fluid")?, v.span())),
@@ -67,7 +67,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     let thermal = match thermal {
         Some((t, span)) => {
             let specs: Vec<_> = THERMAL.iter().map(|s| (*s, false)).collect();
-            Some(params(&src, &t.iter().collect::<Vec<_>>(), &specs, "thermal.", span)?)
+            Some(params(&src, &in_order(t), &specs, "thermal.", span)?)
         }
         None => None,
     };
@@ -96,7 +96,7 @@ fn read_plant(src: &Source, plant: &DeTable) -> Result<(String, String, Experime
     let mut description = String::new();
     let mut experiment = Experiment { stop_time: 10.0, step_size: 1e-3, tolerance: 1e-6 };
     let mut energy = true;
-    for (k, v) in plant.iter() {
+    for (k, v) in in_order(plant) {
         let key = format!("plant.{}", k.get_ref());
         match k.get_ref().as_ref() {
             "name" => {
@@ -137,7 +137,7 @@ fn read_fluid(src: &Source, t: &DeTable, span: Range<usize>) -> Result<Fluid, De
     let mut numbers = Vec::new();
     let mut effects: Vec<FluidEffectSetting> =
         FLUID_EFFECTS.iter().map(FluidEffectSetting::defaults).collect();
-    for entry in t.iter() {
+    for entry in in_order(t) {
         let (k, v) = entry;
         let name = k.get_ref().as_ref();
         if let Some(e) = FLUID_EFFECTS.iter().position(|e| e.name == name) {

@@ -48,6 +48,17 @@ impl Source<'_> {
 
 pub type Entry<'i> = (&'i Spanned<std::borrow::Cow<'i, str>>, &'i Spanned<DeValue<'i>>);
 
+/// A table's entries in the order they were written. `toml` is built without `preserve_order`:
+/// its IndexMap seeds a std RandomState, which pulls the OS's random source (ProcessPrng of
+/// bcryptprimitives.dll, absent before Windows 10 and in Wine 8) into the FMU binary. Its tables
+/// are then sorted by key, and the keys' spans give back the order of the document (which
+/// orders the components, hence the FMU's variables).
+pub fn in_order<'i>(t: &'i DeTable<'i>) -> Vec<Entry<'i>> {
+    let mut entries: Vec<Entry> = t.iter().collect();
+    entries.sort_by_key(|(k, _)| k.span().start);
+    entries
+}
+
 pub fn number(src: &Source, value: &Spanned<DeValue>, key: &str) -> Result<f64, DescriptionError> {
     let x = match value.get_ref() {
         DeValue::Float(f) => f.as_str().replace('_', "").parse::<f64>().ok(),
@@ -143,7 +154,7 @@ pub fn effect_table(
 ) -> Result<(bool, Vec<f64>), DescriptionError> {
     let mut enabled = true;
     let mut entries = Vec::new();
-    for e in table.iter() {
+    for e in in_order(table) {
         if e.0.get_ref() == "enabled" {
             enabled = boolean(src, e.1, &format!("{prefix}enabled"))?;
         } else {

@@ -11,7 +11,7 @@ use std::ops::Range;
 use toml::de::DeValue;
 use toml::Spanned;
 
-use super::syntax::{is_identifier, number, string, table, DescriptionError, Source};
+use super::syntax::{in_order, is_identifier, number, string, table, DescriptionError, Source};
 use crate::engine::library::{Domain, Role, TYPES};
 use crate::engine::network::{Body, Component, Holder, Link, Node};
 
@@ -84,7 +84,7 @@ fn connections(
         let key = format!("connect[{}]", g + 1);
         let t = table(src, c, &key)?;
         let (mut gname, mut volume, mut p0, mut ports) = (None, 0.0, None, None);
-        for (k, v) in t.iter() {
+        for (k, v) in in_order(t) {
             let kkey = format!("{key}.{}", k.get_ref());
             match k.get_ref().as_ref() {
                 "name" => {
