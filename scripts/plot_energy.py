@@ -22,9 +22,10 @@ def cycle_inputs(t_end, dt, period=8.5):
     v = np.where((tau >= 0.5) & (tau < 3.5), 0.1, np.where((tau >= 4.5) & (tau < 7.5), -0.1, 0.0))
     x = 0.2 + np.clip(tau - 0.5, 0, 3) * 0.1 - np.clip(tau - 4.5, 0, 3) * 0.1
     sig = np.zeros(len(t), dtype=[("time", float), ("drive.x_ref", float), ("drive.v_ref", float),
-                                   ("lhv_A.command", float), ("lhv_B.command", float)])
+                                   ("lhv_A.command", float), ("lhv_B.command", float), ("drive.lhv_command", float)])
     sig["time"], sig["drive.x_ref"], sig["drive.v_ref"] = t, x, v
-    sig["lhv_A.command"] = sig["lhv_B.command"] = 1.0
+    # The drive gets the valves' command too: it holds its speed at 0 while they are closed.
+    sig["lhv_A.command"] = sig["lhv_B.command"] = sig["drive.lhv_command"] = 1.0
     return sig
 
 

@@ -456,6 +456,49 @@ fn loader_lift_load_holding() {
     assert!(rest.abs() < 1e-4, "still moving at {rest} m/s");
 }
 
+/// The wheel-loader drive's speed command in position control. Eq. 3.18: while the load-holding
+/// valves are closed (no command, position error within their 1 mm) the speed set point is 0;
+/// once the error opens them it is the position loop's rod velocity K_p e (the pressure filter
+/// starts at rest, no feedforward) times the speed gain of eq. 3.19: 2 pi A_a / D while the load
+/// pushes the rod in (dp_L > 0), 2 pi A_b / D when it pulls (dp_L <= 0).
+#[test]
+fn loader_lift_speed_command_follows_the_valves_and_the_load_side() {
+    use std::f64::consts::PI;
+    let (a_a, a_b, d, k_p) = (100.5e-4, 68.7e-4, 50.7e-6, 2.0);
+    let set = |sim: &mut Simulation, error: f64| {
+        sim.set_input("drive", "x_ref", 0.2 + error).unwrap();
+        sim.output("drive", "speed_set").unwrap()
+    };
+    let mut sim = load("loader_lift");
+    assert_eq!(set(&mut sim, 0.5e-3), 0.0);
+    let pushing = set(&mut sim, 5e-3);
+    // To 1e-6 rad/s: the filter's preset p_load0 is rounded to 0.1 Pa, and K_pf 2 pi A_a / D *
+    // 0.1 Pa is 1.9e-7 rad/s.
+    assert!((pushing - 2.0 * PI * a_a * k_p * 5e-3 / d).abs() < 1e-6, "{pushing}");
+    // Commanded open, the valves are open within the 1 mm too.
+    sim.set_input("drive", "lhv_command", 1.0).unwrap();
+    let commanded = set(&mut sim, 0.5e-3);
+    assert!((commanded - 2.0 * PI * a_a * k_p * 0.5e-3 / d).abs() < 1e-6, "{commanded}");
+    // A pulling load: the rod side carries it, 80 bar in B against 15 in A, so
+    // dp_L = 14 bar - 79 bar * A_b / A_a < 0 (the filter preset to it).
+    let p_load = 14e5 - 79e5 * a_b / a_a;
+    let pulling = [
+        ("p_load0 = 4975124.4", format!("p_load0 = {p_load}")),
+        ("load_force = 50e3", "load_force = -50e3".to_string()),
+        ("p0 = 6032139.3", "p0 = 15e5".to_string()),
+        (
+            "name = \"B\"\nports = [\"cylinder.b\", \"lhv_B.a\", \"drive.b\"]\np0 = 15e5",
+            "name = \"B\"\nports = [\"cylinder.b\", \"lhv_B.a\", \"drive.b\"]\np0 = 80e5".to_string(),
+        ),
+    ];
+    let edits: Vec<(&str, &str)> = pulling.iter().map(|(a, b)| (*a, b.as_str())).collect();
+    let mut sim = load_edited("loader_lift", &edits);
+    assert_eq!(set(&mut sim, -0.5e-3), 0.0);
+    let lowered = set(&mut sim, -5e-3);
+    println!("speed set points: pushing {pushing:.3} rad/s, pulling {lowered:.3} rad/s for 5 mm");
+    assert!((lowered + 2.0 * PI * a_b * k_p * 5e-3 / d).abs() < 1e-6, "{lowered}");
+}
+
 /// The lift through a lift-and-lower cycle (a 0.1 m/s ramp with velocity feedforward, 0.3 m up
 /// and down): the position loop follows, and the energy balance closes: what the DC link
 /// supplied equals what the load took plus the losses plus what is stored, the latter computed
@@ -490,6 +533,8 @@ fn loader_lift_cycle_and_energy() {
     for c in ["lhv_A", "lhv_B"] {
         sim.set_input(c, "command", 1.0).unwrap();
     }
+    // The drive knows the valves are open (eq. 3.18 zeroes its speed command while they are not).
+    sim.set_input("drive", "lhv_command", 1.0).unwrap();
     let h = 0.005;
     let mut x_ref = 0.2;
     let mut worst = 0.0f64;

@@ -30,13 +30,14 @@ fn valve_flow(
     Orifice::from_flow_number(cd_max, area, density, nu, hydraulic_diameter(area), lambda_cr).flow(dp)
 }
 
-/// A pilot-to-open check valve: free flow from `in` to `out`, and the pilot pressure lifts the
-/// poppet against a reverse pressure. The poppet's force balance in pressure terms (MathWorks,
-/// Simscape Fluids, "Pilot-Operated Check Valve": p_e = p_A - p_B + k_p p_X, k_p = A_X / A_A):
-///   p_c = p_in - p_out + k_p p_pilot
-/// with the pilot as gauge pressure (its piston's back side drained). The valve is closed for
-/// p_c <= p_crack and opens linearly to full opening at p_crack + the regulation range; the
-/// opening lags that steady value with the time constant.
+/// A pilot-to-open check valve: free flow from `in` (p1) to `out` (p2), and the pilot pressure
+/// p_x lifts the poppet against a reverse pressure. The poppet's force balance in pressure terms,
+/// the wheel-loader source's eq. 3.9:
+///   p_c = k_p (p_x - p1) + (p1 - p2),   k_p = A_X / A_A,
+/// the pilot piston's back side at the inlet pressure p1 (the spring chamber vented to the
+/// inlet), so only the pilot's excess over the inlet pushes: all three pressures absolute. The
+/// valve is closed for p_c <= p_crack and opens linearly to full opening at p_crack + the
+/// regulation range; the opening lags that steady value with the time constant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PilotCheckValve {
     /// Pa.
@@ -69,9 +70,9 @@ impl PilotCheckValve {
         time_constant: 0.1,
     };
 
-    /// p_c = p_in - p_out + k_p p_pilot, Pa.
+    /// p_c = k_p (p_pilot - p_in) + (p_in - p_out), Pa (eq. 3.9).
     pub fn control_pressure(&self, p_in: f64, p_out: f64, p_pilot: f64) -> f64 {
-        p_in - p_out + self.pilot_ratio * p_pilot
+        self.pilot_ratio * (p_pilot - p_in) + (p_in - p_out)
     }
 
     /// The opening the poppet settles at, 0..1.
@@ -160,25 +161,42 @@ mod tests {
 
     #[test]
     fn check_valve_is_closed_below_cracking() {
-        // 0.4 bar and exactly 0.5 bar forward: closed; no flow through a closed valve.
-        assert_eq!(CV.steady_opening(1.4e5, 1e5, 0.0), 0.0);
-        assert_eq!(CV.steady_opening(1.5e5, 1e5, 0.0), 0.0);
+        // No pilot excess (p_x = p1): p_c = p1 - p2. 0.4 bar and exactly 0.5 bar forward: closed;
+        // no flow through a closed valve.
+        assert_eq!(CV.steady_opening(1.4e5, 1e5, 1.4e5), 0.0);
+        assert_eq!(CV.steady_opening(1.5e5, 1e5, 1.5e5), 0.0);
         assert_eq!(CV.flow(0.0, 50e5, 1e5, RHO, NU), 0.0);
         // 0.6 bar: 0.1 bar into the 5 bar range, 2 % open; fully open from 5.5 bar.
-        assert!((CV.steady_opening(1.6e5, 1e5, 0.0) - 0.02).abs() < 1e-12);
-        assert_eq!(CV.steady_opening(7e5, 1e5, 0.0), 1.0);
+        assert!((CV.steady_opening(1.6e5, 1e5, 1.6e5) - 0.02).abs() < 1e-12);
+        assert_eq!(CV.steady_opening(7e5, 1e5, 7e5), 1.0);
         // A reverse pressure keeps it shut without a pilot.
-        assert_eq!(CV.steady_opening(5e5, 100e5, 0.0), 0.0);
+        assert_eq!(CV.steady_opening(5e5, 100e5, 5e5), 0.0);
+    }
+
+    #[test]
+    fn pilot_acts_against_the_inlet_pressure() {
+        // Eq. 3.9: what opens the valve is the pilot's excess over the inlet, k_p (p_x - p1), so
+        // raising inlet and pilot together changes nothing but the forward difference p1 - p2.
+        // 15 bar in the accumulator (p1), 60 bar on the load side (p2): p_c = 3 (p_x - 15) - 45
+        // bar cracks at p_x = 15 + 45.5 / 3 = 30.17 bar; a gauge pilot (3 p_x - 45 bar) would
+        // have cracked at 15.17 bar, 42 bar of p_c apart (k_p times p1's 14 bar gauge).
+        assert_eq!(CV.steady_opening(15e5, 60e5, 30.1e5), 0.0);
+        assert!(CV.steady_opening(15e5, 60e5, 30.2e5) > 0.0);
+        assert!((CV.control_pressure(15e5, 60e5, 30e5) - (3.0 * 15e5 - 45e5)).abs() < 1e-6);
+        for lift in [0.0, 10e5, 50e5] {
+            let pc = CV.control_pressure(15e5 + lift, 60e5 + lift, 30e5 + lift);
+            assert!((pc - CV.control_pressure(15e5, 60e5, 30e5)).abs() < 1e-6);
+        }
     }
 
     #[test]
     fn pilot_opens_it_against_reverse_pressure() {
-        // 100 bar on the load side, 5 bar at the inlet: p_c = -95 bar + 3 p_pilot, so it cracks
-        // at p_pilot = 95.5 / 3 = 31.83 bar.
-        assert_eq!(CV.steady_opening(5e5, 100e5, 31.8e5), 0.0);
-        assert!(CV.steady_opening(5e5, 100e5, 31.9e5) > 0.0);
-        // 40 bar: p_c = 25 bar, fully open; after 1 s (10 tau) the opening is 1 - exp(-10).
-        let x = integrate(1.0, |x| CV.opening_rate(x, 5e5, 100e5, 40e5));
+        // 100 bar on the load side, 5 bar at the inlet: p_c = 3 (p_x - 5 bar) - 95 bar, so it
+        // cracks at p_x = 5 + 95.5 / 3 = 36.83 bar.
+        assert_eq!(CV.steady_opening(5e5, 100e5, 36.8e5), 0.0);
+        assert!(CV.steady_opening(5e5, 100e5, 36.9e5) > 0.0);
+        // 45 bar: p_c = 25 bar, fully open; after 1 s (10 tau) the opening is 1 - exp(-10).
+        let x = integrate(1.0, |x| CV.opening_rate(x, 5e5, 100e5, 45e5));
         assert!((x - (1.0 - (-10.0f64).exp())).abs() < 1e-9);
         // The oil flows back from the load, turbulent at 95 bar:
         // -0.7 * 1e-4 m^2 * sqrt(2 * 95e5 / 870) = -1.0345e-2 m^3/s.
@@ -213,7 +231,7 @@ mod tests {
         assert!((open - 0.632).abs() < 1e-3);
         let closing = 1.0 - integrate(0.1, |y| -LHV.opening_rate(1.0 - y, false));
         assert!((closing - (-1.0f64).exp()).abs() < 1e-12);
-        let cv = integrate(0.1, |x| CV.opening_rate(x, 10e5, 1e5, 0.0));
+        let cv = integrate(0.1, |x| CV.opening_rate(x, 10e5, 1e5, 10e5));
         assert!((cv - (1.0 - (-1.0f64).exp())).abs() < 1e-12);
     }
 

@@ -13,7 +13,7 @@
 //!
 //! The loss laws, the inverter efficiency and the loop gains are those of "Feasibility of
 //! Electro-Hydrostatic Actuators in Wheel Loader Application" (issue 5). Its machine's electrical
-//! data are not given: see `Pmsm::WHEEL_LOADER` for what is assumed instead.
+//! data are not given: `Pmsm::WHEEL_LOADER` takes those its gain rules imply.
 
 use std::f64::consts::PI;
 
@@ -32,17 +32,37 @@ pub struct Pmsm {
     pub psi: f64,
 }
 
+/// The source's switching frequency, Hz.
+pub const WHEEL_LOADER_SWITCHING_FREQUENCY: f64 = 2000.0;
+
+/// The current-loop bandwidth the source's gain rule (eq. 3.15) sets: a tenth of the switching
+/// frequency, alpha_c = 2 pi f_sw / 10 = 1256.6 rad/s.
+pub const WHEEL_LOADER_CURRENT_BANDWIDTH: f64 = 2.0 * PI * WHEEL_LOADER_SWITCHING_FREQUENCY / 10.0;
+
+/// The speed-loop bandwidth of its eq. 3.17 as the issue reads it, alpha_s = alpha_c / 5 =
+/// 251.3 rad/s: with K_ps = alpha_s J_tot / K_t it gives the K_t the issue quotes (0.386 N m/A)
+/// and K_is = alpha_s K_ps / 5 = 114.6 A/rad, Table 2's 115.
+pub const WHEEL_LOADER_SPEED_BANDWIDTH: f64 = WHEEL_LOADER_CURRENT_BANDWIDTH / 5.0;
+
 impl Pmsm {
-    /// ASSUMED machine for the wheel-loader lift (the source gives only the loop gains and
-    /// J_PM = 0.0035 kg m^2). Sized for the 50.7 cm^3/rev pump: 3 pole pairs, psi = 0.13 Wb, so
-    /// K_t = 3/2 p psi = 0.585 N m/A and the 300 A current limit (`SpeedLoop::WHEEL_LOADER`) gives
-    /// 175.5 N m, i.e. 217 bar at the pump; at 3000 rpm that is 55 kW. Surface magnets, L_s = 1 mH,
-    /// and R_s chosen for pole cancellation by the source's current PI: R_s / L_s = K_ic / K_pc =
-    /// 106 / 3.15 = 33.65 1/s, R_s = 33.65 mOhm. The current loops then close at K_pc / L_s =
-    /// 3150 rad/s (501 Hz), and the speed loop's crossover K_ps K_t / J_PM = 381 rad/s lies 8x
-    /// below that, as a cascade needs.
-    pub const WHEEL_LOADER: Pmsm =
-        Pmsm { r_s: 1.0e-3 * 106.0 / 3.15, l_d: 1.0e-3, l_q: 1.0e-3, pole_pairs: 3.0, psi: 0.13 };
+    /// The wheel-loader lift's machine. The source names it (an MS2N10-F0BHA, 22.4 kW) but gives
+    /// none of its electrical data, and no datasheet of it is at hand, so all three values are
+    /// those the source's own gain rules imply from its gains (K_pc 3.15 V/A, K_ic 106 V/(A s),
+    /// K_ps 2.28 A s/rad) and J_tot = J_PM = 0.0035 kg m^2:
+    /// - L_s = K_pc / alpha_c = 2.507 mH and R_s = K_ic / alpha_c = 84.4 mOhm (eq. 3.15: the PI
+    ///   zero cancels the winding's pole R_s / L_s, the loop closes at alpha_c = 1256.6 rad/s);
+    /// - K_t = alpha_s J_PM / K_ps = 0.3858 N m/A (eq. 3.17), so psi = K_t / (3/2 p).
+    ///
+    /// ASSUMED: 3 pole pairs (they enter the iron loss and the back-EMF only; K_t fixes the
+    /// torque), surface magnets (L_d = L_q). With the 300 A limit of `SpeedLoop::WHEEL_LOADER` the
+    /// machine gives 115.7 N m, 143 bar at the 50.7 cm^3/rev pump.
+    pub const WHEEL_LOADER: Pmsm = Pmsm {
+        r_s: 106.0 / WHEEL_LOADER_CURRENT_BANDWIDTH,
+        l_d: 3.15 / WHEEL_LOADER_CURRENT_BANDWIDTH,
+        l_q: 3.15 / WHEEL_LOADER_CURRENT_BANDWIDTH,
+        pole_pairs: 3.0,
+        psi: WHEEL_LOADER_SPEED_BANDWIDTH * 0.0035 / 2.28 / (1.5 * 3.0),
+    };
 
     /// w_el = p w_mech, rad/s.
     pub fn electrical_speed(&self, w_mech: f64) -> f64 {
@@ -147,7 +167,9 @@ pub struct Inverter {
 
 impl Inverter {
     /// eta = 0.97 (source); ASSUMED 650 V DC link (an off-highway 400 V AC class bus): 375 V of
-    /// phase amplitude, enough for the 300 A at 3000 rpm (|u_dq| = 312 V with `Pmsm::WHEEL_LOADER`).
+    /// phase amplitude. With `Pmsm::WHEEL_LOADER`'s large L_s (its w_el L_s i_q dominates |u_dq|)
+    /// that carries the 300 A up to 1563 rpm and 104 A (the 50 kN lift) up to 4320 rpm; the lift
+    /// at 0.1 m/s needs 1189 rpm.
     pub const WHEEL_LOADER: Inverter = Inverter { efficiency: 0.97, dc_link_voltage: 650.0 };
 
     /// DC power for the electrical power `p_el` at the machine: the loss always comes from the
@@ -329,15 +351,25 @@ mod tests {
     }
 
     #[test]
-    fn assumed_machine_is_tuned_for_pole_cancellation() {
-        // R_s / L_s = K_ic / K_pc = 106 / 3.15 = 33.65 1/s; bandwidth K_pc / L_s = 3150 rad/s.
+    fn machine_is_what_the_gain_rules_imply() {
+        // alpha_c = 2 pi 2000 / 10 = 1256.64 rad/s; L_s = 3.15 / 1256.64 = 2.5067 mH,
+        // R_s = 106 / 1256.64 = 84.352 mOhm (the issue: about 2.51 mH and 84 mOhm). The PI zero
+        // K_ic / K_pc = 33.65 1/s then cancels the winding's pole R_s / L_s.
+        assert!((WHEEL_LOADER_CURRENT_BANDWIDTH - 1256.637).abs() < 1e-3);
+        assert!((M.l_d - 2.5067e-3).abs() < 1e-7 && M.l_q == M.l_d);
+        assert!((M.r_s - 0.084_352).abs() < 1e-6);
         assert!((M.r_s / M.l_d - CL.k_i / CL.k_p).abs() < 1e-12);
-        assert!((M.r_s - 0.033_650_8).abs() < 1e-7);
-        assert!((CL.k_p / M.l_d - 3150.0).abs() < 1e-9);
+        assert!((CL.k_p / M.l_d - WHEEL_LOADER_CURRENT_BANDWIDTH).abs() < 1e-9);
         assert!((CL.u_max - Inverter::WHEEL_LOADER.max_voltage()).abs() < 1e-12);
-        // 3/2 * 3 * 0.13 = 0.585 N m/A; 300 A give 175.5 N m.
-        assert!((M.torque_constant() - 0.585).abs() < 1e-15);
-        assert!((M.torque(0.0, SL.i_max) - 175.5).abs() < 1e-12);
+        // K_t = alpha_s J_PM / K_ps = 251.327 * 0.0035 / 2.28 = 0.38581 N m/A (the issue: about
+        // 0.386); the speed loop then crosses over at K_ps K_t / J_PM = alpha_s, a fifth of the
+        // current loop's bandwidth, and K_is = alpha_s K_ps / 5 = 114.6 A/rad is Table 2's 115.
+        assert!((M.torque_constant() - 0.385_81).abs() < 1e-5);
+        assert!((SL.k_p * M.torque_constant() / 0.0035 - WHEEL_LOADER_SPEED_BANDWIDTH).abs() < 1e-9);
+        assert!((WHEEL_LOADER_SPEED_BANDWIDTH * SL.k_p / 5.0 / SL.k_i - 1.0).abs() < 0.005);
+        // 300 A give 115.74 N m, 143.4 bar at the 50.7 cm^3/rev pump.
+        assert!((M.torque(0.0, SL.i_max) - 115.743).abs() < 1e-3);
+        assert!((2.0 * PI * M.torque(0.0, SL.i_max) / 50.7e-6 / 1e5 - 143.44).abs() < 0.01);
     }
 
     #[test]
@@ -346,16 +378,17 @@ mod tests {
         let [u_d, u_q] = M.steady_voltages(i_d, i_q, w);
         let [a, b] = M.current_rates(u_d, u_q, i_d, i_q, w);
         assert!(a.abs() < 1e-9 && b.abs() < 1e-9);
-        // Surface magnets: T = K_t i_q whatever i_d: 0.585 * 150 = 87.75 N m.
-        assert!((M.torque(i_d, i_q) - 87.75).abs() < 1e-12);
-        assert!((M.q_current_for_torque(87.75) - 150.0).abs() < 1e-12);
+        // Surface magnets: T = K_t i_q whatever i_d: 0.385810 * 150 = 57.871 N m.
+        let t = 1.5 * 3.0 * M.psi * 150.0;
+        assert!((M.torque(i_d, i_q) - t).abs() < 1e-12 && (t - 57.871).abs() < 1e-3);
+        assert!((M.q_current_for_torque(t) - 150.0).abs() < 1e-12);
         // At steady state the terminals deliver exactly the copper loss and the shaft power.
         let p_el = electrical_power(u_d, u_q, i_d, i_q);
         assert!((p_el - M.copper_loss(i_d, i_q) - M.torque(i_d, i_q) * w).abs() < 1e-9);
         // Interior magnets: the reluctance term 3/2 p (L_d - L_q) i_d i_q adds; with L_q > L_d
         // negative i_d helps: 1.5 * 3 * (-1e-3) * (-20) * 150 = 13.5 N m more.
-        let ipm = Pmsm { l_q: 2e-3, ..M };
-        assert!((ipm.torque(i_d, i_q) - 101.25).abs() < 1e-12);
+        let ipm = Pmsm { l_q: M.l_d + 1e-3, ..M };
+        assert!((ipm.torque(i_d, i_q) - (t + 13.5)).abs() < 1e-9);
     }
 
     #[test]
@@ -385,7 +418,7 @@ mod tests {
 
     #[test]
     fn current_step_is_the_first_order_response_of_pole_cancellation() {
-        // i_q(t) = I (1 - exp(-t K_pc / L_s)), tau = 1 mH / 3.15 V/A = 0.3175 ms, also at speed:
+        // i_q(t) = I (1 - exp(-t K_pc / L_s)), tau = 1 / alpha_c = 0.7958 ms, also at speed:
         // the decoupling removes the speed-induced terms, and i_d stays at 0.
         let tau = M.l_q / CL.k_p;
         for w in [0.0, 200.0] {
@@ -409,9 +442,10 @@ mod tests {
         let u = CL.output(&M, z, i_ref, i, w);
         assert!((u[0].hypot(u[1]) - CL.u_max).abs() < 1e-9);
         assert_eq!(CL.rates(&M, z, i_ref, i, w)[1], 0.0);
-        // At 1100 rad/s the back-EMF alone (0.13 Wb * 3300 rad/s = 429 V) saturates u_q; an error
-        // that lowers u_q is still integrated.
-        assert_eq!(CL.rates(&M, z, [0.0, -5.0], i, 1100.0), [0.0, -5.0]);
+        // At 1600 rad/s the back-EMF alone (0.085735 Wb * 4800 rad/s = 411.5 V) saturates u_q; an
+        // error that lowers u_q is still integrated.
+        assert!(M.psi * M.electrical_speed(1600.0) > CL.u_max);
+        assert_eq!(CL.rates(&M, z, [0.0, -5.0], i, 1600.0), [0.0, -5.0]);
         assert_eq!(CL.rates(&M, z, [0.0, 10.0], [0.0, 0.0], 0.0), [0.0, 10.0]);
     }
 
@@ -432,7 +466,7 @@ mod tests {
         for _ in 0..100_000 {
             y = rk4(y, 1e-5, rhs); // 1 s
         }
-        // The speed error vanishes and the integrator carries the load: i_q = 50 / 0.585 A.
+        // The speed error vanishes and the integrator carries the load: i_q = 50 / K_t A.
         assert!((y[0] - w_ref).abs() < 1e-6, "w = {}", y[0]);
         assert!((y[3] - t_load / M.torque_constant()).abs() < 1e-6, "i_q = {}", y[3]);
         assert!((y[1] * SL.k_i - y[3]).abs() < 1e-4);
@@ -450,10 +484,10 @@ mod tests {
 
     #[test]
     fn copper_and_iron_losses_at_a_point() {
-        // 3/2 * 0.0336508 Ohm * (10^2 + 100^2) A^2 = 509.8 W.
+        // 3/2 * 0.0843521 Ohm * (10^2 + 100^2) A^2 = 1277.93 W.
         let p_cu = M.copper_loss(10.0, 100.0);
-        assert!((p_cu - 1.5 * 106.0e-3 / 3.15 * 10_100.0).abs() < 1e-9);
-        assert!((p_cu - 509.81).abs() < 0.01);
+        assert!((p_cu - 1.5 * 106.0 / WHEEL_LOADER_CURRENT_BANDWIDTH * 10_100.0).abs() < 1e-9);
+        assert!((p_cu - 1277.93).abs() < 0.01);
         // At f_el = 50 Hz (p w = 100 pi rad/s) the loss is K_Fe m eps = 4 * 25 * 0.5 = 50 W; at
         // 200 Hz it is 4^1.5 = 8 times that; it is even in w.
         let fe = IronLoss::WHEEL_LOADER;

@@ -74,27 +74,18 @@ pub fn nusselt_horizontal_cylinder(ra: f64, pr: f64) -> f64 {
     s * s
 }
 
-/// Vertical plate of height L, mean Nu_L: Churchill & Chu (1975), Int. J. Heat Mass Transfer 18,
-/// 1323; Incropera & DeWitt eq. 9.26, all Ra_L.
-pub fn nusselt_vertical_plate(ra: f64, pr: f64) -> f64 {
-    let s = 0.825 + 0.387 * ra.powf(1.0 / 6.0) / (1.0 + (0.492 / pr).powf(9.0 / 16.0)).powf(8.0 / 27.0);
-    s * s
-}
-
-/// Horizontal plate, hot face up (or cold face down), L = A/P: Lloyd & Moran (1974);
-/// Incropera & DeWitt eqs. 9.30-9.31: 0.54 Ra^1/4 (1e4..1e7), 0.15 Ra^1/3 (1e7..1e11).
-pub fn nusselt_plate_facing_up(ra: f64) -> f64 {
-    if ra < 1e7 {
-        0.54 * ra.powf(0.25)
-    } else {
-        0.15 * ra.cbrt()
-    }
-}
-
-/// Horizontal plate, hot face down (or cold face up), L = A/P: 0.27 Ra^1/4 (1e5..1e10),
-/// McAdams (1954); Incropera & DeWitt 6th ed. eq. 9.32.
-pub fn nusselt_plate_facing_down(ra: f64) -> f64 {
-    0.27 * ra.powf(0.25)
+/// The wheel-loader source's correlation for the pump, a cube-like body, as its Table 3 prints it:
+///   Nu = 5.748 + 0.752 (Pr Gr)^0.252 [1 - (0.492/Pr)^(9/16)]^(-0.448),
+/// Nu, Gr and Ra = Pr Gr on its characteristic length l_c = A / D, D = sqrt(4 A_proj / pi) the
+/// diameter of the body's projected area. It is Hassani & Hollands' body correlation (J. Heat
+/// Transfer 111 (1989) 363), Nu = 5.748 + 0.752 (Ra / F(Pr))^0.252 with the Churchill-Usagi
+/// F(Pr) = [1 + (0.492/Pr)^(9/16)]^(16/9), except for the sign in the bracket: the table's
+/// minus makes the bracket 0.18 instead of 1.82 at Pr = 0.7, and the coefficient 2.7 times
+/// larger. Table 4's 12.7 W/(m^2 K) for the pump is what the minus gives (12.86 here, with
+/// Table 4's own geometry), so this is the law the source's model used; see
+/// `tests::table3_cube_sign` for what the published correlation gives.
+pub fn nusselt_cube_table3(ra: f64, pr: f64) -> f64 {
+    5.748 + 0.752 * ra.powf(0.252) * (1.0 - (0.492 / pr).powf(9.0 / 16.0)).powf(-0.448)
 }
 
 /// The shape that sets an element's free-convection correlation and its characteristic length.
@@ -102,12 +93,9 @@ pub fn nusselt_plate_facing_down(ra: f64) -> f64 {
 pub enum Shape {
     /// Long horizontal cylinder of outer diameter `diameter`, m (Churchill & Chu, L = D).
     HorizontalCylinder { diameter: f64 },
-    /// Cube of side `side`, m, taken face by face: four vertical faces (Churchill & Chu's plate,
-    /// L = the height) and the top and bottom faces (Lloyd & Moran, McAdams), whose length is
-    /// L = A/P = side/4, the length that collapses horizontal plates of any planform (Goldstein,
-    /// Sparrow & Jones 1973). Area-weighted mean. We prefer this to one body length (King's
-    /// 1/L = 1/L_h + 1/L_v) because each face is then a standard plate law with a known range.
-    Cube { side: f64 },
+    /// A compact body such as the pump (the source's "cube"), with its characteristic length
+    /// l_c = A / D, m: the source's Table 3 correlation (`nusselt_cube_table3`).
+    Cube { length: f64 },
 }
 
 impl Shape {
@@ -119,16 +107,9 @@ impl Shape {
                 let (ra, air) = rayleigh(diameter, t_s, t_sur);
                 nusselt_horizontal_cylinder(ra, air.prandtl) * air.conductivity / diameter
             }
-            Shape::Cube { side } => {
-                let (ra_v, air) = rayleigh(side, t_s, t_sur);
-                let h_side = nusselt_vertical_plate(ra_v, air.prandtl) * air.conductivity / side;
-                let l_h = side / 4.0;
-                let (ra_h, _) = rayleigh(l_h, t_s, t_sur);
-                let (up, down) = (nusselt_plate_facing_up(ra_h), nusselt_plate_facing_down(ra_h));
-                // A cold cube's top behaves like a hot cube's bottom, and the other way round;
-                // the sum is the same either way.
-                let h_flat = (up + down) * air.conductivity / l_h;
-                (4.0 * h_side + h_flat) / 6.0
+            Shape::Cube { length } => {
+                let (ra, air) = rayleigh(length, t_s, t_sur);
+                nusselt_cube_table3(ra, air.prandtl) * air.conductivity / length
             }
         }
     }
@@ -176,42 +157,35 @@ impl Element {
 /// (see `WHEEL_LOADER_LIFT`).
 pub const WHEEL_LOADER_AMBIENT: f64 = 293.15;
 
-/// The four elements of the wheel-loader lift EHA (the source's Table 4). The source's
-/// dimensions are not given to us, so this geometry is DERIVED from its Table 4 at steady state
-/// (h_conv 12.7 / 8.59 / 6.01 / 5.59 W/(m^2 K), h_rad 7.00 / 7.24 / 7.00 / 7.00 W/(m^2 K), R_th
-/// 0.376 / 0.159 / 0.184 / 0.612 K/W for pump, hoses, cylinder and accumulator):
-/// - ambient: the four R_th in parallel conduct 16.02 W/K, so 986.4 W raises the oil 61.58 K, to
-///   81.6 degC (the source's "about 82 degC") from 20 degC; from 25 degC it would be 86.6 degC.
-/// - temperature of the table: T_s = 354.73 K, with which h_rad = 7.00 needs eps = 0.900 (painted
-///   steel) and 7.24 eps = 0.931 (rubber hoses); 25 degC would want 0.860 and 0.889.
-/// - areas: A = 1 / (R_th (h_conv + h_rad)).
-/// - lengths: those for which our correlations give the table's h_conv at T_s.
+/// The four elements of the wheel-loader lift EHA, with the geometry its Table 4 gives: surface
+/// A_s and characteristic length l_c of the pump (1350 cm^2, 798 mm: l_c = A / D of a
+/// 15 cm cube, whose projected 225 cm^2 make D = 169.3 mm), the hoses (3970 cm^2, 16.2 mm),
+/// the cylinder (4182 cm^2, 104 mm) and the accumulator (1297 cm^2, 200 mm), the last three as
+/// horizontal cylinders (Churchill & Chu), the pump with Table 3's cube correlation.
+/// Table 4's h_conv (12.7 / 8.59 / 6.01 / 5.59 W/(m^2 K)), h_rad and R_th are then a check, not
+/// an input (`tests::table4_from_its_own_geometry`).
 ///
-/// The cylinder diameters come out plausible: hoses 16.5 mm (7.66 m of them); the 6 l
-/// accumulator 216.6 mm over 0.19 m (7.0 l outside), taken horizontal, since upright Churchill &
-/// Chu's plate would want it 0.50 m tall, which its area and volume rule out; the cylinder
-/// 110 mm over 1.21 m, an equivalent: Table 1's bore is 113 mm, and a 133 mm tube would give
-/// 3 % less than 6.01. The pump's 12.7 W/(m^2 K) is twice what the plate laws give a cube of its
-/// 0.135 m^2 (6.5 at 15 cm a side): it needs an equivalent cube of 10 mm, where the top and
-/// bottom faces (Ra ~ 60) are below the horizontal-plate laws' range, so they are extrapolated.
+/// DERIVED, not given: the emissivities, 0.90 (painted steel) and 0.93 (rubber hoses), which make
+/// Table 4's h_rad 7.00 and 7.24 W/(m^2 K) at the temperature its four R_th in parallel reach
+/// with 986.4 W from 20 degC (354.73 K).
 pub const WHEEL_LOADER_LIFT: [Element; 4] = [
-    Element { name: "pump", shape: Shape::Cube { side: 0.00998 }, area: 0.1350, emissivity: 0.90 },
+    Element { name: "pump", shape: Shape::Cube { length: 0.798 }, area: 0.1350, emissivity: 0.90 },
     Element {
         name: "hoses",
-        shape: Shape::HorizontalCylinder { diameter: 0.01651 },
-        area: 0.3973,
+        shape: Shape::HorizontalCylinder { diameter: 0.0162 },
+        area: 0.3970,
         emissivity: 0.93,
     },
     Element {
         name: "cylinder",
-        shape: Shape::HorizontalCylinder { diameter: 0.1099 },
-        area: 0.4177,
+        shape: Shape::HorizontalCylinder { diameter: 0.104 },
+        area: 0.4182,
         emissivity: 0.90,
     },
     Element {
         name: "accumulator",
-        shape: Shape::HorizontalCylinder { diameter: 0.2166 },
-        area: 0.1298,
+        shape: Shape::HorizontalCylinder { diameter: 0.200 },
+        area: 0.1297,
         emissivity: 0.90,
     },
 ];
@@ -370,24 +344,25 @@ impl LumpedThermal {
     }
 }
 
-/// Heat capacity of the wheel-loader lift, bottom-up from the source's Table 1 (issue 5) and the
-/// derived geometry; a physical estimate, not fitted.
-/// - oil, 8.49 l at 870 kg/m^3 = 7.39 kg: the cylinder at mid-stroke (100.5 + 68.7) cm^2 x 32 cm
+/// Heat capacity of the wheel-loader lift, bottom-up from the source's Table 1 (issue 5) and its
+/// Table 4 geometry; a physical estimate, not fitted.
+/// - oil, 8.5 l at 870 kg/m^3 = 7.39 kg: the cylinder at mid-stroke (100.5 + 68.7) cm^2 x 32 cm
 ///   = 5.41 l; the accumulator holds the rod volume it trades over a stroke, 31.8 cm^2 x 64 cm =
-///   2.04 l; the hoses, 7.66 m (area / (pi D)) of 9.5 mm bore (3/8" hose for the 16.5 mm outer
-///   diameter), 0.54 l; pump and valves 0.5 l.
+///   2.04 l; the hoses, 7.80 m (area / (pi D)) of 9.5 mm bore (3/8" hose for the 16.2 mm outer
+///   diameter), 0.55 l; pump and valves 0.5 l.
 /// - steel, 108 kg: the cylinder (bore 113.1 mm from A_a, rod 63.6 mm from A_a - A_b) as a 10 mm
 ///   tube and a solid rod, each stroke + 0.2 m long, 46.5 kg, + 25 % for piston, head, caps and
 ///   eyes = 58 kg; pump 20 kg, accumulator shell 15 kg, valve manifold 10 kg, hose fittings 5 kg
 ///   (typical masses for these sizes, our guesses).
 ///
-/// It gives 61 min to 60 degC under 986.4 W, short of the source's 85 min: see
+/// It gives 61.4 min to 60 degC under 986.4 W, short of the source's 85 min: see
 /// `WHEEL_LOADER_CAPACITY_CALIBRATED`.
 pub const WHEEL_LOADER_CAPACITY_ESTIMATE: HeatCapacity = HeatCapacity { oil_mass: 7.39, steel_mass: 108.0 };
 
 /// CALIBRATED, not derived: the oil of `WHEEL_LOADER_CAPACITY_ESTIMATE` with the steel mass raised
 /// from 108 to 160 kg, the least-known term, so that 986.4 W take the oil from 20 degC past 60 degC
-/// in about the source's 85 min (83.9 min): 82.8 kJ/K at 20 degC, 87.5 at 60 degC. Issue 5 quotes
+/// in about the source's 85 min (83.9 min with the geometry derived from Table 4 when it was
+/// calibrated, 84.0 min with Table 4's own): 82.8 kJ/K at 20 degC, 87.5 at 60 degC. Issue 5 quotes
 /// no capacity from the source.
 pub const WHEEL_LOADER_CAPACITY_CALIBRATED: HeatCapacity = HeatCapacity { oil_mass: 7.39, steel_mass: 160.0 };
 
@@ -431,17 +406,15 @@ mod tests {
         // Ra = 1e6, Pr = 0.7, Ra^1/6 = 10. Cylinder: (0.559/0.7)^(9/16) = 0.881155,
         // 1.881155^(8/27) = 1.205899, (0.60 + 3.87/1.205899)^2 = 3.809224^2 = 14.51019.
         assert!(rel(nusselt_horizontal_cylinder(1e6, 0.7), 14.51019) < 1e-6);
-        // Plate: (0.492/0.7)^(9/16) = 0.820083, 1.820083^(8/27) = 1.194166,
-        // (0.825 + 3.87/1.194166)^2 = 4.065755^2 = 16.53037.
-        assert!(rel(nusselt_vertical_plate(1e6, 0.7), 16.53037) < 1e-6);
-        // Lloyd & Moran and McAdams at Ra = 1e6 (Ra^1/4 = 31.6228) and 1e9 (Ra^1/3 = 1000).
-        assert!(rel(nusselt_plate_facing_up(1e6), 0.54 * 31.622_777) < 1e-7);
-        assert!(rel(nusselt_plate_facing_up(1e9), 150.0) < 1e-12);
-        assert!(rel(nusselt_plate_facing_down(1e6), 0.27 * 31.622_777) < 1e-7);
-        // No temperature difference, no flow: the cylinder keeps its conduction limit 0.36.
+        // Table 3's cube at Ra = 1e9, Pr = 0.7: (0.492/0.7)^(9/16) = 0.820092, 0.179908^-0.448 =
+        // 2.156442, Ra^0.252 = 185.3532: 5.748 + 0.752 * 185.3532 * 2.156442 = 306.325.
+        assert!(rel(nusselt_cube_table3(1e9, 0.7), 306.325) < 1e-6);
+        // No temperature difference, no flow: the cylinder keeps its conduction limit 0.36, the
+        // cube its 5.748.
         let (ra, _) = rayleigh(0.1, 300.0, 300.0);
         assert_eq!(ra, 0.0);
         assert!(rel(nusselt_horizontal_cylinder(0.0, 0.7), 0.36) < 1e-12);
+        assert_eq!(nusselt_cube_table3(0.0, 0.7), 5.748);
     }
 
     #[test]
@@ -484,52 +457,68 @@ mod tests {
         assert!((7.24 / h_rad(1.0, ts25, 298.15) - 0.889).abs() < 0.001);
     }
 
+    /// The source's Table 4: h_conv, h_rad W/(m^2 K) and R_th K/W of pump, hoses, cylinder and
+    /// accumulator.
+    const TABLE4: [(&str, f64, f64, f64); 4] = [
+        ("pump", 12.7, 7.00, 0.376),
+        ("hoses", 8.59, 7.24, 0.159),
+        ("cylinder", 6.01, 7.00, 0.184),
+        ("accumulator", 5.59, 7.00, 0.612),
+    ];
+
     #[test]
-    fn table4_at_our_steady_state() {
-        // Source's Table 4 (issue 5): h_conv, h_rad W/(m^2 K) and R_th K/W, within 3 %. The
-        // geometry was derived from this table, so what this checks is that the model, solving its
-        // own balance, settles where the table was taken and the rounded geometry still fits
-        // (ours: 12.70 / 8.59 / 6.01 / 5.59, 7.00 / 7.24 / 7.00 / 7.00, 0.376 / 0.159 / 0.184 / 0.612).
-        let source = [
-            ("pump", 12.7, 7.00, 0.376),
-            ("hoses", 8.59, 7.24, 0.159),
-            ("cylinder", 6.01, 7.00, 0.184),
-            ("accumulator", 5.59, 7.00, 0.612),
-        ];
+    fn table4_from_its_own_geometry() {
+        // Table 4's geometry and Table 3's correlations at the temperature of the table (354.73 K,
+        // where its four R_th in parallel carry 986.4 W from 20 degC): h_conv 12.86 / 8.63 /
+        // 6.05 / 5.63 against the table's 12.7 / 8.59 / 6.01 / 5.59, within 1.3 %.
+        let (ts, tsur) = (354.73, WHEEL_LOADER_AMBIENT);
+        let ours = [12.864, 8.634, 6.052, 5.632];
+        for (e, ((name, hc, hr, r), h)) in WHEEL_LOADER_LIFT.iter().zip(TABLE4.iter().zip(ours)) {
+            assert_eq!(e.name, *name);
+            let got = e.h_conv(ts, tsur);
+            println!(
+                "{name}: h_conv {got:.3} (Table 4: {hc}), h_rad {:.3} ({hr}), R_th {:.4} ({r})",
+                e.h_rad(ts, tsur),
+                e.resistance(ts, tsur)
+            );
+            assert!((got - h).abs() < 1e-3, "{name} h_conv {got}");
+            assert!(rel(got, *hc) < 0.013, "{name} h_conv {got} vs {hc}");
+            assert!(rel(e.h_rad(ts, tsur), *hr) < 0.002, "{name} h_rad");
+            assert!(rel(e.resistance(ts, tsur), *r) < 0.01, "{name} R_th {}", e.resistance(ts, tsur));
+        }
+        // And at the model's own steady state under 986.4 W, a little cooler: still within 1.5 %
+        // of the table for h_conv, 1 % for h_rad and R_th.
         let m = lift();
         let ts = m.steady_state(P_LOSS).unwrap();
-        for (e, (name, hc, hr, r)) in m.elements.iter().zip(source) {
-            assert_eq!(e.name, name);
-            let (our_hc, our_hr, our_r) =
-                (e.h_conv(ts, m.ambient), e.h_rad(ts, m.ambient), e.resistance(ts, m.ambient));
-            assert!(rel(our_hc, hc) < 0.03, "{name} h_conv {our_hc}");
-            assert!(rel(our_hr, hr) < 0.03, "{name} h_rad {our_hr}");
-            assert!(rel(our_r, r) < 0.03, "{name} R_th {our_r}");
+        for (e, (name, hc, hr, r)) in m.elements.iter().zip(TABLE4) {
+            assert!(rel(e.h_conv(ts, m.ambient), hc) < 0.015, "{name} h_conv {}", e.h_conv(ts, m.ambient));
+            assert!(rel(e.h_rad(ts, m.ambient), hr) < 0.01, "{name} h_rad {}", e.h_rad(ts, m.ambient));
+            assert!(
+                rel(e.resistance(ts, m.ambient), r) < 0.01,
+                "{name} R_th {}",
+                e.resistance(ts, m.ambient)
+            );
         }
     }
 
     #[test]
-    fn geometry_remarks_hold() {
+    fn table3_cube_sign() {
+        // Table 4's pump element: l_c = A / D with A = 6 (0.15 m)^2 and D = sqrt(4 (0.15 m)^2 / pi).
+        let d = (4.0 * 0.15f64.powi(2) / std::f64::consts::PI).sqrt();
+        assert!((0.135 / d - 0.798).abs() < 5e-4);
+        // Hassani & Hollands' F(Pr)^-0.252 = [1 + (0.492/Pr)^(9/16)]^-0.448: with the published
+        // plus sign the pump's h_conv would be 4.705 W/(m^2 K), not the table's 12.7, and its R_th
+        // 0.632 K/W instead of 0.376 (Table 4 matches the minus of Table 3 as printed).
         let (ts, tsur) = (354.73, WHEEL_LOADER_AMBIENT);
-        // A cube of the pump's 0.135 m^2 (sqrt(0.135/6) = 0.150 m a side) gives only ~6.5.
-        let h = Shape::Cube { side: (0.135f64 / 6.0).sqrt() }.h_conv(ts, tsur);
-        assert!((h - 6.5).abs() < 0.2, "{h}");
-        // The derived 10 mm pump cube: its horizontal faces sit far below Ra = 1e4.
-        let (ra, _) = rayleigh(0.00998 / 4.0, ts, tsur);
-        assert!(ra > 40.0 && ra < 100.0, "{ra}");
-        // A 133 mm tube around Table 1's 113 mm bore gives 3 % less than the cylinder's 6.01.
-        let h = Shape::HorizontalCylinder { diameter: 0.133 }.h_conv(ts, tsur);
-        assert!((1.0 - h / 6.01 - 0.03).abs() < 0.01, "{h}");
-        // An upright accumulator would need a 0.50 m tall plate to give 5.59.
-        let (ra, air) = rayleigh(0.50, ts, tsur);
-        let h = nusselt_vertical_plate(ra, air.prandtl) * air.conductivity / 0.50;
-        assert!(rel(h, 5.59) < 0.02, "{h}");
-        // The derived accumulator: 216.6 mm over 0.1298 / (pi 0.2166) = 0.191 m, 7.0 l outside.
-        let acc = WHEEL_LOADER_LIFT[3];
-        let Shape::HorizontalCylinder { diameter } = acc.shape else { panic!() };
-        let length = acc.area / (std::f64::consts::PI * diameter);
-        assert!((length - 0.1907).abs() < 1e-3);
-        assert!((std::f64::consts::FRAC_PI_4 * diameter * diameter * length - 7.03e-3).abs() < 0.05e-3);
+        let (ra, air) = rayleigh(0.798, ts, tsur);
+        let plus =
+            5.748 + 0.752 * ra.powf(0.252) * (1.0 + (0.492 / air.prandtl).powf(9.0 / 16.0)).powf(-0.448);
+        let h_plus = plus * air.conductivity / 0.798;
+        assert!((h_plus - 4.705).abs() < 1e-3, "{h_plus}");
+        let pump = WHEEL_LOADER_LIFT[0];
+        let r_plus = 1.0 / ((h_plus + pump.h_rad(ts, tsur)) * pump.area);
+        assert!((r_plus - 0.632).abs() < 1e-3, "{r_plus}");
+        assert!(pump.h_conv(ts, tsur) / h_plus > 2.7);
     }
 
     #[test]
@@ -537,36 +526,41 @@ mod tests {
         // Source: 986.4 W of mean loss heat the system to about 82 degC at steady state.
         let t = lift().steady_state(P_LOSS).unwrap();
         assert!((t - C - 82.0).abs() < 1.5, "{}", t - C);
-        assert!((t - C - 81.58).abs() < 0.01, "{}", t - C);
+        println!("steady state {:.3} degC", t - C);
+        assert!((t - C - 81.39).abs() < 0.01, "{}", t - C);
     }
 
     #[test]
     fn sensitivities_as_the_source() {
         let base = lift().steady_state(P_LOSS).unwrap();
-        // Source: +20 % convection lowers the steady temperature by about 5 degC (ours: 4.69).
+        // Source: +20 % convection lowers the steady temperature by about 5 degC (ours: 4.68).
         let mut more_convection = lift();
         more_convection.convection_factor = 1.2;
         let drop = base - more_convection.steady_state(P_LOSS).unwrap();
         assert!((drop - 5.0).abs() < 1.5, "{drop}");
-        assert!((drop - 4.69).abs() < 0.01, "{drop}");
-        // Source: -20 % heat lowers it by about 10 degC (ours: 10.05).
+        println!("+20 % convection: {drop:.3} K lower");
+        assert!((drop - 4.68).abs() < 0.01, "{drop}");
+        // Source: -20 % heat lowers it by about 10 degC (ours: 10.00).
         let drop = base - lift().steady_state(0.8 * P_LOSS).unwrap();
         assert!((drop - 10.0).abs() < 1.5, "{drop}");
-        assert!((drop - 10.05).abs() < 0.01, "{drop}");
+        println!("-20 % heat: {drop:.3} K lower");
+        assert!((drop - 10.00).abs() < 0.01, "{drop}");
     }
 
     #[test]
     fn time_to_pass_60_celsius() {
         // Source: about 85 min from ambient under the mean loss, with the calibrated capacity
-        // (oil 7.39 kg, steel 160 kg; see WHEEL_LOADER_CAPACITY_CALIBRATED): ours 83.9 min.
+        // (oil 7.39 kg, steel 160 kg; see WHEEL_LOADER_CAPACITY_CALIBRATED): ours 84.0 min.
         let m = lift();
         let t = m.time_to_reach(m.ambient, 60.0 + C, P_LOSS, 1.0).unwrap() / 60.0;
         assert!(rel(t, 85.0) < 0.10, "{t} min");
-        assert!((t - 83.94).abs() < 0.05, "{t} min");
-        // The bottom-up estimate (steel 108 kg) heats faster: 61.3 min, 28 % short of the source.
+        println!("60 degC after {t:.2} min");
+        assert!((t - 84.01).abs() < 0.05, "{t} min");
+        // The bottom-up estimate (steel 108 kg) heats faster: 61.4 min, 28 % short of the source.
         let m = LumpedThermal::wheel_loader_lift(WHEEL_LOADER_CAPACITY_ESTIMATE);
         let t = m.time_to_reach(m.ambient, 60.0 + C, P_LOSS, 1.0).unwrap() / 60.0;
-        assert!((t - 61.34).abs() < 0.05, "{t} min");
+        println!("60 degC after {t:.2} min with the estimate");
+        assert!((t - 61.40).abs() < 0.05, "{t} min");
     }
 
     #[test]

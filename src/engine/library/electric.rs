@@ -3,6 +3,7 @@
 //! energy comes from the DC link (`supplied`); what it loses is copper, iron and inverter.
 
 use super::*;
+use crate::physics::load_holding::LoadHoldingValve;
 use crate::physics::pmsm::{self, CurrentLoop, Inverter, IronLoss, Pmsm, PositionLoop, SpeedLoop};
 
 const CONTROL: &[&str] = &["torque", "speed", "position"];
@@ -30,7 +31,14 @@ fn eval(c: &Ctx, o: &mut Out) {
     let mut w_ref = c.u[1];
     if mode == 2 {
         let v_cmd = position.output(s[5], c.u[2], c.u[3], x, p_load);
-        w_ref = pmsm::motor_speed_for_rod_velocity(v_cmd, d_pump, a_a);
+        // Eq. 3.19: the pump meters the chamber the load pressurises, A_a while the load pushes
+        // the rod in (dp_L > 0), the annulus A_b when it pulls (dp_L <= 0); the accumulator
+        // makes up the other side.
+        let area = if p_load > 0.0 { a_a } else { a_b };
+        // Eq. 3.18: no speed command while the load-holding valves are closed, so the loop does
+        // not wind the shaft up against them. Their state follows their own rule.
+        let open = LoadHoldingValve::WHEEL_LOADER.rule(c.u[4] > 0.5, c.u[2] - x);
+        w_ref = if open { pmsm::motor_speed_for_rod_velocity(v_cmd, d_pump, area) } else { 0.0 };
         o.ds[5] = position.rates(s[5], p_load);
     }
     let i_q_ref = if mode == 0 {
@@ -110,6 +118,11 @@ pub static PMSM_DRIVE: ComponentType = ComponentType {
         signal("speed_ref", "rad/s", "speed set point (control = speed)"),
         signal("x_ref", "m", "rod position set point (control = position)"),
         signal("v_ref", "m/s", "rod velocity feedforward (control = position)"),
+        signal(
+            "lhv_command",
+            "1",
+            "the open command (> 0.5) the load-holding valves get (control = position): while they are closed by their rule the speed set point is 0",
+        ),
     ],
     outputs: &[
         signal("torque", "N.m", "electromagnetic torque"),

@@ -11,17 +11,16 @@ fn pocv(p: &[f64]) -> PilotCheckValve {
 fn pilot_check(c: &Ctx, o: &mut Out) {
     let v = pocv(c.p);
     let opening = c.s[0].clamp(0.0, 1.0);
-    // The pilot acts as a gauge pressure: its piston's back side is drained.
-    let p_pilot = c.port_p[2] - 1e5;
     let q = v.flow(opening, c.port_p[0], c.port_p[1], c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
-    o.ds[0] = v.opening_rate(c.s[0], c.port_p[0], c.port_p[1], p_pilot);
+    // Eq. 3.9: the pilot acts against the inlet pressure, all absolute.
+    o.ds[0] = v.opening_rate(c.s[0], c.port_p[0], c.port_p[1], c.port_p[2]);
     o.y.copy_from_slice(&[q, opening]);
 }
 
 pub static PILOT_CHECK_VALVE: ComponentType = ComponentType {
     name: "pilot_check_valve",
-    description: "pilot-operated check valve a -> b: cracking 0.5 bar, pilot ratio 3, C_q,max 0.7 at flow number 1000, 0.1 s lag",
+    description: "pilot-operated check valve a -> b: opens at k_p (p_pilot - p_a) + (p_a - p_b) > 0.5 bar, pilot ratio 3, C_q,max 0.7 at flow number 1000, 0.1 s lag",
     ports: &[
         port("a", Domain::Hydraulic, "inlet"),
         port("b", Domain::Hydraulic, "outlet"),
