@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{74b46986-454a-d098-2e4f-60dce2d97b25}" description="Direct driven hydraulics: motor, 1:1.5 gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{7ab298ba-688b-8e07-2652-54820ff2afb9}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -83,7 +83,7 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump_A.leak_regression" switch="pump_A.leak_regression.enabled" magnitude="pump_A.leak_regression.alpha0" fit="pump_A.leak_regression.alpha0 pump_A.leak_regression.beta1 pump_A.leak_regression.beta2 pump_A.leak_regression.beta3"/>
-        <Effect name="pump_B.leak_laminar" switch="pump_B.leak_laminar.enabled" magnitude="pump_B.leak_laminar.K" fit="pump_B.leak_laminar.K"/>
+        <Effect name="pump_B.leak_regression" switch="pump_B.leak_regression.enabled" magnitude="pump_B.leak_regression.alpha0" fit="pump_B.leak_regression.alpha0 pump_B.leak_regression.beta1 pump_B.leak_regression.beta2 pump_B.leak_regression.beta3"/>
         <PlantParameter name="gearbox.ratio"/>
         <PlantParameter name="pump_A.D"/>
         <PlantParameter name="pump_B.D"/>
@@ -111,6 +111,11 @@
         <PlantParameter name="boom.J_boom"/>
         <PlantParameter name="boom.m_load"/>
         <PlantParameter name="boom.r_load"/>
+        <PlantParameter name="boom.angle_boom"/>
+        <PlantParameter name="boom.m_2"/>
+        <PlantParameter name="boom.r_2"/>
+        <PlantParameter name="boom.angle_2"/>
+        <PlantParameter name="boom.angle_load"/>
         <PlantParameter name="acc_valve.gain"/>
         <PlantParameter name="acc_valve.tau"/>
         <PlantParameter name="acc_valve.open0"/>
@@ -318,7 +323,7 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="gearbox.ratio" valueReference="62" description="speed ratio w_out / w_in" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.5" min="0.0"/>
+      <Real unit="1" start="0.6666666666666666" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.D" valueReference="63" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="2.28e-5" min="0.0"/>
@@ -327,16 +332,16 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="65" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0"/>
+      <Real unit="m3/s" start="-0.0003615"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="66" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="7.833e-13"/>
+      <Real unit="m3/(s.Pa)" start="-2.655e-13"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="67" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="0.0"/>
+      <Real unit="m3/(s.Pa0.5)" start="4.437e-9"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="68" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0"/>
+      <Real unit="m3/s" start="6.302e-5"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="69" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0"/>
@@ -347,172 +352,199 @@
     <ScalarVariable name="pump_B.D" valueReference="71" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.44e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="72" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="72" description="switches on the term of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="73" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="73" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="-0.0004744843"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="74" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="74" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="-3.484801e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="75" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="5.823753e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="76" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="8.271646e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="77" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.q" valueReference="78" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="75" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_piston" valueReference="79" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="76" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="80" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="77" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="81" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="78" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
+    <ScalarVariable name="cylinder.V_a0" valueReference="82" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="5.58e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="79" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
+    <ScalarVariable name="cylinder.V_b0" valueReference="83" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="1.82e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="80" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="84" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="10.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="81" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="85" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="82" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
+    <ScalarVariable name="cylinder.k_stop" valueReference="86" description="end-stop stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="170000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="83" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="100000.0" min="0.0"/>
+    <ScalarVariable name="cylinder.d_stop" valueReference="87" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="19900.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="84" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="88" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="85" description="bristle stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="10000000.0" min="0.0"/>
+    <ScalarVariable name="friction.sigma0" valueReference="89" description="bristle stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="300000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="86" description="bristle damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="1000.0" min="0.0"/>
+    <ScalarVariable name="friction.sigma1" valueReference="90" description="bristle damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="547.72" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="87" description="viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="13000.0" min="0.0"/>
+    <ScalarVariable name="friction.sigma2" valueReference="91" description="viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="41195.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="88" description="Coulomb force" causality="parameter" variability="fixed">
-      <Real unit="N" start="1500.0" min="0.0"/>
+    <ScalarVariable name="friction.F_c" valueReference="92" description="Coulomb force" causality="parameter" variability="fixed">
+      <Real unit="N" start="87.61" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="89" description="static (breakaway) force" causality="parameter" variability="fixed">
-      <Real unit="N" start="2000.0" min="0.0"/>
+    <ScalarVariable name="friction.F_s" valueReference="93" description="static (breakaway) force" causality="parameter" variability="fixed">
+      <Real unit="N" start="300.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="90" description="Stribeck velocity" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.01" min="0.0"/>
+    <ScalarVariable name="friction.v_s" valueReference="94" description="Stribeck velocity" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0005" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="91" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2"/>
+    <ScalarVariable name="boom.x_A" valueReference="95" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.17069616"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="92" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.9"/>
+    <ScalarVariable name="boom.y_A" valueReference="96" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.96806602"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="93" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.6" min="0.0"/>
+    <ScalarVariable name="boom.r_B" valueReference="97" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.637" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="94" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_B" valueReference="98" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="95" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.785" min="0.0"/>
+    <ScalarVariable name="boom.L0" valueReference="99" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.07451901" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="96" description="boom mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="60.0" min="0.0"/>
+    <ScalarVariable name="boom.m_boom" valueReference="100" description="boom mass (its first link)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="17.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="97" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.9" min="0.0"/>
+    <ScalarVariable name="boom.r_boom" valueReference="101" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.394" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="98" description="boom inertia about its centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="16.2" min="0.0"/>
+    <ScalarVariable name="boom.J_boom" valueReference="102" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.92602" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="99" description="payload at the tip" causality="parameter" variability="fixed">
-      <Real unit="kg" start="50.0" min="0.0"/>
+    <ScalarVariable name="boom.m_load" valueReference="103" description="payload at the tip" causality="parameter" variability="fixed">
+      <Real unit="kg" start="58.32" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="100" description="distance of the payload from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.8" min="0.0"/>
+    <ScalarVariable name="boom.r_load" valueReference="104" description="distance of the payload from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.72" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.gain" valueReference="101" description="conductance when fully open" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_boom" valueReference="105" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_2" valueReference="106" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="29.65" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_2" valueReference="107" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.11" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_2" valueReference="108" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_load" valueReference="109" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.gain" valueReference="110" description="conductance when fully open" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.tau" valueReference="102" description="time constant of the opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.tau" valueReference="111" description="time constant of the opening" causality="parameter" variability="fixed">
       <Real unit="s" start="0.05" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.open0" valueReference="103" description="initial opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.open0" valueReference="112" description="initial opening" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="104" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="113" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="105" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="114" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="106" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="115" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="107" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="116" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="108" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="117" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="109" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="118" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="110" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="119" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="111" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="120" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="112" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="121" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="113" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="122" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="114" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="123" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="115" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="124" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="116" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="125" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="117" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.beta_oil" valueReference="126" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1400000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="118" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="127" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.045" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="119" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="128" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="120" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="129" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="121" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="130" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="122" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="131" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="123" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="132" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="124" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="133" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="125" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="134" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="126" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="135" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="127" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="136" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -578,7 +610,7 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="71"/>
-      <Unknown index="75"/>
+      <Unknown index="79"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -641,7 +673,7 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="71"/>
-      <Unknown index="75"/>
+      <Unknown index="79"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{9c262382-c7b6-af52-938a-446cc00b454c}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{b15e77b6-5562-49e8-e6a9-92fbcb12b23d}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -53,6 +53,9 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
+    <Unit name="m3/(Pa.rad)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
+    </Unit>
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
@@ -81,9 +84,10 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump_A.leak_laminar" switch="pump_A.leak_laminar.enabled" magnitude="pump_A.leak_laminar.K" fit="pump_A.leak_laminar.K"/>
+        <Effect name="pump_A.leak_speed" switch="pump_A.leak_speed.enabled" magnitude="pump_A.leak_speed.C" fit="pump_A.leak_speed.C"/>
         <Effect name="pump_A.torque_viscous" switch="pump_A.torque_viscous.enabled" magnitude="pump_A.torque_viscous.B" fit="pump_A.torque_viscous.B"/>
         <Effect name="pump_B.leak_laminar" switch="pump_B.leak_laminar.enabled" magnitude="pump_B.leak_laminar.K" fit="pump_B.leak_laminar.K"/>
-        <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
+        <Effect name="pump_B.leak_speed" switch="pump_B.leak_speed.enabled" magnitude="pump_B.leak_speed.C" fit="pump_B.leak_speed.C"/>
         <PlantParameter name="pump_A.D"/>
         <PlantParameter name="pump_B.D"/>
         <PlantParameter name="cylinder.d_piston"/>
@@ -94,6 +98,12 @@
         <PlantParameter name="cylinder.mass"/>
         <PlantParameter name="cylinder.x0"/>
         <PlantParameter name="cylinder.d_rod_a"/>
+        <PlantParameter name="friction.sigma0"/>
+        <PlantParameter name="friction.sigma1"/>
+        <PlantParameter name="friction.sigma2"/>
+        <PlantParameter name="friction.F_c"/>
+        <PlantParameter name="friction.F_s"/>
+        <PlantParameter name="friction.v_s"/>
         <PlantParameter name="boom.x_A"/>
         <PlantParameter name="boom.y_A"/>
         <PlantParameter name="boom.r_B"/>
@@ -104,6 +114,11 @@
         <PlantParameter name="boom.J_boom"/>
         <PlantParameter name="boom.m_load"/>
         <PlantParameter name="boom.r_load"/>
+        <PlantParameter name="boom.angle_boom"/>
+        <PlantParameter name="boom.m_2"/>
+        <PlantParameter name="boom.r_2"/>
+        <PlantParameter name="boom.angle_2"/>
+        <PlantParameter name="boom.angle_load"/>
         <PlantParameter name="accumulator.V_gas"/>
         <PlantParameter name="accumulator.p_pre"/>
         <PlantParameter name="accumulator.n"/>
@@ -207,247 +222,295 @@
     <ScalarVariable name="cylinder.P_loss" valueReference="28" description="power dissipated in cylinder" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.theta" valueReference="29" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
+    <ScalarVariable name="friction.F" valueReference="29" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.P_loss" valueReference="30" description="power dissipated in friction" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.theta" valueReference="31" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.F_gravity" valueReference="30" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.F_gravity" valueReference="32" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.P_loss" valueReference="31" description="power dissipated in boom" causality="output" variability="continuous">
+    <ScalarVariable name="boom.P_loss" valueReference="33" description="power dissipated in boom" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="32" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.V_oil" valueReference="34" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="33" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="35" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="34" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="36" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="35" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="37" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="36" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="38" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="37" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="39" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="38" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="40" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="39" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="41" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="40" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="42" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="41" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="43" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="42" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="44" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="43" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="45" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="44" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="46" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="45" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="47" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="46" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="48" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="47" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="49" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="48" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="50" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="49" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="51" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="50" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="52" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="51" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="53" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="52" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="54" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.D" valueReference="53" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_A.D" valueReference="55" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.303e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="54" description="switches on the term of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="56" description="switches on the term of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="55" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="57" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="56" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="58" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="57" description="switches on the term of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_speed.enabled" valueReference="59" description="switches on the term of pump_A: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="58" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_speed.C" valueReference="60" description="leakage per pressure and shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(Pa.rad)" start="5e-15" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.q" valueReference="61" description="speed-dependent leakage C |w| dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="62" description="switches on the term of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="63" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.001" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="59" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="64" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="60" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_B.D" valueReference="65" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="9.35e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="61" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="66" description="switches on the term of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="62" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="67" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="63" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="68" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="64" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="65" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.03" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="66" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.4" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="67" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="68" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="69" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="10.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="70" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="71" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="72" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="20000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="73" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="74" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="69" description="switches on the term of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="75" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="3000.0" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_speed.C" valueReference="70" description="leakage per pressure and shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(Pa.rad)" start="5e-15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="76" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="pump_B.leak_speed.q" valueReference="71" description="speed-dependent leakage C |w| dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="77" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2"/>
+    <ScalarVariable name="cylinder.d_piston" valueReference="72" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="78" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.9"/>
+    <ScalarVariable name="cylinder.d_rod" valueReference="73" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="79" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.6" min="0.0"/>
+    <ScalarVariable name="cylinder.stroke" valueReference="74" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="80" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="75" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0002" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="76" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0002" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="77" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="78" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.09952306" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="79" description="end-stop stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="80" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="20000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="81" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="82" description="bristle stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="300000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma1" valueReference="83" description="bristle damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="547.72" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma2" valueReference="84" description="viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="10000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_c" valueReference="85" description="Coulomb force" causality="parameter" variability="fixed">
+      <Real unit="N" start="240.61" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_s" valueReference="86" description="static (breakaway) force" causality="parameter" variability="fixed">
+      <Real unit="N" start="300.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.v_s" valueReference="87" description="Stribeck velocity" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0005" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.x_A" valueReference="88" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.17069616"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.y_A" valueReference="89" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.96806602"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_B" valueReference="90" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.647" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_B" valueReference="91" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="81" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.785" min="0.0"/>
+    <ScalarVariable name="boom.L0" valueReference="92" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.07889627" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="82" description="boom mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="60.0" min="0.0"/>
+    <ScalarVariable name="boom.m_boom" valueReference="93" description="boom mass (its first link)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="25.11" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="83" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.9" min="0.0"/>
+    <ScalarVariable name="boom.r_boom" valueReference="94" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.693" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="84" description="boom inertia about its centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="16.2" min="0.0"/>
+    <ScalarVariable name="boom.J_boom" valueReference="95" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="85" description="payload at the tip" causality="parameter" variability="fixed">
-      <Real unit="kg" start="100.0" min="0.0"/>
+    <ScalarVariable name="boom.m_load" valueReference="96" description="payload at the tip" causality="parameter" variability="fixed">
+      <Real unit="kg" start="40.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="86" description="distance of the payload from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.8" min="0.0"/>
+    <ScalarVariable name="boom.r_load" valueReference="97" description="distance of the payload from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.674" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="87" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_boom" valueReference="98" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.0606"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_2" valueReference="99" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="21.4" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_2" valueReference="100" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.977" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_2" valueReference="101" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.0203"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_load" valueReference="102" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="103" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="88" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="104" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="400000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="89" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="105" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="90" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="106" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="91" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="107" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="92" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="108" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="93" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="109" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="94" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="110" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="95" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="111" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="96" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="112" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="97" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="113" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="98" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="114" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="99" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="800000000.0" min="0.0"/>
+    <ScalarVariable name="fluid.beta_oil" valueReference="115" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="466666670.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="100" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.X0" valueReference="116" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="101" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.n_air" valueReference="117" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="102" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.p_ref" valueReference="118" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="103" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.density" valueReference="119" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="104" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="120" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="105" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="121" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="106" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="122" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="107" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="123" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="108" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="124" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="109" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="125" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -504,10 +567,13 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
-      <Unknown index="57"/>
-      <Unknown index="60"/>
-      <Unknown index="64"/>
-      <Unknown index="77"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="59"/>
+      <Unknown index="62"/>
+      <Unknown index="65"/>
+      <Unknown index="69"/>
+      <Unknown index="72"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -561,10 +627,13 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
-      <Unknown index="57"/>
-      <Unknown index="60"/>
-      <Unknown index="64"/>
-      <Unknown index="77"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="59"/>
+      <Unknown index="62"/>
+      <Unknown index="65"/>
+      <Unknown index="69"/>
+      <Unknown index="72"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -276,8 +276,11 @@ fn ddh_nykanen_bulk_modulus() {
     }
 }
 
-/// The thesis's steady LuGre friction, 2150 N at 0.05 m/s, from the preset's friction law; and
-/// the simulated bristle state reaches that steady curve while the rod slides.
+/// The thesis's LuGre parameters (Table 3.2): their steady curve F_c + (F_s - F_c)
+/// exp(-(v/v_s)^2) + sigma2 v gives its 2150 N at 0.05 m/s (2147.4 N: 2150 to the thesis's three
+/// figures), the breakaway F_s = 300 N at rest, 499.6 N at 0.01 m/s, 1447.0 N at 0.033 m/s and
+/// 4207.1 N at 0.1 m/s (issue 13's table); and the simulated bristle state reaches that curve
+/// while the rod slides.
 #[test]
 fn ddh_lugre_steady_friction() {
     use eha::physics::lugre::LuGre;
@@ -286,10 +289,18 @@ fn ddh_lugre_steady_friction() {
     let p = &c.params;
     let l = LuGre { sigma0: p[0], sigma1: p[1], sigma2: p[2], f_c: p[3], f_s: p[4], v_s: p[5] };
     let f = l.steady_state_force(0.05);
-    assert!((f / 2150.0 - 1.0).abs() < 1e-3, "{f}");
-    // Lift at constant pump speed: once steady the friction output sits on the steady curve.
+    println!("steady LuGre at 0.05 m/s: {f:.1} N (thesis 2150 N)");
+    assert!((f - 2150.0).abs() < 5.0, "{f}");
+    // The breakaway force is the Stribeck curve at rest.
+    assert_eq!(l.g(0.0), 300.0);
+    for (v, expected) in [(0.01, 499.56), (0.033, 1447.0), (0.1, 4207.11)] {
+        let f = l.steady_state_force(v);
+        assert!((f - expected).abs() < 0.05, "{v} m/s: {f}");
+    }
+    // Lift at constant motor speed (58 rad/s: 38.7 rad/s at the pumps): once steady the friction
+    // output sits on the steady curve.
     let mut sim = load("ddh");
-    sim.set_input("drive", "speed", 25.0).unwrap();
+    sim.set_input("drive", "speed", 58.0).unwrap();
     for _ in 0..150 {
         sim.step(0.01).unwrap();
     }
@@ -299,16 +310,67 @@ fn ddh_lugre_steady_friction() {
     assert!(v > 0.03 && (fr / l.steady_state_force(v) - 1.0).abs() < 1e-3);
 }
 
-/// The leakage regression at the thesis's point: pump A, 20 C, 100 bar: 0.47 l/min.
+/// The leakage regression of Table 3.4 at the thesis's point, 20 C and 100 bar: pump A 0.47 l/min
+/// (its own coefficients: 0.4724), pump B 0.62 l/min (A's shape scaled to B's published value).
 #[test]
 fn ddh_leakage_regression_point() {
     let mut sim = load("ddh");
     sim.network.fluid[5] = 293.15;
-    let c = sim.network.components.iter().find(|c| c.name == "pump_A").unwrap();
-    let law = eha::engine::library::TYPES[c.ty].terms[c.terms[0].term].law;
-    let at = eha::engine::library::TermPoint { dp: 100e5, w: 100.0, mu: 0.0, temperature: 293.15 };
-    let q = law(&c.terms[0].values, &at) * 60e3;
-    assert!((q / 0.47 - 1.0).abs() < 1e-3, "{q} l/min");
+    for (pump, published, tolerance) in [("pump_A", 0.47, 0.005), ("pump_B", 0.62, 1e-4)] {
+        let c = sim.network.components.iter().find(|c| c.name == pump).unwrap();
+        let law = eha::engine::library::TYPES[c.ty].terms[c.terms[0].term].law;
+        let at = eha::engine::library::TermPoint { dp: 100e5, w: 100.0, mu: 0.0, temperature: 293.15 };
+        let q = law(&c.terms[0].values, &at) * 60e3;
+        println!("{pump}: {q:.4} l/min at 100 bar, 20 C (thesis {published})");
+        assert!((q - published).abs() < tolerance, "{pump}: {q} l/min");
+    }
+}
+
+/// The thesis: "250 rpm corresponds to 0.033 m/s". With the pumps at 250 rpm (the motor at 375
+/// rpm through the 1.5:1 reduction) the rod lifts at D_A n / A_A less pump A's leakage at the
+/// lifting pressure: 22.8 cm3 * 250 / 60 s = 9.5e-5 m3/s over 28.27 cm2 is 0.0336 m/s without
+/// leakage; the regression takes it to 0.033 (two figures, as the thesis).
+#[test]
+fn ddh_250_rpm_lift_at_0_033_m_s() {
+    let mut sim = load("ddh");
+    sim.set_input("drive", "speed", 375.0 * std::f64::consts::PI / 30.0).unwrap();
+    run(&mut sim, 1.5, 0.01);
+    let v = sim.output("cylinder", "v").unwrap();
+    let q_leak = sim.output("pump_A", "q_leak").unwrap();
+    let a_a = std::f64::consts::PI / 4.0 * 0.06f64.powi(2);
+    println!(
+        "pumps at 250 rpm: rod {v:.5} m/s, p_A {:.1} bar, pump A leaks {:.3} l/min",
+        sim.output("A", "p").unwrap() / 1e5 - 1.0,
+        q_leak * 60e3
+    );
+    assert!((v - (22.8e-6 * 250.0 / 60.0 - q_leak) / a_a).abs() < 2e-5, "{v}");
+    assert!((v - 0.033).abs() < 5e-4, "{v}");
+}
+
+/// The boom of Table C.1 as the rod sees it, computed here from the table alone: the cylinder's
+/// moment arm from the pivots (law of cosines), the gravity moment of the links 17.06 kg at
+/// 0.394 m and 29.65 kg at 1.110 m and of chain, holder and the 50 kg payload (58.32 kg) at
+/// 1.72 m, and the inertia J 66.72 kg m2 plus the payload's 50 * 1.72^2.
+#[test]
+fn ddh_boom_is_table_c1() {
+    let sim = load("ddh");
+    let (r_l, r_u, beta0) = (0.983f64, 0.637f64, 80f64.to_radians());
+    let theta = sim.output("boom", "theta").unwrap();
+    let phi = beta0 + theta;
+    let length = (r_l * r_l + r_u * r_u - 2.0 * r_l * r_u * phi.cos()).sqrt();
+    let length0 = (r_l * r_l + r_u * r_u - 2.0 * r_l * r_u * beta0.cos()).sqrt();
+    // x = 0 with the boom horizontal.
+    assert!((length - length0 - 0.10).abs() < 1e-6, "{length} {length0}");
+    let arm = r_l * r_u * phi.sin() / length;
+    let g = 9.80665;
+    let moment = g * (17.06 * 0.394 + 29.65 * 1.110 + 58.32 * 1.72) * theta.cos();
+    let f = sim.output("boom", "F_gravity").unwrap();
+    assert!((f / (moment / arm) - 1.0).abs() < 1e-6, "{f} vs {}", moment / arm);
+    let rod = sim.network.bodies.iter().position(|b| b.name == "rod").unwrap();
+    let mass = sim.evaluation().inertia[rod];
+    let expected = 10.0 + (66.72 + 50.0 * 1.72f64.powi(2)) / (arm * arm);
+    println!("ddh boom at {:.2} deg: {f:.1} N on the rod, {mass:.1} kg reflected", theta.to_degrees());
+    assert!((mass / expected - 1.0).abs() < 1e-6, "{mass} vs {expected}");
 }
 
 /// Pump B is too small for the rod side (14.4/22.8 = 0.63 < 0.75): lifting with the accumulator
@@ -318,7 +380,8 @@ fn ddh_accumulator_absorbs_the_sizing_error() {
     let lift = |open: f64| {
         let mut sim = load("ddh");
         sim.set_input("acc_valve", "command", open).unwrap();
-        sim.set_input("drive", "speed", 25.0).unwrap();
+        // 56.25 rad/s at the motor, 37.5 rad/s at the pumps: about 0.048 m/s.
+        sim.set_input("drive", "speed", 56.25).unwrap();
         let mut p_max = 0.0f64;
         for _ in 0..200 {
             sim.step(0.01).unwrap();
@@ -338,16 +401,18 @@ fn ddh_accumulator_absorbs_the_sizing_error() {
     assert!(off > 3.0 * 11e5, "{off}");
 }
 
-/// The crane boom variant holds its boom at rest in the description's initial state and lifts
-/// it when the pumps turn.
+/// The crane boom variant starts at the paper's initial angle (the payload's line at 0.1775 rad),
+/// holds its boom at rest in the description's initial state and lifts it when the pumps turn.
 #[test]
 fn eha_crane_boom_holds_and_lifts() {
     let mut sim = load("eha_crane_boom");
+    let theta0 = sim.output("boom", "theta").unwrap();
+    assert!((theta0 - 0.1775).abs() < 1e-6, "{theta0}");
     for _ in 0..100 {
         sim.step(0.01).unwrap();
     }
     let x_rest = sim.output("cylinder", "x").unwrap();
-    assert!((x_rest - 0.1).abs() < 1e-3, "the boom sags to {x_rest}");
+    assert!((x_rest - 0.0995).abs() < 1e-3, "the boom sags to {x_rest}");
     sim.set_input("drive", "speed", 100.0).unwrap();
     for _ in 0..200 {
         sim.step(0.01).unwrap();
@@ -371,11 +436,13 @@ fn energy_balance_closes_over_a_lift_and_lower_cycle() {
     use eha::engine::system::EnergyOutput;
     let mut sim = load("eha_crane_boom");
     let g = 9.80665;
-    let beta = 0.8e9;
+    let beta = 1.0 / (1.0 / 7e8 + 1.0 / 1.4e9);
     let (v_gas, p_pre, n) = (0.7e-3, 4e5, 1.4);
+    // The paper's masses: (kg, m, rad from the boom axis).
+    let masses = [(25.11, 0.693, -0.0606), (21.40, 0.977, -0.0203), (40.0, 1.674, 0.0)];
     let stored = |sim: &Simulation| {
         let theta = sim.output("boom", "theta").unwrap();
-        let height = (60.0 * 0.9 + 100.0 * 1.8) * g * theta.sin();
+        let height: f64 = masses.iter().map(|(m, r, d)| m * g * r * (theta + d).sin()).sum();
         let v = sim.output("cylinder", "v").unwrap();
         let e = sim.evaluation();
         let kinetic = 0.5 * e.inertia[1] * v * v;

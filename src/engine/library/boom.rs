@@ -1,6 +1,8 @@
 //! A crane boom carried by the rod: the cylinder's length L = L0 + x sets the boom angle; the
-//! boom's gravity moment and inertia become a force and a mass on the rod. The velocity-squared
-//! term of the varying reflected mass is neglected (slow luffing).
+//! boom's gravity moment and inertia become a force and a mass on the rod. The boom carries up to
+//! two links and a payload, each a mass at its radius and angle from the boom axis (a source's
+//! table of masses, centres of gravity and their angles). The velocity-squared term of the
+//! varying reflected mass is neglected (slow luffing).
 
 use super::*;
 use crate::physics::kinematics::{Boom, BoomGeometry, LinkMass};
@@ -9,8 +11,9 @@ fn boom(p: &[f64]) -> Boom {
     Boom {
         geometry: BoomGeometry { base_pivot: (p[0], p[1]), rod_pivot_radius: p[2], rod_pivot_angle: p[3] },
         masses: vec![
-            LinkMass { mass: p[5], radius: p[6], angle: 0.0, inertia: p[7] },
-            LinkMass::point(p[8], p[9]),
+            LinkMass { mass: p[5], radius: p[6], angle: p[10], inertia: p[7] },
+            LinkMass { mass: p[11], radius: p[12], angle: p[13], inertia: 0.0 },
+            LinkMass { mass: p[8], radius: p[9], angle: p[14], inertia: 0.0 },
         ],
     }
 }
@@ -36,11 +39,22 @@ pub static BOOM: ComponentType = ComponentType {
         required("r_B", "m", Bound::Positive, "distance from O to the rod's pivot B on the boom"),
         optional("angle_B", "rad", 0.0, Bound::Any, "angle of OB from the boom axis"),
         required("L0", "m", Bound::Positive, "pin-to-pin cylinder length at x = 0"),
-        required("m_boom", "kg", Bound::NonNegative, "boom mass"),
+        required("m_boom", "kg", Bound::NonNegative, "boom mass (its first link)"),
         required("r_boom", "m", Bound::NonNegative, "distance of the boom's centre of gravity from O"),
-        optional("J_boom", "kg.m2", 0.0, Bound::NonNegative, "boom inertia about its centre of gravity"),
+        optional(
+            "J_boom",
+            "kg.m2",
+            0.0,
+            Bound::NonNegative,
+            "the links' inertia about their own centres of gravity",
+        ),
         optional("m_load", "kg", 0.0, Bound::NonNegative, "payload at the tip"),
         optional("r_load", "m", 0.0, Bound::NonNegative, "distance of the payload from O"),
+        optional("angle_boom", "rad", 0.0, Bound::Any, "angle of the boom's centre of gravity from the boom axis"),
+        optional("m_2", "kg", 0.0, Bound::NonNegative, "a second link's mass"),
+        optional("r_2", "m", 0.0, Bound::NonNegative, "distance of the second link's centre of gravity from O"),
+        optional("angle_2", "rad", 0.0, Bound::Any, "angle of the second link's centre of gravity from the boom axis"),
+        optional("angle_load", "rad", 0.0, Bound::Any, "angle of the payload from the boom axis"),
     ],
     outputs: &[
         signal("theta", "rad", "boom angle from the horizontal"),
