@@ -285,13 +285,13 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.K" valueReference="63" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="2.8e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="1.48167e-11" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.q" valueReference="64" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump_drain.K" valueReference="65" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="motor.D" valueReference="66" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.055e-5" min="0.0"/>
@@ -300,7 +300,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="motor.leak_laminar.K" valueReference="68" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="2.8e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="motor.leak_laminar.q" valueReference="69" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
@@ -309,7 +309,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="71" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="1.81" min="0.0"/>
+      <Real unit="N.m" start="1.691" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="72" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0"/>
@@ -348,7 +348,7 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="motor_drain.K" valueReference="84" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="flywheel.J" valueReference="85" description="moment of inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.1635" min="0.0"/>
@@ -390,7 +390,7 @@
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="cross_relief.p_set" valueReference="98" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="10000000.0" min="0.0"/>
+      <Real unit="Pa" start="7500000.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="cross_relief.gain" valueReference="99" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
@@ -411,19 +411,19 @@
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.density" valueReference="105" description="oil density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="870.0" min="0.0"/>
+      <Real unit="kg/m3" start="875.2" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.temperature" valueReference="106" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.nu_1" valueReference="107" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="4.6e-5" min="0.0"/>
+      <Real unit="m2/s" start="3.2e-5" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.T_1" valueReference="108" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.nu_2" valueReference="109" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="6.8e-6" min="0.0"/>
+      <Real unit="m2/s" start="6.3e-6" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.T_2" valueReference="110" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>

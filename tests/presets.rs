@@ -18,38 +18,47 @@ fn run(sim: &mut Simulation, t: f64, h: f64) {
     }
 }
 
-/// The thesis's measured steady points: pump displacement 100 / 50 / 25 % at 1500 rpm give
-/// P1 19.72 / 19.4 / 18.98 bar, P2 8.67 / 8.6 / 8.5 bar, motor speed 1454 / 665.1 / 314 rpm.
-/// The preset carries the thesis's constant-loss motor (T_s only), so its pressure drop is the
-/// same at every speed, T_s 2 pi / D, while the measured one rises with speed: the misfit
-/// `eha diagnose` is shown in README.md. The leakage was set by hand at the 100 % point.
+/// The thesis's model against its measured steady points: pump displacement 100 / 50 / 25 % at
+/// 1500 rpm give P1 19.72 / 19.4 / 18.98 bar, P2 8.67 / 8.6 / 8.5 bar, motor speed 1454 / 665.1 /
+/// 314 rpm. The preset carries the thesis's constant-loss motor (T_loss 1.691 N m only), so its
+/// pressure drop is T_loss 2 pi / D = 10.07 bar at every speed, and its leakage K_P + K_M
+/// (0.0889 + 0.0555 l/(min bar)) takes (K_P + K_M) dp from the pump's flow: the motor turns at
+/// (eps D n_p - (K_P + K_M) dp) / D, 137.9 rpm short of the ideal at every displacement. Measured,
+/// the shortfall is 46 / 84.9 / 61 rpm and the drop rises with speed: the model as the thesis
+/// publishes it misses both (printed; see docs/validation.md).
 #[test]
 fn hst_steady_points() {
     let points = [(1.0, 19.72, 8.67, 1454.0), (0.5, 19.4, 8.6, 665.1), (0.25, 18.98, 8.5, 314.0)];
-    let dp_constant_loss = 1.81 * 2.0 * std::f64::consts::PI / 10.55e-6 / 1e5;
+    let (d, t_loss) = (10.55e-6, 1.691);
+    let k = (0.0889 + 0.0555) * 1e-3 / 60.0 / 1e5;
+    let dp_constant_loss = t_loss * 2.0 * std::f64::consts::PI / d;
     for (eps, p1, p2, n) in points {
         let mut sim = load("hst");
         sim.set_input("drive", "speed", 1500.0 * std::f64::consts::PI / 30.0).unwrap();
         sim.set_input("pump", "fraction", eps).unwrap();
-        run(&mut sim, 8.0, 0.01);
+        // The flywheel settles with K J (2 pi / D)^2 = 1.39 s: 20 s are 14 time constants.
+        run(&mut sim, 20.0, 0.01);
         let w = sim.output("motor", "speed").unwrap() * 30.0 / std::f64::consts::PI;
         let sp1 = sim.output("P1", "p").unwrap() / 1e5 - 1.0;
         let sp2 = sim.output("P2", "p").unwrap() / 1e5 - 1.0;
+        let model = (eps * d * 1500.0 - k * dp_constant_loss * 60.0) / d;
         println!(
-            "eps {eps}: motor {w:.1} rpm (measured {n}, {:+.1} %), P1 {sp1:.2} bar ({p1}), P2 {sp2:.2} bar ({p2}), dp {:.2} bar (measured {:.2})",
+            "eps {eps}: motor {w:.1} rpm (measured {n}, {:+.1} %; flow balance {model:.1}), P1 {sp1:.2} bar ({p1}, {:+.2}), P2 {sp2:.2} bar ({p2}, {:+.2}), dp {:.2} bar (measured {:.2})",
             (w / n - 1.0) * 100.0,
+            sp1 - p1,
+            sp2 - p2,
             sp1 - sp2,
             p1 - p2
         );
-        // The motor's steady torque balance D dp / (2 pi) = T_s (the flywheel carries no load).
+        // The motor's steady torque balance D dp / (2 pi) = T_loss (the flywheel carries no load).
         assert!(
-            ((sp1 - sp2) / dp_constant_loss - 1.0).abs() < 0.01,
+            ((sp1 - sp2) * 1e5 / dp_constant_loss - 1.0).abs() < 0.01,
             "dp {} vs {dp_constant_loss}",
             sp1 - sp2
         );
-        if eps == 1.0 {
-            assert!((w / n - 1.0).abs() < 0.01, "motor speed {w} rpm at full displacement");
-        }
+        // The loop's flow balance: no oil leaves it, so the motor takes the pump's flow less
+        // the two units' leakage.
+        assert!((w / model - 1.0).abs() < 0.005, "motor speed {w} rpm vs {model}");
     }
 }
 

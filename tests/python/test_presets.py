@@ -96,13 +96,17 @@ def test_user_variant_without_compilation(tmp_path):
     assert md.coSimulation.modelIdentifier == "my_hst"
     start = {v.name: v.start for v in md.modelVariables}
     assert float(start["flywheel.J"]) == 0.5 and float(start["motor.D"]) == 12e-6
+    # The heavier flywheel settles with K J (2 pi / D)^2 = 3.3 s (K the thesis's K_P + K_M): 40 s.
     r = fmpy.simulate_fmu(
-        str(out), stop_time=8.0, output_interval=0.05,
+        str(out), stop_time=40.0, output_interval=0.05,
         start_values={"drive.speed": 1500 * math.pi / 30, "pump.fraction": 1.0}, output=["motor.speed"],
     )
-    # A bigger motor turns slower: speed ~ pump flow / motor displacement (leakage aside).
-    w_ideal = 1500 * math.pi / 30 * 10.55e-6 / 12e-6
-    assert 0.9 * w_ideal < r["motor.speed"][-1] < w_ideal
+    # A bigger motor turns slower: the pump's flow, less the leakage (K_P + K_M) dp at the motor's
+    # constant-loss drop dp = T_loss 2 pi / D, over the motor's displacement.
+    k, dp = (0.0889 + 0.0555) * 1e-3 / 60 / 1e5, 1.691 * 2 * math.pi / 12e-6
+    w_model = (10.55e-6 * 1500 / 60 - k * dp) / 12e-6 * 2 * math.pi
+    assert abs(r["motor.speed"][-1] / w_model - 1) < 0.005, (r["motor.speed"][-1], w_model)
+    assert r["motor.speed"][-1] < 1500 * math.pi / 30 * 10.55e-6 / 12e-6
 
 
 BAD = [
@@ -206,32 +210,43 @@ STEADY_HST = helpers.ROOT / "tests" / "data" / "steady" / "hst_thesis.csv"
 
 
 def test_hst_against_the_thesis_steady_points():
-    """The thesis's three steady points (shipped as a steady-state experiment): compare reports the
-    preset's error; diagnose first blames the pressure level (the boost relief setting: the
-    measured low side sits at 8.6 bar, below the 10 bar relief), and with that corrected ranks a
-    speed-dependent motor loss first, which the constant-loss model lacks: the measured pressure
-    drop rises with speed. Three points do not make it significant, and diagnose does not claim it."""
+    """The thesis's three steady points (shipped as a steady-state experiment) against its model as
+    it publishes it (docs/validation.md): compare reports the motor 6.4 / 8.1 / 24.8 % slow, what
+    the flow balance gives with its leakage K_P + K_M at the constant-loss drop, 137.9 rpm short at
+    every displacement, where the measured shortfall is 46 / 85 / 61 rpm. Diagnose names no
+    verdict: it ranks the pressure level first (boost relief setting, make-up cracking and tank
+    pressure explain the same, confounded: the measured low side sits at 8.6 bar, below the 10 bar
+    relief), and with that corrected, the units' displacements, the volumetric side, ahead of the
+    speed-dependent motor losses; three points do not make any of them significant."""
     import json
 
     res = eha("compare", "--fmu", preset_fmu("hst"), "--data", STEADY_HST, "--json")
     assert res.returncode == 0, res.stderr
     out = json.loads(res.stdout)
     assert len(out["points"]) == 3
+    k, dp = (0.0889 + 0.0555) * 1e-3 / 60 / 1e5, 1.691 * 2 * math.pi / 10.55e-6
+    for p, eps in zip(out["points"], [1.0, 0.5, 0.25]):
+        w_model = (eps * 10.55e-6 * 1500 / 60 - k * dp) / 10.55e-6 * 2 * math.pi
+        w = p["measured"]["motor.speed"] + p["error"]["motor.speed"]
+        assert abs(w / w_model - 1) < 0.005, (eps, w, w_model)
     speed_err = [p["error"]["motor.speed"] / p["measured"]["motor.speed"] for p in out["points"]]
-    assert abs(speed_err[0]) < 0.01 and 0.03 < speed_err[1] < 0.08, speed_err
+    assert -0.07 < speed_err[0] < -0.06 and -0.09 < speed_err[1] < -0.075 and -0.26 < speed_err[2] < -0.24, speed_err
 
     res = eha("diagnose", "--fmu", preset_fmu("hst"), "--data", STEADY_HST, "--json")
     assert res.returncode == 0, res.stderr
     first = json.loads(res.stdout)
-    assert first["verdict"] in ("boost_relief.p_set", "makeup_2.p_crack"), first["verdict"]
+    level = {"boost_relief.p_set", "makeup_2.p_crack", "tank.p"}
+    assert first["candidates"][0]["name"] in level, [c["name"] for c in first["candidates"][:3]]
+    assert first["verdict"] == "none", first["verdict"]
     est = [c for c in first["candidates"] if c["name"] == "boost_relief.p_set"][0]
     p_set = list(est["estimate"].values())[0]
     res = eha("diagnose", "--fmu", preset_fmu("hst"), "--data", STEADY_HST, "--json", "--set", f"boost_relief.p_set={p_set}")
     assert res.returncode == 0, res.stderr
     second = json.loads(res.stdout)
+    names = [c["name"] for c in second["candidates"]]
+    assert names[0] in {"pump.D", "motor.D"}, names[:3]
     speed_losses = {"motor.torque_hydrodynamic", "motor.torque_viscous_mu"}
-    top = second["candidates"][0]["name"]
-    assert top in speed_losses or second["candidates"][1]["name"] in speed_losses, [c["name"] for c in second["candidates"][:3]]
+    assert min(names.index(n) for n in speed_losses) < names.index("pump_drain.K"), names
     assert second["verdict"] == "none"
 
 
