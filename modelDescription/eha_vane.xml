@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{ad3c6917-d0e8-f2bd-7d1a-9368cdf230bf}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump, balanced jack, accumulator, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{1ba4a25a-1b67-56b0-0f10-60d2ef48a4bc}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -59,8 +59,14 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
+    <Unit name="m3/(Pa.rad)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
+    </Unit>
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
     </Unit>
     <Unit name="m3/rev">
       <BaseUnit m="3" rad="-1" factor="0.15915494309189535"/>
@@ -90,6 +96,11 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump.leak_laminar" switch="pump.leak_laminar.enabled" magnitude="pump.leak_laminar.K" fit="pump.leak_laminar.K"/>
+        <Effect name="pump.leak_speed" switch="pump.leak_speed.enabled" magnitude="pump.leak_speed.C" fit="pump.leak_speed.C"/>
+        <Effect name="pump.torque_coulomb" switch="pump.torque_coulomb.enabled" magnitude="pump.torque_coulomb.T_c" fit="pump.torque_coulomb.T_c"/>
+        <Effect name="pump.torque_viscous" switch="pump.torque_viscous.enabled" magnitude="pump.torque_viscous.B" fit="pump.torque_viscous.B"/>
+        <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.K_m" fit="pump.torque_pressure.K_m"/>
+        <Effect name="pump.leak_motoring" switch="pump.leak_motoring.enabled" magnitude="pump.leak_motoring.K_m" fit="pump.leak_motoring.K_m"/>
         <Effect name="jack.friction_viscous" switch="jack.friction_viscous.enabled" magnitude="jack.friction_viscous.b" fit="jack.friction_viscous.b"/>
         <PlantParameter name="servo.J"/>
         <PlantParameter name="servo.B"/>
@@ -108,10 +119,7 @@
         <PlantParameter name="jack.mass"/>
         <PlantParameter name="jack.x0"/>
         <PlantParameter name="jack.d_rod_a"/>
-        <PlantParameter name="accumulator.V_gas"/>
-        <PlantParameter name="accumulator.p_pre"/>
-        <PlantParameter name="accumulator.n"/>
-        <PlantParameter name="accumulator.margin"/>
+        <PlantParameter name="tank.p"/>
         <PlantParameter name="check_A.p_crack"/>
         <PlantParameter name="check_A.gain"/>
         <PlantParameter name="check_B.p_crack"/>
@@ -202,211 +210,250 @@
     <ScalarVariable name="jack.P_loss" valueReference="25" description="power dissipated in jack" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="26" description="oil volume inside (accumulator)" causality="output" variability="continuous">
-      <Real unit="m3"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="27" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="28" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="tank.P_loss" valueReference="26" description="power dissipated in tank" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="29" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="27" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="30" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="28" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="31" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="29" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="32" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="30" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="33" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="31" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="34" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="32" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="35" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="33" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="36" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="34" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="37" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="35" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="38" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="36" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="39" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="37" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="40" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="38" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="41" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="39" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="42" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="40" description="energy the drives supplied while motoring" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="43" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="41" description="energy the drives took back while regenerating" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="44" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="42" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="45" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="43" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="46" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="44" description="energy dissipated in the components" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.J" valueReference="47" description="rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.J" valueReference="45" description="rotor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.002" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.B" valueReference="48" description="viscous loss of the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.B" valueReference="46" description="viscous loss of the rotor" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.T_max" valueReference="49" description="torque limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.T_max" valueReference="47" description="torque limit" causality="parameter" variability="fixed">
       <Real unit="N.m" start="30.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_x" valueReference="50" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_x" valueReference="48" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
       <Real unit="Pa/m" start="136000000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pp" valueReference="51" description="pressure loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_pp" valueReference="49" description="pressure loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="rad/(s.Pa)" start="0.000162" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_ip" valueReference="52" description="pressure loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_ip" valueReference="50" description="pressure loop integral gain" causality="parameter" variability="fixed">
       <Real unit="rad/(s2.Pa)" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pw" valueReference="53" description="speed loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_pw" valueReference="51" description="speed loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_iw" valueReference="54" description="speed loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.K_iw" valueReference="52" description="speed loop integral gain" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="18.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="55" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.D" valueReference="53" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="6e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="56" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="54" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="57" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="55" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="58" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="56" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_piston" valueReference="59" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.05" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_rod" valueReference="60" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.025" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.stroke" valueReference="61" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.V_a0" valueReference="62" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.V_b0" valueReference="63" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.mass" valueReference="64" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="500.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.x0" valueReference="65" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.k_stop" valueReference="66" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_stop" valueReference="67" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="100000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_rod_a" valueReference="68" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.025" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="69" description="switches on the term of jack: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_speed.enabled" valueReference="57" description="switches on the term of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.b" valueReference="70" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_speed.C" valueReference="58" description="leakage per pressure and shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(Pa.rad)" start="5e-15" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_speed.q" valueReference="59" description="speed-dependent leakage C |w| dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="60" description="switches on the term of pump: Coulomb friction torque T_c sign(w)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="61" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.05" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="62" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T" valueReference="63" description="Coulomb friction torque T_c sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="64" description="switches on the term of pump: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.B" valueReference="65" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0001" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T" valueReference="66" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="67" description="switches on the term of pump: pressure-proportional friction torque K_m |dp| sign(w)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.K_m" valueReference="68" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="1.9e-8" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="69" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.T" valueReference="70" description="pressure-proportional friction torque K_m |dp| sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="71" description="switches on the term of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="72" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1e-10" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="73" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.q" valueReference="74" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_piston" valueReference="75" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.05" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_rod" valueReference="76" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.025" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.stroke" valueReference="77" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.2" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.V_a0" valueReference="78" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0001" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.V_b0" valueReference="79" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0001" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.mass" valueReference="80" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="500.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.x0" valueReference="81" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.1" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.k_stop" valueReference="82" description="end-stop stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_stop" valueReference="83" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_rod_a" valueReference="84" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.025" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="85" description="switches on the term of jack: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_viscous.b" valueReference="86" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F" valueReference="71" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F" valueReference="87" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="72" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0005" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="73" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="300000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="74" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="75" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="76" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="77" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="78" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="79" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="80" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="20000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="81" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="82" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="20000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="83" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="84" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1500000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="85" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="86" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="87" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="88" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="88" description="oil density" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="89" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.gain" valueReference="90" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="91" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.gain" valueReference="92" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="93" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="20000000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.gain" valueReference="94" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="95" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="20000000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.gain" valueReference="96" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="97" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1500000000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.X0" valueReference="98" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.0" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.n_air" valueReference="99" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.p_ref" valueReference="100" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="101" description="oil density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="870.0" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="89" description="oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.temperature" valueReference="102" description="oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="90" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_1" valueReference="103" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="4.6e-5" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="91" description="temperature of nu_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_1" valueReference="104" description="temperature of nu_1" causality="parameter" variability="fixed">
       <Real unit="K" start="313.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="92" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.nu_2" valueReference="105" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
       <Real unit="m2/s" start="6.8e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="93" description="temperature of nu_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.T_2" valueReference="106" description="temperature of nu_2" causality="parameter" variability="fixed">
       <Real unit="K" start="373.15" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="94" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="107" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -455,10 +502,13 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="59"/>
-      <Unknown index="72"/>
+      <Unknown index="57"/>
+      <Unknown index="60"/>
+      <Unknown index="64"/>
+      <Unknown index="67"/>
+      <Unknown index="71"/>
+      <Unknown index="75"/>
+      <Unknown index="88"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -504,10 +554,13 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="59"/>
-      <Unknown index="72"/>
+      <Unknown index="57"/>
+      <Unknown index="60"/>
+      <Unknown index="64"/>
+      <Unknown index="67"/>
+      <Unknown index="71"/>
+      <Unknown index="75"/>
+      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

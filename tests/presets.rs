@@ -157,7 +157,18 @@ const BETA: f64 = 1.5e9;
 const MASS: f64 = 500.0;
 const B_VISC: f64 = 2000.0;
 const K_LEAK: f64 = 5e-13;
+/// The speed-dependent leakage C_w |w| dp (eq. 33), m3/(s Pa) per rad/s.
+const C_SPEED: f64 = 5e-15;
 const J_ROTOR: f64 = 2e-3;
+
+/// The vane pump with only its laminar leakage: the rig for the paper's lossless formulas.
+const VANE_LAMINAR_ONLY: [(&str, &str); 5] = [
+    ("C = 5e-15", "C = 5e-15\nenabled = false"),
+    ("T_c = 0.05", "T_c = 0.05\nenabled = false"),
+    ("B = 1e-4", "B = 1e-4\nenabled = false"),
+    ("K_m = 1.9e-8", "K_m = 1.9e-8\nenabled = false"),
+    ("K_m = 1e-10", "K_m = 1e-10\nenabled = false"),
+];
 
 fn vane_geometry() -> (f64, f64, f64) {
     let s = std::f64::consts::PI / 4.0 * (0.05f64.powi(2) - 0.025f64.powi(2));
@@ -202,14 +213,14 @@ fn eha_vane_hydraulic_natural_frequency_and_damping() {
 
 /// The shaft mode w_hm = sqrt(beta V0^2 / (V J)), V0 the displacement per radian, with the rod
 /// locked: (V/beta) dp_L/dt = V0 w - K p_L and J dw/dt = T - V0 p_L give
-/// zeta_hm = (K beta / V) / (2 w_hm) (no rotor loss).
+/// zeta_hm = (K beta / V) / (2 w_hm) (no rotor loss: the pump's friction, speed-dependent
+/// leakage and motoring bypass switched off, as the formula has none of them).
 #[test]
 fn eha_vane_shaft_mode_and_damping() {
     let (_, v, d) = vane_geometry();
-    let mut sim = load_edited(
-        "eha_vane",
-        &[("control = \"position\"", "control = \"torque\""), ("mass = 500.0", "mass = 1e12")],
-    );
+    let mut edits = vec![("control = \"position\"", "control = \"torque\""), ("mass = 500.0", "mass = 1e12")];
+    edits.extend(VANE_LAMINAR_ONLY);
+    let mut sim = load_edited("eha_vane", &edits);
     let t_step = 1.0;
     sim.set_input("servo", "torque_ref", t_step).unwrap();
     let w_hm = (BETA * d * d / (v * J_ROTOR)).sqrt();
@@ -225,8 +236,9 @@ fn eha_vane_shaft_mode_and_damping() {
 }
 
 /// The architectural model's steady gains: rod velocity per pump speed d / (S + K b / S) (the
-/// friction's load pressure b v / S leaks K b v / S), motor torque per load force d / S, and the
-/// leakage creep -K F / S^2 under a load with the shaft at rest.
+/// friction's load pressure b v / S leaks K b v / S, with K = C_l + C_w |w| at that speed),
+/// motor torque per load force d / S, and the leakage creep -K F / S^2 under a load with the
+/// shaft at rest (K = C_l there; the pump's friction vanishes at rest).
 #[test]
 fn eha_vane_steady_state_gains() {
     let (s, _, d) = vane_geometry();
@@ -239,7 +251,7 @@ fn eha_vane_steady_state_gains() {
     }
     let w = sim.output("servo", "speed").unwrap();
     let v = sim.output("jack", "v").unwrap();
-    let gain = d / (s + K_LEAK * B_VISC / s);
+    let gain = d / (s + (K_LEAK + C_SPEED * w.abs()) * B_VISC / s);
     println!("v/w: {} vs {gain}", v / w);
     assert!((v / w / gain - 1.0).abs() < 1e-3, "v/w {} vs {gain}", v / w);
 
@@ -259,18 +271,32 @@ fn eha_vane_steady_state_gains() {
 }
 
 /// With control = position the cascade settles the rod on its set point (no load, so no
-/// steady position error) without overshooting by more than the designed zeta 0.7 allows.
+/// steady position error). A 4-quadrant pump overshoots by no more than the designed zeta 0.7
+/// allows; the paper's two-quadrant pump cannot brake the jack as a motor (it bypasses), so it
+/// overshoots more, though within 10 % of the step.
 #[test]
 fn eha_vane_position_control_settles() {
-    let mut sim = load("eha_vane");
-    sim.set_input("servo", "x_ref", 0.11).unwrap();
-    let (_, x) = record(&mut sim, "jack", "x", 2.0, 1e-3);
-    let peak = x.iter().cloned().fold(f64::MIN, f64::max);
-    let last = *x.last().unwrap();
-    println!("position step 10 mm: final {last}, peak overshoot {:.2} %", (peak - 0.11) / 0.01 * 100.0);
-    assert!((last - 0.11).abs() < 1e-5, "final {last}");
+    let step = |edits: &[(&str, &str)]| {
+        let mut sim = load_edited("eha_vane", edits);
+        sim.set_input("servo", "x_ref", 0.11).unwrap();
+        let (_, x) = record(&mut sim, "jack", "x", 2.0, 1e-3);
+        let peak = x.iter().cloned().fold(f64::MIN, f64::max);
+        (peak - 0.11, *x.last().unwrap())
+    };
+    let (two, last) = step(&[]);
+    let (four, last_four) = step(&[(
+        "[components.pump.terms.leak_motoring]\n",
+        "[components.pump.terms.leak_motoring]\nenabled = false\n",
+    )]);
+    println!(
+        "position step 10 mm: final {last}, peak overshoot {:.2} % (two-quadrant), {:.2} % (4-quadrant)",
+        two / 0.01 * 100.0,
+        four / 0.01 * 100.0
+    );
+    assert!((last - 0.11).abs() < 1e-5 && (last_four - 0.11).abs() < 1e-5, "final {last}, {last_four}");
     // zeta 0.7: overshoot exp(-pi zeta / sqrt(1 - zeta^2)) = 4.6 %.
-    assert!(peak - 0.11 < 0.1 * 0.01, "overshoot {}", peak - 0.11);
+    assert!(four < 0.046 * 0.01, "overshoot {four}");
+    assert!(two > four && two < 0.1 * 0.01, "overshoot {two}");
 }
 
 /// The thesis on direct driven hydraulics: Nykanen's bulk modulus with X0 = 0.045 is about

@@ -23,6 +23,17 @@ pub fn leak_speed(c: f64, w: f64, dp: f64) -> f64 {
     c * w.abs() * dp
 }
 
+/// A unit that pumps in two quadrants only (the vane-pump EHA's): where the pressure would drive
+/// it as a motor (w dp < 0, dp = p_delivery - p_suction) the vanes, held out by nothing but the
+/// rotation and the delivery pressure, lift off the ring and the unit is an open bypass,
+/// k_m dp from the high port to the low one. The bypass opens over the motoring speed w_c with a
+/// smooth step (zero and flat at standstill and in the pumping quadrants, full from w_c on), so
+/// the unit still seals a load it holds at rest.
+pub fn leak_motoring(k_m: f64, dp: f64, w: f64, w_c: f64) -> f64 {
+    let m = (-w * dp.signum() / w_c).clamp(0.0, 1.0);
+    k_m * dp * m * m * (3.0 - 2.0 * m)
+}
+
 /// The leakage regression of the thesis on direct driven hydraulics:
 /// q = alpha0 + beta1 dp + beta2 sqrt(dp) + beta3 ln(T), clipped at 0.
 /// T is the absolute temperature in kelvin, so that ln(T) exists at every physical temperature;
@@ -164,6 +175,21 @@ mod tests {
         let cold = LeakageRegression { beta3: 1e-6, ..r };
         assert_eq!(cold.magnitude(1e4, 273.15), 0.0);
         assert_eq!(r.flow(0.0, 323.15, 1e3), 0.0);
+    }
+
+    #[test]
+    fn motoring_bypass_opens_only_in_the_motoring_quadrants() {
+        let (k, w_c) = (1e-10, 2.0);
+        // Pumping (w and dp of one sign), at rest, or without pressure: sealed.
+        for (dp, w) in [(1e6, 50.0), (-1e6, -50.0), (1e6, 0.0), (-1e6, 0.0), (0.0, -50.0)] {
+            assert_eq!(leak_motoring(k, dp, w, w_c), 0.0, "dp {dp}, w {w}");
+        }
+        // Motoring beyond w_c: the full bypass k dp, from the high port to the low one.
+        assert_eq!(leak_motoring(k, 1e6, -3.0, w_c), 1e-4);
+        assert_eq!(leak_motoring(k, -1e6, 3.0, w_c), -1e-4);
+        // Half-way (w = -w_c / 2): the smooth step's 1/2; odd in (dp, w) together.
+        assert!((leak_motoring(k, 1e6, -1.0, w_c) - 0.5e-4).abs() < 1e-18);
+        assert_eq!(leak_motoring(k, -1e6, 1.0, w_c), -leak_motoring(k, 1e6, -1.0, w_c));
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use crate::meta::params::{Bound, Fit, ParamSpec};
 use crate::physics::friction::smooth_sign;
-use crate::physics::pump_losses::LeakageRegression;
+use crate::physics::pump_losses::{self, LeakageRegression};
 
 /// Where a term acts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -102,6 +102,12 @@ fn pressure_friction(p: &[f64], at: &TermPoint) -> f64 {
 
 fn hydrodynamic(p: &[f64], at: &TermPoint) -> f64 {
     p[0] * at.w * at.w.abs()
+}
+
+// The vane-pump EHA's laws (issue 13) that no other term gives.
+
+fn motoring_bypass(p: &[f64], at: &TermPoint) -> f64 {
+    pump_losses::leak_motoring(p[0], at.dp, at.w, p[1])
 }
 
 /// The terms of pumps and motors (torques in N m, speeds in rad/s).
@@ -212,6 +218,18 @@ pub const ROTARY: &[TermDecl] = &[
         params: &[magnitude("K_h", "N.m.s2/rad2", "torque per speed squared")],
         unit: "N.m",
         law: hydrodynamic,
+    },
+    // Issue 13's block.
+    TermDecl {
+        name: "leak_motoring",
+        description: "two-quadrant pumping: where the pressure would drive the unit as a motor (w dp < 0) it bypasses K_m dp, opening over the motoring speed w_c",
+        kind: TermKind::Leakage,
+        params: &[
+            magnitude("K_m", "m3/(s.Pa)", "bypass coefficient of the unit driven as a motor"),
+            smoothing("w_c", "rad/s", 2.0, "motoring speed over which the bypass opens"),
+        ],
+        unit: "m3/s",
+        law: motoring_bypass,
     },
 ];
 
