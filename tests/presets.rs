@@ -18,38 +18,47 @@ fn run(sim: &mut Simulation, t: f64, h: f64) {
     }
 }
 
-/// The thesis's measured steady points: pump displacement 100 / 50 / 25 % at 1500 rpm give
-/// P1 19.72 / 19.4 / 18.98 bar, P2 8.67 / 8.6 / 8.5 bar, motor speed 1454 / 665.1 / 314 rpm.
-/// The preset carries the thesis's constant-loss motor (T_s only), so its pressure drop is the
-/// same at every speed, T_s 2 pi / D, while the measured one rises with speed: the misfit
-/// `eha diagnose` is shown in README.md. The leakage was set by hand at the 100 % point.
+/// The thesis's model against its measured steady points: pump displacement 100 / 50 / 25 % at
+/// 1500 rpm give P1 19.72 / 19.4 / 18.98 bar, P2 8.67 / 8.6 / 8.5 bar, motor speed 1454 / 665.1 /
+/// 314 rpm. The preset carries the thesis's constant-loss motor (T_loss 1.691 N m only), so its
+/// pressure drop is T_loss 2 pi / D = 10.07 bar at every speed, and its leakage K_P + K_M
+/// (0.0889 + 0.0555 l/(min bar)) takes (K_P + K_M) dp from the pump's flow: the motor turns at
+/// (eps D n_p - (K_P + K_M) dp) / D, 137.9 rpm short of the ideal at every displacement. Measured,
+/// the shortfall is 46 / 84.9 / 61 rpm and the drop rises with speed: the model as the thesis
+/// publishes it misses both (printed; see docs/validation.md).
 #[test]
 fn hst_steady_points() {
     let points = [(1.0, 19.72, 8.67, 1454.0), (0.5, 19.4, 8.6, 665.1), (0.25, 18.98, 8.5, 314.0)];
-    let dp_constant_loss = 1.81 * 2.0 * std::f64::consts::PI / 10.55e-6 / 1e5;
+    let (d, t_loss) = (10.55e-6, 1.691);
+    let k = (0.0889 + 0.0555) * 1e-3 / 60.0 / 1e5;
+    let dp_constant_loss = t_loss * 2.0 * std::f64::consts::PI / d;
     for (eps, p1, p2, n) in points {
         let mut sim = load("hst");
         sim.set_input("drive", "speed", 1500.0 * std::f64::consts::PI / 30.0).unwrap();
         sim.set_input("pump", "fraction", eps).unwrap();
-        run(&mut sim, 8.0, 0.01);
+        // The flywheel settles with K J (2 pi / D)^2 = 1.39 s: 20 s are 14 time constants.
+        run(&mut sim, 20.0, 0.01);
         let w = sim.output("motor", "speed").unwrap() * 30.0 / std::f64::consts::PI;
         let sp1 = sim.output("P1", "p").unwrap() / 1e5 - 1.0;
         let sp2 = sim.output("P2", "p").unwrap() / 1e5 - 1.0;
+        let model = (eps * d * 1500.0 - k * dp_constant_loss * 60.0) / d;
         println!(
-            "eps {eps}: motor {w:.1} rpm (measured {n}, {:+.1} %), P1 {sp1:.2} bar ({p1}), P2 {sp2:.2} bar ({p2}), dp {:.2} bar (measured {:.2})",
+            "eps {eps}: motor {w:.1} rpm (measured {n}, {:+.1} %; flow balance {model:.1}), P1 {sp1:.2} bar ({p1}, {:+.2}), P2 {sp2:.2} bar ({p2}, {:+.2}), dp {:.2} bar (measured {:.2})",
             (w / n - 1.0) * 100.0,
+            sp1 - p1,
+            sp2 - p2,
             sp1 - sp2,
             p1 - p2
         );
-        // The motor's steady torque balance D dp / (2 pi) = T_s (the flywheel carries no load).
+        // The motor's steady torque balance D dp / (2 pi) = T_loss (the flywheel carries no load).
         assert!(
-            ((sp1 - sp2) / dp_constant_loss - 1.0).abs() < 0.01,
+            ((sp1 - sp2) * 1e5 / dp_constant_loss - 1.0).abs() < 0.01,
             "dp {} vs {dp_constant_loss}",
             sp1 - sp2
         );
-        if eps == 1.0 {
-            assert!((w / n - 1.0).abs() < 0.01, "motor speed {w} rpm at full displacement");
-        }
+        // The loop's flow balance: no oil leaves it, so the motor takes the pump's flow less
+        // the two units' leakage.
+        assert!((w / model - 1.0).abs() < 0.005, "motor speed {w} rpm vs {model}");
     }
 }
 
@@ -105,7 +114,18 @@ const BETA: f64 = 1.5e9;
 const MASS: f64 = 500.0;
 const B_VISC: f64 = 2000.0;
 const K_LEAK: f64 = 5e-13;
+/// The speed-dependent leakage C_w |w| dp (eq. 33), m3/(s Pa) per rad/s.
+const C_SPEED: f64 = 5e-15;
 const J_ROTOR: f64 = 2e-3;
+
+/// The vane pump with only its laminar leakage: the rig for the paper's lossless formulas.
+const VANE_LAMINAR_ONLY: [(&str, &str); 5] = [
+    ("C = 5e-15", "C = 5e-15\nenabled = false"),
+    ("T_c = 0.05", "T_c = 0.05\nenabled = false"),
+    ("B = 1e-4", "B = 1e-4\nenabled = false"),
+    ("K_m = 1.9e-8", "K_m = 1.9e-8\nenabled = false"),
+    ("K_m = 1e-10", "K_m = 1e-10\nenabled = false"),
+];
 
 fn vane_geometry() -> (f64, f64, f64) {
     let s = std::f64::consts::PI / 4.0 * (0.05f64.powi(2) - 0.025f64.powi(2));
@@ -150,14 +170,14 @@ fn eha_vane_hydraulic_natural_frequency_and_damping() {
 
 /// The shaft mode w_hm = sqrt(beta V0^2 / (V J)), V0 the displacement per radian, with the rod
 /// locked: (V/beta) dp_L/dt = V0 w - K p_L and J dw/dt = T - V0 p_L give
-/// zeta_hm = (K beta / V) / (2 w_hm) (no rotor loss).
+/// zeta_hm = (K beta / V) / (2 w_hm) (no rotor loss: the pump's friction, speed-dependent
+/// leakage and motoring bypass switched off, as the formula has none of them).
 #[test]
 fn eha_vane_shaft_mode_and_damping() {
     let (_, v, d) = vane_geometry();
-    let mut sim = load_edited(
-        "eha_vane",
-        &[("control = \"position\"", "control = \"torque\""), ("mass = 500.0", "mass = 1e12")],
-    );
+    let mut edits = vec![("control = \"position\"", "control = \"torque\""), ("mass = 500.0", "mass = 1e12")];
+    edits.extend(VANE_LAMINAR_ONLY);
+    let mut sim = load_edited("eha_vane", &edits);
     let t_step = 1.0;
     sim.set_input("servo", "torque_ref", t_step).unwrap();
     let w_hm = (BETA * d * d / (v * J_ROTOR)).sqrt();
@@ -173,8 +193,9 @@ fn eha_vane_shaft_mode_and_damping() {
 }
 
 /// The architectural model's steady gains: rod velocity per pump speed d / (S + K b / S) (the
-/// friction's load pressure b v / S leaks K b v / S), motor torque per load force d / S, and the
-/// leakage creep -K F / S^2 under a load with the shaft at rest.
+/// friction's load pressure b v / S leaks K b v / S, with K = C_l + C_w |w| at that speed),
+/// motor torque per load force d / S, and the leakage creep -K F / S^2 under a load with the
+/// shaft at rest (K = C_l there; the pump's friction vanishes at rest).
 #[test]
 fn eha_vane_steady_state_gains() {
     let (s, _, d) = vane_geometry();
@@ -187,7 +208,7 @@ fn eha_vane_steady_state_gains() {
     }
     let w = sim.output("servo", "speed").unwrap();
     let v = sim.output("jack", "v").unwrap();
-    let gain = d / (s + K_LEAK * B_VISC / s);
+    let gain = d / (s + (K_LEAK + C_SPEED * w.abs()) * B_VISC / s);
     println!("v/w: {} vs {gain}", v / w);
     assert!((v / w / gain - 1.0).abs() < 1e-3, "v/w {} vs {gain}", v / w);
 
@@ -207,18 +228,32 @@ fn eha_vane_steady_state_gains() {
 }
 
 /// With control = position the cascade settles the rod on its set point (no load, so no
-/// steady position error) without overshooting by more than the designed zeta 0.7 allows.
+/// steady position error). A 4-quadrant pump overshoots by no more than the designed zeta 0.7
+/// allows; the paper's two-quadrant pump cannot brake the jack as a motor (it bypasses), so it
+/// overshoots more, though within 10 % of the step.
 #[test]
 fn eha_vane_position_control_settles() {
-    let mut sim = load("eha_vane");
-    sim.set_input("servo", "x_ref", 0.11).unwrap();
-    let (_, x) = record(&mut sim, "jack", "x", 2.0, 1e-3);
-    let peak = x.iter().cloned().fold(f64::MIN, f64::max);
-    let last = *x.last().unwrap();
-    println!("position step 10 mm: final {last}, peak overshoot {:.2} %", (peak - 0.11) / 0.01 * 100.0);
-    assert!((last - 0.11).abs() < 1e-5, "final {last}");
+    let step = |edits: &[(&str, &str)]| {
+        let mut sim = load_edited("eha_vane", edits);
+        sim.set_input("servo", "x_ref", 0.11).unwrap();
+        let (_, x) = record(&mut sim, "jack", "x", 2.0, 1e-3);
+        let peak = x.iter().cloned().fold(f64::MIN, f64::max);
+        (peak - 0.11, *x.last().unwrap())
+    };
+    let (two, last) = step(&[]);
+    let (four, last_four) = step(&[(
+        "[components.pump.terms.leak_motoring]\n",
+        "[components.pump.terms.leak_motoring]\nenabled = false\n",
+    )]);
+    println!(
+        "position step 10 mm: final {last}, peak overshoot {:.2} % (two-quadrant), {:.2} % (4-quadrant)",
+        two / 0.01 * 100.0,
+        four / 0.01 * 100.0
+    );
+    assert!((last - 0.11).abs() < 1e-5 && (last_four - 0.11).abs() < 1e-5, "final {last}, {last_four}");
     // zeta 0.7: overshoot exp(-pi zeta / sqrt(1 - zeta^2)) = 4.6 %.
-    assert!(peak - 0.11 < 0.1 * 0.01, "overshoot {}", peak - 0.11);
+    assert!(four < 0.046 * 0.01, "overshoot {four}");
+    assert!(two > four && two < 0.1 * 0.01, "overshoot {two}");
 }
 
 /// The thesis on direct driven hydraulics: Nykanen's bulk modulus with X0 = 0.045 is about
@@ -233,8 +268,11 @@ fn ddh_nykanen_bulk_modulus() {
     }
 }
 
-/// The thesis's steady LuGre friction, 2150 N at 0.05 m/s, from the preset's friction law; and
-/// the simulated bristle state reaches that steady curve while the rod slides.
+/// The thesis's LuGre parameters (Table 3.2): their steady curve F_c + (F_s - F_c)
+/// exp(-(v/v_s)^2) + sigma2 v gives its 2150 N at 0.05 m/s (2147.4 N: 2150 to the thesis's three
+/// figures), the breakaway F_s = 300 N at rest, 499.6 N at 0.01 m/s, 1447.0 N at 0.033 m/s and
+/// 4207.1 N at 0.1 m/s (issue 13's table); and the simulated bristle state reaches that curve
+/// while the rod slides.
 #[test]
 fn ddh_lugre_steady_friction() {
     use eha::physics::lugre::LuGre;
@@ -243,10 +281,18 @@ fn ddh_lugre_steady_friction() {
     let p = &c.params;
     let l = LuGre { sigma0: p[0], sigma1: p[1], sigma2: p[2], f_c: p[3], f_s: p[4], v_s: p[5] };
     let f = l.steady_state_force(0.05);
-    assert!((f / 2150.0 - 1.0).abs() < 1e-3, "{f}");
-    // Lift at constant pump speed: once steady the friction output sits on the steady curve.
+    println!("steady LuGre at 0.05 m/s: {f:.1} N (thesis 2150 N)");
+    assert!((f - 2150.0).abs() < 5.0, "{f}");
+    // The breakaway force is the Stribeck curve at rest.
+    assert_eq!(l.g(0.0), 300.0);
+    for (v, expected) in [(0.01, 499.56), (0.033, 1447.0), (0.1, 4207.11)] {
+        let f = l.steady_state_force(v);
+        assert!((f - expected).abs() < 0.05, "{v} m/s: {f}");
+    }
+    // Lift at constant motor speed (58 rad/s: 38.7 rad/s at the pumps): once steady the friction
+    // output sits on the steady curve.
     let mut sim = load("ddh");
-    sim.set_input("drive", "speed", 25.0).unwrap();
+    sim.set_input("drive", "speed", 58.0).unwrap();
     for _ in 0..150 {
         sim.step(0.01).unwrap();
     }
@@ -256,16 +302,68 @@ fn ddh_lugre_steady_friction() {
     assert!(v > 0.03 && (fr / l.steady_state_force(v) - 1.0).abs() < 1e-3);
 }
 
-/// The leakage regression at the thesis's point: pump A, 20 C, 100 bar: 0.47 l/min.
+/// The leakage regression of Table 3.4 at the thesis's point, 20 C and 100 bar: pump A 0.47 l/min
+/// (its own coefficients: 0.4724), pump B 0.62 l/min (A's shape scaled to B's published value).
 #[test]
 fn ddh_leakage_regression_point() {
     let mut sim = load("ddh");
     sim.network.fluid.params[eha::engine::fluid::TEMPERATURE] = 293.15;
-    let c = sim.network.components.iter().find(|c| c.name == "pump_A").unwrap();
-    let law = c.terms[0].effect().law;
-    let at = eha::physics::effects::Point { dp: 100e5, w: 100.0, temperature: 293.15, ..Default::default() };
-    let q = law(&c.terms[0].values, &at) * 60e3;
-    assert!((q / 0.47 - 1.0).abs() < 1e-3, "{q} l/min");
+    for (pump, published, tolerance) in [("pump_A", 0.47, 0.005), ("pump_B", 0.62, 1e-4)] {
+        let c = sim.network.components.iter().find(|c| c.name == pump).unwrap();
+        let law = c.terms[0].effect().law;
+        let at =
+            eha::physics::effects::Point { dp: 100e5, w: 100.0, temperature: 293.15, ..Default::default() };
+        let q = law(&c.terms[0].values, &at) * 60e3;
+        println!("{pump}: {q:.4} l/min at 100 bar, 20 C (thesis {published})");
+        assert!((q - published).abs() < tolerance, "{pump}: {q} l/min");
+    }
+}
+
+/// The thesis: "250 rpm corresponds to 0.033 m/s". With the pumps at 250 rpm (the motor at 375
+/// rpm through the 1.5:1 reduction) the rod lifts at D_A n / A_A less pump A's leakage at the
+/// lifting pressure: 22.8 cm3 * 250 / 60 s = 9.5e-5 m3/s over 28.27 cm2 is 0.0336 m/s without
+/// leakage; the regression takes it to 0.033 (two figures, as the thesis).
+#[test]
+fn ddh_250_rpm_lift_at_0_033_m_s() {
+    let mut sim = load("ddh");
+    sim.set_input("drive", "speed", 375.0 * std::f64::consts::PI / 30.0).unwrap();
+    run(&mut sim, 1.5, 0.01);
+    let v = sim.output("cylinder", "v").unwrap();
+    let q_leak = sim.output("pump_A", "q_leak").unwrap();
+    let a_a = std::f64::consts::PI / 4.0 * 0.06f64.powi(2);
+    println!(
+        "pumps at 250 rpm: rod {v:.5} m/s, p_A {:.1} bar, pump A leaks {:.3} l/min",
+        sim.output("A", "p").unwrap() / 1e5 - 1.0,
+        q_leak * 60e3
+    );
+    assert!((v - (22.8e-6 * 250.0 / 60.0 - q_leak) / a_a).abs() < 2e-5, "{v}");
+    assert!((v - 0.033).abs() < 5e-4, "{v}");
+}
+
+/// The boom of Table C.1 as the rod sees it, computed here from the table alone: the cylinder's
+/// moment arm from the pivots (law of cosines), the gravity moment of the links 17.06 kg at
+/// 0.394 m and 29.65 kg at 1.110 m and of chain, holder and the 50 kg payload (58.32 kg) at
+/// 1.72 m, and the inertia J 66.72 kg m2 plus the payload's 50 * 1.72^2.
+#[test]
+fn ddh_boom_is_table_c1() {
+    let sim = load("ddh");
+    let (r_l, r_u, beta0) = (0.983f64, 0.637f64, 80f64.to_radians());
+    let theta = sim.output("boom", "theta").unwrap();
+    let phi = beta0 + theta;
+    let length = (r_l * r_l + r_u * r_u - 2.0 * r_l * r_u * phi.cos()).sqrt();
+    let length0 = (r_l * r_l + r_u * r_u - 2.0 * r_l * r_u * beta0.cos()).sqrt();
+    // x = 0 with the boom horizontal.
+    assert!((length - length0 - 0.10).abs() < 1e-6, "{length} {length0}");
+    let arm = r_l * r_u * phi.sin() / length;
+    let g = 9.80665;
+    let moment = g * (17.06 * 0.394 + 29.65 * 1.110 + 58.32 * 1.72) * theta.cos();
+    let f = sim.output("boom", "F_gravity").unwrap();
+    assert!((f / (moment / arm) - 1.0).abs() < 1e-6, "{f} vs {}", moment / arm);
+    let rod = sim.network.bodies.iter().position(|b| b.name == "rod").unwrap();
+    let mass = sim.evaluation().inertia[rod];
+    let expected = 10.0 + (66.72 + 50.0 * 1.72f64.powi(2)) / (arm * arm);
+    println!("ddh boom at {:.2} deg: {f:.1} N on the rod, {mass:.1} kg reflected", theta.to_degrees());
+    assert!((mass / expected - 1.0).abs() < 1e-6, "{mass} vs {expected}");
 }
 
 /// Pump B is too small for the rod side (14.4/22.8 = 0.63 < 0.75): lifting with the accumulator
@@ -275,7 +373,8 @@ fn ddh_accumulator_absorbs_the_sizing_error() {
     let lift = |open: f64| {
         let mut sim = load("ddh");
         sim.set_input("acc_valve", "command", open).unwrap();
-        sim.set_input("drive", "speed", 25.0).unwrap();
+        // 56.25 rad/s at the motor, 37.5 rad/s at the pumps: about 0.048 m/s.
+        sim.set_input("drive", "speed", 56.25).unwrap();
         let mut p_max = 0.0f64;
         for _ in 0..200 {
             sim.step(0.01).unwrap();
@@ -295,16 +394,18 @@ fn ddh_accumulator_absorbs_the_sizing_error() {
     assert!(off > 3.0 * 11e5, "{off}");
 }
 
-/// The crane boom variant holds its boom at rest in the description's initial state and lifts
-/// it when the pumps turn.
+/// The crane boom variant starts at the paper's initial angle (the payload's line at 0.1775 rad),
+/// holds its boom at rest in the description's initial state and lifts it when the pumps turn.
 #[test]
 fn eha_crane_boom_holds_and_lifts() {
     let mut sim = load("eha_crane_boom");
+    let theta0 = sim.output("boom", "theta").unwrap();
+    assert!((theta0 - 0.1775).abs() < 1e-6, "{theta0}");
     for _ in 0..100 {
         sim.step(0.01).unwrap();
     }
     let x_rest = sim.output("cylinder", "x").unwrap();
-    assert!((x_rest - 0.1).abs() < 1e-3, "the boom sags to {x_rest}");
+    assert!((x_rest - 0.0995).abs() < 1e-3, "the boom sags to {x_rest}");
     sim.set_input("drive", "speed", 100.0).unwrap();
     for _ in 0..200 {
         sim.step(0.01).unwrap();
@@ -328,11 +429,13 @@ fn energy_balance_closes_over_a_lift_and_lower_cycle() {
     use eha::engine::energy::EnergyOutput;
     let mut sim = load("eha_crane_boom");
     let g = 9.80665;
-    let beta = 0.8e9;
+    let beta = 1.0 / (1.0 / 7e8 + 1.0 / 1.4e9);
     let (v_gas, p_pre, n) = (0.7e-3, 4e5, 1.4);
+    // The paper's masses: (kg, m, rad from the boom axis).
+    let masses = [(25.11, 0.693, -0.0606), (21.40, 0.977, -0.0203), (40.0, 1.674, 0.0)];
     let stored = |sim: &Simulation| {
         let theta = sim.output("boom", "theta").unwrap();
-        let height = (60.0 * 0.9 + 100.0 * 1.8) * g * theta.sin();
+        let height: f64 = masses.iter().map(|(m, r, d)| m * g * r * (theta + d).sin()).sum();
         let v = sim.output("cylinder", "v").unwrap();
         let e = sim.evaluation();
         let kinetic = 0.5 * e.inertia[1] * v * v;
@@ -413,6 +516,49 @@ fn loader_lift_load_holding() {
     assert!(rest.abs() < 1e-4, "still moving at {rest} m/s");
 }
 
+/// The wheel-loader drive's speed command in position control. Eq. 3.18: while the load-holding
+/// valves are closed (no command, position error within their 1 mm) the speed set point is 0;
+/// once the error opens them it is the position loop's rod velocity K_p e (the pressure filter
+/// starts at rest, no feedforward) times the speed gain of eq. 3.19: 2 pi A_a / D while the load
+/// pushes the rod in (dp_L > 0), 2 pi A_b / D when it pulls (dp_L <= 0).
+#[test]
+fn loader_lift_speed_command_follows_the_valves_and_the_load_side() {
+    use std::f64::consts::PI;
+    let (a_a, a_b, d, k_p) = (100.5e-4, 68.7e-4, 50.7e-6, 2.0);
+    let set = |sim: &mut Simulation, error: f64| {
+        sim.set_input("drive", "x_ref", 0.2 + error).unwrap();
+        sim.output("drive", "speed_set").unwrap()
+    };
+    let mut sim = load("loader_lift");
+    assert_eq!(set(&mut sim, 0.5e-3), 0.0);
+    let pushing = set(&mut sim, 5e-3);
+    // To 1e-6 rad/s: the filter's preset p_load0 is rounded to 0.1 Pa, and K_pf 2 pi A_a / D *
+    // 0.1 Pa is 1.9e-7 rad/s.
+    assert!((pushing - 2.0 * PI * a_a * k_p * 5e-3 / d).abs() < 1e-6, "{pushing}");
+    // Commanded open, the valves are open within the 1 mm too.
+    sim.set_input("drive", "lhv_command", 1.0).unwrap();
+    let commanded = set(&mut sim, 0.5e-3);
+    assert!((commanded - 2.0 * PI * a_a * k_p * 0.5e-3 / d).abs() < 1e-6, "{commanded}");
+    // A pulling load: the rod side carries it, 80 bar in B against 15 in A, so
+    // dp_L = 14 bar - 79 bar * A_b / A_a < 0 (the filter preset to it).
+    let p_load = 14e5 - 79e5 * a_b / a_a;
+    let pulling = [
+        ("p_load0 = 4975124.4", format!("p_load0 = {p_load}")),
+        ("load_force = 50e3", "load_force = -50e3".to_string()),
+        ("p0 = 6032139.3", "p0 = 15e5".to_string()),
+        (
+            "name = \"B\"\nports = [\"cylinder.b\", \"lhv_B.a\", \"drive.b\"]\np0 = 15e5",
+            "name = \"B\"\nports = [\"cylinder.b\", \"lhv_B.a\", \"drive.b\"]\np0 = 80e5".to_string(),
+        ),
+    ];
+    let edits: Vec<(&str, &str)> = pulling.iter().map(|(a, b)| (*a, b.as_str())).collect();
+    let mut sim = load_edited("loader_lift", &edits);
+    assert_eq!(set(&mut sim, -0.5e-3), 0.0);
+    let lowered = set(&mut sim, -5e-3);
+    println!("speed set points: pushing {pushing:.3} rad/s, pulling {lowered:.3} rad/s for 5 mm");
+    assert!((lowered + 2.0 * PI * a_b * k_p * 5e-3 / d).abs() < 1e-6, "{lowered}");
+}
+
 /// The lift through a lift-and-lower cycle (a 0.1 m/s ramp with velocity feedforward, 0.3 m up
 /// and down): the position loop follows, and the energy balance closes: what the DC link
 /// supplied equals what the load took plus the losses plus what is stored, the latter computed
@@ -447,6 +593,8 @@ fn loader_lift_cycle_and_energy() {
     for c in ["lhv_A", "lhv_B"] {
         sim.set_input(c, "command", 1.0).unwrap();
     }
+    // The drive knows the valves are open (eq. 3.18 zeroes its speed command while they are not).
+    sim.set_input("drive", "lhv_command", 1.0).unwrap();
     let h = 0.005;
     let mut x_ref = 0.2;
     let mut worst = 0.0f64;
@@ -483,7 +631,11 @@ fn loader_lift_cycle_and_energy() {
     }
     println!("mid-lift power chain: {chain:?}; accumulator at {pg_acc:.0} Pa gauge");
     // Every stage of the drive loses (the pump's leakage is off in this preset: shaft = hydraulic).
-    assert!(chain[0].1 > chain[1].1 && chain[1].1 > chain[2].1 && chain[2].1 >= chain[3].1, "{chain:?}");
+    // (shaft and hydraulic power are the same sum to rounding.)
+    assert!(
+        chain[0].1 > chain[1].1 && chain[1].1 > chain[2].1 && chain[2].1 >= chain[3].1 - 1e-12 * chain[2].1,
+        "{chain:?}"
+    );
     // The accumulator gives the area difference's oil, (A_a - A_b) v, at its pressure: the cylinder
     // gets more than the pump gives, by that less the losses in the valves on the way.
     let from_acc = pg_acc * (100.5e-4 - 68.7e-4) * 0.1;

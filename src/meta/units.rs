@@ -78,7 +78,9 @@ pub const LIMITS: &[(&str, f64)] = &[
     ("m2", 10.0),
     ("m3", 10.0),
     ("m3/s", 10.0),
-    ("kg", 1e6),
+    // Any machine's moving mass is below 1e6 kg; the margin lets a test rig lock a rod with a
+    // mass far beyond what its pressures can move.
+    ("kg", 1e12),
     ("kg.m2", 1e4),
     ("N", 1e8),
     ("N/m", 1e12),

@@ -7,7 +7,7 @@
 //! Adding an effect is one law (a function of the `Point` it sees) and one entry in `LIBRARY`.
 
 use super::friction::{smooth_sign, stribeck};
-use super::pump_losses::{leak_turbulent, LeakageRegression};
+use super::pump_losses::{leak_motoring, leak_turbulent, LeakageRegression};
 use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Atmospheric pressure, Pa: where oil lost to the outside ends up.
@@ -151,6 +151,10 @@ fn rod_seal(p: &[f64], at: &Point) -> f64 {
     p[0] * (at.p_b - P_ATM)
 }
 
+fn motoring_bypass(p: &[f64], at: &Point) -> f64 {
+    leak_motoring(p[0], at.dp, at.w, p[1])
+}
+
 fn viscous(p: &[f64], at: &Point) -> f64 {
     p[0] * at.w
 }
@@ -254,6 +258,22 @@ pub static LEAK_REGRESSION: Effect = Effect {
     output: "q",
     viscous: Viscous::No,
     law: regression,
+};
+
+/// The vane-pump EHA's two-quadrant pumping (issue 13).
+pub static LEAK_MOTORING: Effect = Effect {
+    name: "leak_motoring",
+    description: "two-quadrant pumping: where the pressure would drive the unit as a motor (w dp < 0) it bypasses K_m dp, opening over the motoring speed w_c",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak],
+    params: &[
+        magnitude("K_m", "m3/(s.Pa)", 0.0, "bypass coefficient of the unit driven as a motor"),
+        smoothing("w_c", "rad/s", 2.0, "motoring speed over which the bypass opens"),
+    ],
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: motoring_bypass,
 };
 
 pub static TORQUE_VISCOUS: Effect = Effect {
@@ -444,6 +464,7 @@ pub static LIBRARY: &[&Effect] = &[
     &LEAK_TURBULENT,
     &LEAK_SPEED,
     &LEAK_REGRESSION,
+    &LEAK_MOTORING,
     &TORQUE_VISCOUS,
     &TORQUE_VISCOUS_MU,
     &TORQUE_COULOMB,
