@@ -1,15 +1,24 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{7ab298ba-688b-8e07-2652-54820ff2afb9}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{270b184e-4f6e-7a04-449e-ff62fc54cbbc}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="K/J">
+      <BaseUnit kg="-1" m="-2" s="2" K="1"/>
+    </Unit>
+    <Unit name="K/W">
+      <BaseUnit kg="-1" m="-2" s="3" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -84,6 +93,8 @@
       <Annotations>
         <Effect name="pump_A.leak_regression" switch="pump_A.leak_regression.enabled" magnitude="pump_A.leak_regression.alpha0" fit="pump_A.leak_regression.alpha0 pump_A.leak_regression.beta1 pump_A.leak_regression.beta2 pump_A.leak_regression.beta3"/>
         <Effect name="pump_B.leak_regression" switch="pump_B.leak_regression.enabled" magnitude="pump_B.leak_regression.alpha0" fit="pump_B.leak_regression.alpha0 pump_B.leak_regression.beta1 pump_B.leak_regression.beta2 pump_B.leak_regression.beta3"/>
+        <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
+        <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="gearbox.ratio"/>
         <PlantParameter name="pump_A.D"/>
         <PlantParameter name="pump_B.D"/>
@@ -137,13 +148,13 @@
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="drive.speed" valueReference="0" description="imposed shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.load_force" valueReference="1" description="external load on the rod, + opposing extension" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-100000000.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="acc_valve.command" valueReference="2" description="opening command, 0 closed .. 1 open" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="A.p" valueReference="3" description="absolute pressure of node A" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -157,395 +168,458 @@
     <ScalarVariable name="T.p" valueReference="6" description="absolute pressure of node T" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.torque" valueReference="7" description="torque the drive delivers to hold the speed (drive)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.P_shaft" valueReference="8" description="mechanical power delivered (drive)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.P_loss" valueReference="9" description="power dissipated in drive" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.P_loss" valueReference="10" description="power dissipated in gearbox" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.q" valueReference="11" description="net flow from a to b (geometric flow minus leakage) (pump_A)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.q_leak" valueReference="12" description="total leakage from b back to a (pump_A)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque" valueReference="13" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_A)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.speed" valueReference="14" description="shaft speed (pump_A)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.P_hyd" valueReference="15" description="hydraulic power q (p_b - p_a) delivered (pump_A)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.P_shaft" valueReference="16" description="mechanical power torque * speed taken from the shaft (pump_A)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.P_loss" valueReference="17" description="power dissipated in pump_A" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.q" valueReference="18" description="net flow from a to b (geometric flow minus leakage) (pump_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.q_leak" valueReference="19" description="total leakage from b back to a (pump_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque" valueReference="20" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_B)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.speed" valueReference="21" description="shaft speed (pump_B)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_hyd" valueReference="22" description="hydraulic power q (p_b - p_a) delivered (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_shaft" valueReference="23" description="mechanical power torque * speed taken from the shaft (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_loss" valueReference="24" description="power dissipated in pump_B" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x" valueReference="25" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.v" valueReference="26" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_pressure" valueReference="27" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_friction" valueReference="28" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_end" valueReference="29" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.P_cylinder" valueReference="30" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="31" description="power dissipated in cylinder" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F" valueReference="32" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.P_loss" valueReference="33" description="power dissipated in friction" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.theta" valueReference="34" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.F_gravity" valueReference="35" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.P_loss" valueReference="36" description="power dissipated in boom" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.q" valueReference="37" description="flow from a to b (acc_valve)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.opening" valueReference="38" description="opening, 0 .. 1 (acc_valve)" causality="output" variability="continuous">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.P_loss" valueReference="39" description="power dissipated in acc_valve" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="40" description="oil volume inside (accumulator)" causality="output" variability="continuous">
-      <Real unit="m3"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="41" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="A.beta" valueReference="7" description="effective bulk modulus of the oil at node A (with entrained air, if on)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="42" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="B.beta" valueReference="8" description="effective bulk modulus of the oil at node B (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc.beta" valueReference="9" description="effective bulk modulus of the oil at node acc (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="T.beta" valueReference="10" description="effective bulk modulus of the oil at node T (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.torque" valueReference="11" description="torque the drive delivers to hold the speed (drive)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.P_shaft" valueReference="12" description="mechanical power delivered (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="43" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_loss" valueReference="13" description="power dissipated in drive" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.P_loss" valueReference="14" description="power dissipated in gearbox" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.q" valueReference="15" description="net flow from a to b (geometric flow minus leakage) (pump_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="44" description="power dissipated in check_A" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="45" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.q_leak" valueReference="16" description="total leakage from b back to a (pump_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="46" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.torque" valueReference="17" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_A)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.speed" valueReference="18" description="shaft speed (pump_A)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.P_hyd" valueReference="19" description="hydraulic power q (p_b - p_a) delivered (pump_A)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="47" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.P_shaft" valueReference="20" description="mechanical power torque * speed taken from the shaft (pump_A)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.P_leak" valueReference="21" description="power lost to leakage, q_leak (p_b - p_a) (pump_A)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.P_friction" valueReference="22" description="power lost to the friction torques, their sum times the speed (pump_A)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.P_loss" valueReference="23" description="power dissipated in pump_A" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.q" valueReference="24" description="net flow from a to b (geometric flow minus leakage) (pump_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="48" description="power dissipated in relief_A" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="49" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.q_leak" valueReference="25" description="total leakage from b back to a (pump_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="50" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.torque" valueReference="26" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_B)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.speed" valueReference="27" description="shaft speed (pump_B)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.P_hyd" valueReference="28" description="hydraulic power q (p_b - p_a) delivered (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.P_loss" valueReference="51" description="power dissipated in tank" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_shaft" valueReference="29" description="mechanical power torque * speed taken from the shaft (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="52" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_leak" valueReference="30" description="power lost to leakage, q_leak (p_b - p_a) (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="53" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_friction" valueReference="31" description="power lost to the friction torques, their sum times the speed (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="54" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_loss" valueReference="32" description="power dissipated in pump_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="55" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="cylinder.x" valueReference="33" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="56" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.v" valueReference="34" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.F_pressure" valueReference="35" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.F_friction" valueReference="36" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.F_end" valueReference="37" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="38" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.P_loss" valueReference="39" description="power dissipated in cylinder" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F" valueReference="40" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.P_loss" valueReference="41" description="power dissipated in friction" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.theta" valueReference="42" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.F_gravity" valueReference="43" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.P_loss" valueReference="44" description="power dissipated in boom" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.q" valueReference="45" description="flow from a to b (acc_valve)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.opening" valueReference="46" description="opening, 0 .. 1 (acc_valve)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="57" description="energy the drives supplied while motoring" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="acc_valve.P_loss" valueReference="47" description="power dissipated in acc_valve" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="58" description="energy the drives took back while regenerating" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="accumulator.V_oil" valueReference="48" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+      <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="59" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="accumulator.p" valueReference="49" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="60" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="accumulator.P_loss" valueReference="50" description="power dissipated in accumulator" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="61" description="energy dissipated in the components" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio" valueReference="62" description="speed ratio w_out / w_in" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.6666666666666666" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.D" valueReference="63" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="2.28e-5" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="64" description="switches on the term of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="65" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="-0.0003615"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="66" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="-2.655e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="67" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="4.437e-9"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="68" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="6.302e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="69" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.q" valueReference="70" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="51" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="71" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.44e-5" min="0.0"/>
+    <ScalarVariable name="check_A.P_loss" valueReference="52" description="power dissipated in check_A" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="72" description="switches on the term of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="73" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="-0.0004744843"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="74" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="-3.484801e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="75" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="5.823753e-9"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="76" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="8.271646e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="77" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.q" valueReference="78" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="53" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="79" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06" min="0.0"/>
+    <ScalarVariable name="check_B.P_loss" valueReference="54" description="power dissipated in check_B" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="80" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.03" min="0.0"/>
+    <ScalarVariable name="relief_A.q" valueReference="55" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="81" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.4" min="0.0"/>
+    <ScalarVariable name="relief_A.P_loss" valueReference="56" description="power dissipated in relief_A" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="82" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="5.58e-5" min="0.0"/>
+    <ScalarVariable name="relief_B.q" valueReference="57" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="83" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="1.82e-5" min="0.0"/>
+    <ScalarVariable name="relief_B.P_loss" valueReference="58" description="power dissipated in relief_B" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="84" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="10.0" min="0.0"/>
+    <ScalarVariable name="tank.P_loss" valueReference="59" description="power dissipated in tank" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="85" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0"/>
+    <ScalarVariable name="energy.enabled" valueReference="60" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="86" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="170000000.0" min="0.0"/>
+    <ScalarVariable name="energy.P_supplied" valueReference="61" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="87" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="19900.0" min="0.0"/>
+    <ScalarVariable name="energy.P_delivered" valueReference="62" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="88" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0"/>
+    <ScalarVariable name="energy.P_loss" valueReference="63" description="power dissipated in all components" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="89" description="bristle stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="300000.0" min="0.0"/>
+    <ScalarVariable name="energy.E_stored" valueReference="64" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="90" description="bristle damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="547.72" min="0.0"/>
+    <ScalarVariable name="energy.eta_cycle" valueReference="65" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="91" description="viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="41195.0" min="0.0"/>
+    <ScalarVariable name="energy.E_supplied" valueReference="66" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="92" description="Coulomb force" causality="parameter" variability="fixed">
-      <Real unit="N" start="87.61" min="0.0"/>
+    <ScalarVariable name="energy.E_regenerated" valueReference="67" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="93" description="static (breakaway) force" causality="parameter" variability="fixed">
-      <Real unit="N" start="300.0" min="0.0"/>
+    <ScalarVariable name="energy.E_delivered" valueReference="68" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="94" description="Stribeck velocity" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0005" min="0.0"/>
+    <ScalarVariable name="energy.E_assisted" valueReference="69" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="95" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.17069616"/>
+    <ScalarVariable name="energy.E_loss" valueReference="70" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="96" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.96806602"/>
+    <ScalarVariable name="gearbox.ratio" valueReference="71" description="speed ratio w_out / w_in" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.6666666666666666" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="97" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.637" min="0.0"/>
+    <ScalarVariable name="pump_A.D" valueReference="72" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="2.28e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="98" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="73" description="switches on the effect of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="99" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.07451901" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="74" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="-0.0003615" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="100" description="boom mass (its first link)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="17.06" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="75" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="-2.655e-13" min="-1e-6" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="101" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.394" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="76" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="4.437e-9" min="-0.001" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="102" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.92602" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="77" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="6.302e-5" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="103" description="payload at the tip" causality="parameter" variability="fixed">
-      <Real unit="kg" start="58.32" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="78" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="104" description="distance of the payload from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.72" min="0.0"/>
+    <ScalarVariable name="pump_A.leak_regression.q" valueReference="79" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="105" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="pump_B.D" valueReference="80" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.44e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="106" description="a second link&apos;s mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="29.65" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="81" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="107" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.11" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="82" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="-0.0004744843" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="108" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="83" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="-3.484801e-13" min="-1e-6" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="109" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="84" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="5.823753e-9" min="-0.001" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.gain" valueReference="110" description="conductance when fully open" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-9" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="85" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="8.271646e-5" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.tau" valueReference="111" description="time constant of the opening" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.05" min="0.0"/>
+    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="86" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.open0" valueReference="112" description="initial opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_B.leak_regression.q" valueReference="87" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="88" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod" valueReference="89" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="90" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_a0" valueReference="91" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="5.58e-5" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="92" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="1.82e-5" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="93" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="94" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.1" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="95" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="170000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="96" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="19900.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="97" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="98" description="bristle stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma1" valueReference="99" description="bristle damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma2" valueReference="100" description="viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="41195.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_c" valueReference="101" description="Coulomb force" causality="parameter" variability="fixed">
+      <Real unit="N" start="87.61" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_s" valueReference="102" description="static (breakaway) force" causality="parameter" variability="fixed">
+      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.v_s" valueReference="103" description="Stribeck velocity" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.x_A" valueReference="104" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.y_A" valueReference="105" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_B" valueReference="106" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.637" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_B" valueReference="107" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.L0" valueReference="108" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.07451901" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_boom" valueReference="109" description="boom mass (its first link)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="17.06" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_boom" valueReference="110" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.394" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.J_boom" valueReference="111" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.92602" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_load" valueReference="112" description="payload at the tip" causality="parameter" variability="fixed">
+      <Real unit="kg" start="58.32" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_load" valueReference="113" description="distance of the payload from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.72" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_boom" valueReference="114" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_2" valueReference="115" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="29.65" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_2" valueReference="116" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.11" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_2" valueReference="117" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_load" valueReference="118" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.gain" valueReference="119" description="conductance when fully open" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.tau" valueReference="120" description="time constant of the opening" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.05" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.open0" valueReference="121" description="initial opening" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="113" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0007" min="0.0"/>
+    <ScalarVariable name="accumulator.V_gas" valueReference="122" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="114" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="0.0"/>
+    <ScalarVariable name="accumulator.p_pre" valueReference="123" description="absolute precharge pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="115" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="124" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="116" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0"/>
+    <ScalarVariable name="accumulator.margin" valueReference="125" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="117" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
+    <ScalarVariable name="check_A.p_crack" valueReference="126" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="118" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="check_A.gain" valueReference="127" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="119" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
+    <ScalarVariable name="check_B.p_crack" valueReference="128" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="120" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="check_B.gain" valueReference="129" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="121" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0"/>
+    <ScalarVariable name="relief_A.p_set" valueReference="130" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="122" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_A.gain" valueReference="131" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="123" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0"/>
+    <ScalarVariable name="relief_B.p_set" valueReference="132" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="124" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_B.gain" valueReference="133" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="125" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="tank.p" valueReference="134" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="126" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1400000000.0" min="0.0"/>
+    <ScalarVariable name="A.p0" valueReference="135" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="127" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="136" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc.p0" valueReference="137" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="138" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="139" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="140" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="141" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="142" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="143" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="144" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="145" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="146" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="147" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.045" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="128" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="148" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="129" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="149" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="130" description="oil density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="870.0" min="0.0"/>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="150" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="131" description="oil temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="293.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="151" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="132" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="4.6e-5" min="0.0"/>
+    <ScalarVariable name="fluid.heating.R_th" valueReference="152" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="133" description="temperature of nu_1" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="153" description="temperature of the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="134" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="6.8e-6" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T0" valueReference="154" description="initial oil temperature" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="135" description="temperature of nu_2" causality="parameter" variability="fixed">
-      <Real unit="K" start="373.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T" valueReference="155" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="136" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="156" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="157" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -607,10 +681,20 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
       <Unknown index="71"/>
-      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="88"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -670,10 +754,20 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
       <Unknown index="71"/>
-      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="88"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{050a9dd1-ab10-1f3a-2ebd-344ad2ac403d}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{ce774457-c084-3fcc-6802-0c855259b81f}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -125,10 +125,10 @@
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="motor_speed" valueReference="0" description="imposed shaft speed, + moves oil from the accumulator into chamber A" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="load_force" valueReference="1" description="external load force on the rod, + pushes the rod in (against extension)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-100000000.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_rod" valueReference="2" description="rod position, 0 = fully retracted" causality="output" variability="continuous">
       <Real unit="m"/>
@@ -260,85 +260,85 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="d_piston" valueReference="45" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06" min="0.0"/>
+      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="d_rod" valueReference="46" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.03" min="0.0"/>
+      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="stroke" valueReference="47" description="cylinder stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.4" min="0.0"/>
+      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="V_A0" valueReference="48" description="dead volume of chamber A with its hose" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0"/>
+      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="V_B0" valueReference="49" description="dead volume of chamber B with its hose" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0"/>
+      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="mass" valueReference="50" description="moving mass of rod, piston and load" causality="parameter" variability="fixed">
-      <Real unit="kg" start="100.0" min="0.0"/>
+      <Real unit="kg" start="100.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="b_visc" valueReference="51" description="viscous friction coefficient of the cylinder" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="3000.0" min="0.0"/>
+      <Real unit="N.s/m" start="3000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_end" valueReference="52" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
+      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="b_end" valueReference="53" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="20000.0" min="0.0"/>
+      <Real unit="N.s/m" start="20000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="54" description="initial rod position (0 = fully retracted)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0"/>
+      <Real unit="m" start="0.1" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_A_rev" valueReference="55" description="displacement of pump A per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.303e-5" min="0.0"/>
+      <Real unit="m3/rev" start="1.303e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="D_B_rev" valueReference="56" description="displacement of pump B per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="9.35e-6" min="0.0"/>
+      <Real unit="m3/rev" start="9.35e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="K_leak_A" valueReference="57" description="laminar leakage coefficient of pump A" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="K_leak_B" valueReference="58" description="laminar leakage coefficient of pump B" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="B_pump" valueReference="59" description="viscous torque coefficient of the pump shaft" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.001" min="0.0"/>
+      <Real unit="N.m.s/rad" start="0.001" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="60" description="effective bulk modulus of the oil" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="800000000.0" min="0.0"/>
+      <Real unit="Pa" start="800000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="V_acc" valueReference="61" description="accumulator gas volume at precharge" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0007" min="0.0"/>
+      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="p_pre" valueReference="62" description="accumulator precharge pressure (absolute)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="400000.0" min="0.0"/>
+      <Real unit="Pa" start="400000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="n_poly" valueReference="63" description="polytropic exponent of the accumulator gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="0.0"/>
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
     <ScalarVariable name="p_R0" valueReference="64" description="initial accumulator pressure (absolute)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="600000.0" min="0.0"/>
+      <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cv_crack" valueReference="65" description="cracking pressure of the check valves" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="250000.0" min="0.0"/>
+      <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_cv" valueReference="66" description="flow gain of the check valves above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="rv_set" valueReference="67" description="relief valve setting above the accumulator pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="3000000.0" min="0.0"/>
+      <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_rv" valueReference="68" description="flow gain of the relief valves above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_coulomb.enabled" valueReference="69" description="switches on the effect: Coulomb friction of the cylinder seals" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_coulomb.F_c" valueReference="70" description="Coulomb friction force of the cylinder" causality="parameter" variability="tunable">
-      <Real unit="N" start="300.0" min="0.0"/>
+      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_coulomb.v_c" valueReference="71" description="velocity that smooths the sign of the Coulomb force" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0"/>
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_coulomb.F" valueReference="72" description="Coulomb friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
@@ -347,13 +347,13 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_stribeck.F_s" valueReference="74" description="Stribeck (breakaway) excess force of the cylinder" causality="parameter" variability="tunable">
-      <Real unit="N" start="200.0" min="0.0"/>
+      <Real unit="N" start="200.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_stribeck.v_s" valueReference="75" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.005" min="0.0"/>
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_stribeck.v_c" valueReference="76" description="velocity that smooths the sign of the Stribeck force" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0"/>
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_stribeck.F" valueReference="77" description="Stribeck friction force on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
@@ -362,10 +362,10 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_pressure_friction.k_pf" valueReference="79" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
-      <Real unit="N/Pa" start="0.0001" min="0.0"/>
+      <Real unit="N/Pa" start="0.0001" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_pressure_friction.v_c" valueReference="80" description="velocity that smooths the sign of the force" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0"/>
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder_pressure_friction.F" valueReference="81" description="pressure-dependent seal friction on the rod, opposing extension (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
@@ -374,7 +374,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="cross_piston_leakage.K_i" valueReference="83" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="2e-12" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="2e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="cross_piston_leakage.q" valueReference="84" description="leakage flow across the piston, A to B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
@@ -383,7 +383,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="rod_seal_leakage.K_e" valueReference="86" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
+      <Real unit="m3/(s.Pa)" start="5e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="rod_seal_leakage.q" valueReference="87" description="oil lost past the rod seal from chamber B (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
@@ -392,10 +392,10 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="pump_coulomb_torque.T_c" valueReference="89" description="Coulomb friction torque of the pump shaft" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.3" min="0.0"/>
+      <Real unit="N.m" start="0.3" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump_coulomb_torque.w_c" valueReference="90" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump_coulomb_torque.T" valueReference="91" description="Coulomb friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
@@ -404,10 +404,10 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="pump_pressure_torque.c_p" valueReference="93" description="friction torque as a fraction of the ideal pump torques" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.05" min="0.0"/>
+      <Real unit="1" start="0.05" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump_pressure_torque.w_c" valueReference="94" description="speed that smooths the sign of the torque" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump_pressure_torque.T" valueReference="95" description="pressure-dependent friction torque taken from the shaft (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
@@ -416,7 +416,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="entrained_air.X0" valueReference="97" description="volume fraction of free air at atmospheric pressure" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.02" min="0.0" max="0.99"/>
+      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="entrained_air.beta_A" valueReference="98" description="effective bulk modulus in chamber A (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -428,7 +428,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="turbulent_pump_leakage.K_t" valueReference="101" description="turbulent leakage coefficient of each pump" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="1.5e-9" min="0.0"/>
+      <Real unit="m3/(s.Pa0.5)" start="1.5e-9" min="0.0" max="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="turbulent_pump_leakage.q_A" valueReference="102" description="turbulent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
@@ -440,7 +440,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="speed_dependent_leakage.C2" valueReference="105" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0"/>
+      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="speed_dependent_leakage.q_A" valueReference="106" description="speed-dependent leakage of pump A to the reservoir (the effect&apos;s own contribution; neutral when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
@@ -452,16 +452,16 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="thermal_viscosity.inv_C" valueReference="109" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
-      <Real unit="K/J" start="0.005" min="0.0"/>
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="thermal_viscosity.R_th" valueReference="110" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
-      <Real unit="K/W" start="1.0" min="0.0"/>
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="thermal_viscosity.T_sur" valueReference="111" description="temperature of the surroundings" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="0.0"/>
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="thermal_viscosity.T0" valueReference="112" description="initial oil temperature, at which the plant&apos;s leakage and viscous friction coefficients hold" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="0.0"/>
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="thermal_viscosity.nu_40" valueReference="113" description="kinematic viscosity of the oil at 40 degC (datasheet)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
@@ -485,7 +485,7 @@
       <Real unit="K"/>
     </ScalarVariable>
     <ScalarVariable name="solver.rtol" valueReference="120" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,15 +1,24 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{1ba4a25a-1b67-56b0-0f10-60d2ef48a4bc}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{7d2656ed-da05-ef60-a3c2-627064e941a3}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="K/J">
+      <BaseUnit kg="-1" m="-2" s="2" K="1"/>
+    </Unit>
+    <Unit name="K/W">
+      <BaseUnit kg="-1" m="-2" s="3" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -59,11 +68,11 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
-    <Unit name="m3/(Pa.rad)">
-      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
-    </Unit>
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa.rad/s)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
     </Unit>
     <Unit name="m3/rad">
       <BaseUnit m="3" rad="-1"/>
@@ -99,9 +108,11 @@
         <Effect name="pump.leak_speed" switch="pump.leak_speed.enabled" magnitude="pump.leak_speed.C" fit="pump.leak_speed.C"/>
         <Effect name="pump.torque_coulomb" switch="pump.torque_coulomb.enabled" magnitude="pump.torque_coulomb.T_c" fit="pump.torque_coulomb.T_c"/>
         <Effect name="pump.torque_viscous" switch="pump.torque_viscous.enabled" magnitude="pump.torque_viscous.B" fit="pump.torque_viscous.B"/>
-        <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.K_m" fit="pump.torque_pressure.K_m"/>
+        <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
         <Effect name="pump.leak_motoring" switch="pump.leak_motoring.enabled" magnitude="pump.leak_motoring.K_m" fit="pump.leak_motoring.K_m"/>
         <Effect name="jack.friction_viscous" switch="jack.friction_viscous.enabled" magnitude="jack.friction_viscous.b" fit="jack.friction_viscous.b"/>
+        <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
+        <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="servo.J"/>
         <PlantParameter name="servo.B"/>
         <PlantParameter name="servo.T_max"/>
@@ -133,10 +144,10 @@
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="servo.x_ref" valueReference="0" description="rod position set point (control = position)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="jack.load_force" valueReference="1" description="external load on the rod, + opposing extension" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-100000000.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="A.p" valueReference="2" description="absolute pressure of node A" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -147,314 +158,374 @@
     <ScalarVariable name="R.p" valueReference="4" description="absolute pressure of node R" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.torque" valueReference="5" description="motor torque after the limit (servo)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo.speed" valueReference="6" description="shaft speed (servo)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo.p_load" valueReference="7" description="measured load pressure p_a - p_b (servo)" causality="output" variability="continuous">
+    <ScalarVariable name="A.beta" valueReference="5" description="effective bulk modulus of the oil at node A (with entrained air, if on)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.speed_set" valueReference="8" description="speed set point of the speed loop (servo)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo.pressure_set" valueReference="9" description="load pressure set point of the pressure loop (servo)" causality="output" variability="continuous">
+    <ScalarVariable name="B.beta" valueReference="6" description="effective bulk modulus of the oil at node B (with entrained air, if on)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.P_shaft" valueReference="10" description="mechanical power of the motor torque (servo)" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="R.beta" valueReference="7" description="effective bulk modulus of the oil at node R (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.P_loss" valueReference="11" description="power dissipated in servo" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.q" valueReference="12" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.q_leak" valueReference="13" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque" valueReference="14" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="servo.torque" valueReference="8" description="motor torque after the limit (servo)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.speed" valueReference="15" description="shaft speed (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="servo.speed" valueReference="9" description="shaft speed (servo)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_hyd" valueReference="16" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="servo.p_load" valueReference="10" description="measured load pressure p_a - p_b (servo)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo.speed_set" valueReference="11" description="speed set point of the speed loop (servo)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo.pressure_set" valueReference="12" description="load pressure set point of the pressure loop (servo)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo.P_shaft" valueReference="13" description="mechanical power of the motor torque (servo)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_shaft" valueReference="17" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="servo.P_loss" valueReference="14" description="power dissipated in servo" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_loss" valueReference="18" description="power dissipated in pump" causality="output" variability="continuous">
+    <ScalarVariable name="pump.q" valueReference="15" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.q_leak" valueReference="16" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque" valueReference="17" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.speed" valueReference="18" description="shaft speed (pump)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_hyd" valueReference="19" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.x" valueReference="19" description="rod position from the retracted stop (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_shaft" valueReference="20" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_leak" valueReference="21" description="power lost to leakage, q_leak (p_b - p_a) (pump)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_friction" valueReference="22" description="power lost to the friction torques, their sum times the speed (pump)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_loss" valueReference="23" description="power dissipated in pump" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.x" valueReference="24" description="rod position from the retracted stop (jack)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.v" valueReference="20" description="rod velocity, + extending (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.v" valueReference="25" description="rod velocity, + extending (jack)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.F_pressure" valueReference="21" description="pressure force on the piston, + extending (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.F_pressure" valueReference="26" description="pressure force on the piston, + extending (jack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.F_friction" valueReference="22" description="friction force of the enabled terms, + opposing extension (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.F_friction" valueReference="27" description="friction force of the enabled terms, + opposing extension (jack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.F_end" valueReference="23" description="end-stop force, + extending (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.F_end" valueReference="28" description="end-stop force, + extending (jack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.P_cylinder" valueReference="24" description="power of the chamber pressures on the piston, F_pressure v (jack)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.P_cylinder" valueReference="29" description="power of the chamber pressures on the piston, F_pressure v (jack)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.P_loss" valueReference="25" description="power dissipated in jack" causality="output" variability="continuous">
+    <ScalarVariable name="jack.P_loss" valueReference="30" description="power dissipated in jack" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.P_loss" valueReference="26" description="power dissipated in tank" causality="output" variability="continuous">
+    <ScalarVariable name="tank.P_loss" valueReference="31" description="power dissipated in tank" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="27" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.q" valueReference="32" description="flow from a to b (check_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="28" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.P_loss" valueReference="33" description="power dissipated in check_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="29" description="flow from a to b (check_B)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.q" valueReference="34" description="flow from a to b (check_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="30" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.P_loss" valueReference="35" description="power dissipated in check_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="31" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="36" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="32" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="37" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="33" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="38" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="34" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="39" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="35" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.enabled" valueReference="40" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_supplied" valueReference="41" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="36" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="42" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="37" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="43" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="38" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="44" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="39" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="45" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="40" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="46" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="41" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="47" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="42" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="48" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="43" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="49" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="44" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="50" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.J" valueReference="45" description="rotor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.002" min="0.0"/>
+    <ScalarVariable name="servo.J" valueReference="51" description="rotor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.002" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.B" valueReference="46" description="viscous loss of the rotor" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    <ScalarVariable name="servo.B" valueReference="52" description="viscous loss of the rotor" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.T_max" valueReference="47" description="torque limit" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="30.0" min="0.0"/>
+    <ScalarVariable name="servo.T_max" valueReference="53" description="torque limit" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="30.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_x" valueReference="48" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
-      <Real unit="Pa/m" start="136000000.0" min="0.0"/>
+    <ScalarVariable name="servo.K_x" valueReference="54" description="position loop gain: load pressure set point per position error" causality="parameter" variability="fixed">
+      <Real unit="Pa/m" start="136000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pp" valueReference="49" description="pressure loop proportional gain" causality="parameter" variability="fixed">
-      <Real unit="rad/(s.Pa)" start="0.000162" min="0.0"/>
+    <ScalarVariable name="servo.K_pp" valueReference="55" description="pressure loop proportional gain" causality="parameter" variability="fixed">
+      <Real unit="rad/(s.Pa)" start="0.000162" min="0.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_ip" valueReference="50" description="pressure loop integral gain" causality="parameter" variability="fixed">
-      <Real unit="rad/(s2.Pa)" start="0.0" min="0.0"/>
+    <ScalarVariable name="servo.K_ip" valueReference="56" description="pressure loop integral gain" causality="parameter" variability="fixed">
+      <Real unit="rad/(s2.Pa)" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_pw" valueReference="51" description="speed loop proportional gain" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.6" min="0.0"/>
+    <ScalarVariable name="servo.K_pw" valueReference="57" description="speed loop proportional gain" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.6" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.K_iw" valueReference="52" description="speed loop integral gain" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="18.0" min="0.0"/>
+    <ScalarVariable name="servo.K_iw" valueReference="58" description="speed loop integral gain" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" start="18.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="53" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="6e-6" min="0.0"/>
+    <ScalarVariable name="pump.D" valueReference="59" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="6e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="54" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="60" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="55" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="5e-13" min="0.0"/>
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="61" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="5e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="56" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="62" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.enabled" valueReference="57" description="switches on the term of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.C" valueReference="58" description="leakage per pressure and shaft speed" causality="parameter" variability="tunable">
-      <Real unit="m3/(Pa.rad)" start="5e-15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.q" valueReference="59" description="speed-dependent leakage C |w| dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="63" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="60" description="switches on the term of pump: Coulomb friction torque T_c sign(w)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_speed.enabled" valueReference="64" description="switches on the effect of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="61" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.05" min="0.0"/>
+    <ScalarVariable name="pump.leak_speed.C" valueReference="65" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="62" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.T" valueReference="63" description="Coulomb friction torque T_c sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="64" description="switches on the term of pump: viscous friction torque B w" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.B" valueReference="65" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.T" valueReference="66" description="viscous friction torque B w (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="67" description="switches on the term of pump: pressure-proportional friction torque K_m |dp| sign(w)" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.K_m" valueReference="68" description="torque per pressure difference" causality="parameter" variability="tunable">
-      <Real unit="m3/rad" start="1.9e-8" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="69" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.T" valueReference="70" description="pressure-proportional friction torque K_m |dp| sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="71" description="switches on the term of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="72" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="1e-10" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="73" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="2.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.q" valueReference="74" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_speed.q" valueReference="66" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_piston" valueReference="75" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.05" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_rod" valueReference="76" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.025" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.stroke" valueReference="77" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.V_a0" valueReference="78" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.V_b0" valueReference="79" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.mass" valueReference="80" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="500.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.x0" valueReference="81" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.k_stop" valueReference="82" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_stop" valueReference="83" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="100000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.d_rod_a" valueReference="84" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.025" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="85" description="switches on the term of jack: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="67" description="switches on the effect of pump: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.b" valueReference="86" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="2000.0" min="0.0"/>
+    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="68" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.05" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F" valueReference="87" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="69" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T" valueReference="70" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="71" description="switches on the effect of pump: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.B" valueReference="72" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0001" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T" valueReference="73" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T_visc" valueReference="74" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.enabled" valueReference="75" description="switches on the effect of pump: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.K_m" valueReference="76" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="1.9e-8" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.w_c" valueReference="77" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.T" valueReference="78" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="79" description="switches on the effect of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="80" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1e-10" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="81" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.q" valueReference="82" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_piston" valueReference="83" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.05" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_rod" valueReference="84" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.025" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.stroke" valueReference="85" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.2" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.V_a0" valueReference="86" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.V_b0" valueReference="87" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.mass" valueReference="88" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.x0" valueReference="89" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.1" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.k_stop" valueReference="90" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_stop" valueReference="91" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_rod_a" valueReference="92" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.025" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="93" description="switches on the effect of jack: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_viscous.b" valueReference="94" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="2000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_viscous.F" valueReference="95" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="88" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="jack.friction_viscous.F_visc" valueReference="96" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="89" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
+    <ScalarVariable name="tank.p" valueReference="97" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="90" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="check_A.p_crack" valueReference="98" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="91" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0"/>
+    <ScalarVariable name="check_A.gain" valueReference="99" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="92" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="check_B.p_crack" valueReference="100" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="93" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="20000000.0" min="0.0"/>
+    <ScalarVariable name="check_B.gain" valueReference="101" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="94" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_A.p_set" valueReference="102" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="95" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="20000000.0" min="0.0"/>
+    <ScalarVariable name="relief_A.gain" valueReference="103" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="96" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_B.p_set" valueReference="104" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="97" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1500000000.0" min="0.0"/>
+    <ScalarVariable name="relief_B.gain" valueReference="105" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="98" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0" min="0.0" max="0.5"/>
+    <ScalarVariable name="A.p0" valueReference="106" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="99" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="107" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="108" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="109" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="110" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="111" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="112" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="113" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="114" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="115" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="116" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="117" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="118" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="100" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="119" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="101" description="oil density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="870.0" min="0.0"/>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="120" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="102" description="oil temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="121" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="103" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="4.6e-5" min="0.0"/>
+    <ScalarVariable name="fluid.heating.R_th" valueReference="122" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="104" description="temperature of nu_1" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="123" description="temperature of the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="105" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="6.8e-6" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T0" valueReference="124" description="initial oil temperature" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="106" description="temperature of nu_2" causality="parameter" variability="fixed">
-      <Real unit="K" start="373.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T" valueReference="125" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="107" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="126" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="127" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -497,18 +568,28 @@
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
-      <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
-      <Unknown index="57"/>
-      <Unknown index="60"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="67"/>
       <Unknown index="71"/>
+      <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="88"/>
+      <Unknown index="79"/>
+      <Unknown index="83"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -549,18 +630,28 @@
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
-      <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
-      <Unknown index="57"/>
-      <Unknown index="60"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="67"/>
       <Unknown index="71"/>
+      <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="88"/>
+      <Unknown index="79"/>
+      <Unknown index="83"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

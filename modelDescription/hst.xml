@@ -1,15 +1,24 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{669ea5e2-0449-f740-856b-e67f9136c746}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{93acb1c0-d58e-2ca0-237c-14b4a506bbe9}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="K/J">
+      <BaseUnit kg="-1" m="-2" s="2" K="1"/>
+    </Unit>
+    <Unit name="K/W">
+      <BaseUnit kg="-1" m="-2" s="3" K="1"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -68,9 +77,11 @@
         <Effect name="pump.leak_laminar" switch="pump.leak_laminar.enabled" magnitude="pump.leak_laminar.K" fit="pump.leak_laminar.K"/>
         <Effect name="motor.leak_laminar" switch="motor.leak_laminar.enabled" magnitude="motor.leak_laminar.K" fit="motor.leak_laminar.K"/>
         <Effect name="motor.torque_coulomb" switch="motor.torque_coulomb.enabled" magnitude="motor.torque_coulomb.T_c" fit="motor.torque_coulomb.T_c"/>
-        <Effect name="motor.torque_pressure" switch="motor.torque_pressure.enabled" magnitude="motor.torque_pressure.K_m" fit="motor.torque_pressure.K_m"/>
+        <Effect name="motor.torque_pressure_abs" switch="motor.torque_pressure_abs.enabled" magnitude="motor.torque_pressure_abs.K_m" fit="motor.torque_pressure_abs.K_m"/>
         <Effect name="motor.torque_viscous_mu" switch="motor.torque_viscous_mu.enabled" magnitude="motor.torque_viscous_mu.K_v" fit="motor.torque_viscous_mu.K_v"/>
         <Effect name="motor.torque_hydrodynamic" switch="motor.torque_hydrodynamic.enabled" magnitude="motor.torque_hydrodynamic.K_h" fit="motor.torque_hydrodynamic.K_h"/>
+        <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
+        <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="pump.D"/>
         <PlantParameter name="pump_drain.K"/>
         <PlantParameter name="motor.D"/>
@@ -96,13 +107,13 @@
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="drive.speed" valueReference="0" description="imposed shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pump.fraction" valueReference="1" description="displacement fraction of D_max, clamped to [-1, 1]" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="flywheel.load_torque" valueReference="2" description="load torque, + opposing positive rotation" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" start="0.0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="P1.p" valueReference="3" description="absolute pressure of node P1" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -119,317 +130,398 @@
     <ScalarVariable name="T.p" valueReference="7" description="absolute pressure of node T" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.torque" valueReference="8" description="torque the drive delivers to hold the speed (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="P1.beta" valueReference="8" description="effective bulk modulus of the oil at node P1 (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.beta" valueReference="9" description="effective bulk modulus of the oil at node P2 (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="charge.beta" valueReference="10" description="effective bulk modulus of the oil at node charge (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_line.beta" valueReference="11" description="effective bulk modulus of the oil at node relief_line (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="T.beta" valueReference="12" description="effective bulk modulus of the oil at node T (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.torque" valueReference="13" description="torque the drive delivers to hold the speed (drive)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_shaft" valueReference="9" description="mechanical power delivered (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_shaft" valueReference="14" description="mechanical power delivered (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_loss" valueReference="10" description="power dissipated in drive" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_loss" valueReference="15" description="power dissipated in drive" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.q" valueReference="11" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.q" valueReference="16" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.q_leak" valueReference="12" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.q_leak" valueReference="17" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque" valueReference="13" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque" valueReference="18" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.speed" valueReference="14" description="shaft speed (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.speed" valueReference="19" description="shaft speed (pump)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_hyd" valueReference="15" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_hyd" valueReference="20" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_shaft" valueReference="16" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_shaft" valueReference="21" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_loss" valueReference="17" description="power dissipated in pump" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_leak" valueReference="22" description="power lost to leakage, q_leak (p_b - p_a) (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_drain.q" valueReference="18" description="flow from a to b (pump_drain)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_friction" valueReference="23" description="power lost to the friction torques, their sum times the speed (pump)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_loss" valueReference="24" description="power dissipated in pump" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_drain.q" valueReference="25" description="flow from a to b (pump_drain)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_drain.P_loss" valueReference="19" description="power dissipated in pump_drain" causality="output" variability="continuous">
+    <ScalarVariable name="pump_drain.P_loss" valueReference="26" description="power dissipated in pump_drain" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.q" valueReference="20" description="net flow from a to b (geometric flow minus leakage) (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.q" valueReference="27" description="net flow from a to b (geometric flow minus leakage) (motor)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.q_leak" valueReference="21" description="total leakage from b back to a (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.q_leak" valueReference="28" description="total leakage from b back to a (motor)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque" valueReference="22" description="torque the unit takes from its shaft (negative when it drives the shaft) (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque" valueReference="29" description="torque the unit takes from its shaft (negative when it drives the shaft) (motor)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.speed" valueReference="23" description="shaft speed (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.speed" valueReference="30" description="shaft speed (motor)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.P_hyd" valueReference="24" description="hydraulic power q (p_b - p_a) delivered (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.P_hyd" valueReference="31" description="hydraulic power q (p_b - p_a) delivered (motor)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.P_shaft" valueReference="25" description="mechanical power torque * speed taken from the shaft (motor)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.P_shaft" valueReference="32" description="mechanical power torque * speed taken from the shaft (motor)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.P_loss" valueReference="26" description="power dissipated in motor" causality="output" variability="continuous">
+    <ScalarVariable name="motor.P_leak" valueReference="33" description="power lost to leakage, q_leak (p_b - p_a) (motor)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_drain.q" valueReference="27" description="flow from a to b (motor_drain)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.P_friction" valueReference="34" description="power lost to the friction torques, their sum times the speed (motor)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.P_loss" valueReference="35" description="power dissipated in motor" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_drain.q" valueReference="36" description="flow from a to b (motor_drain)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_drain.P_loss" valueReference="28" description="power dissipated in motor_drain" causality="output" variability="continuous">
+    <ScalarVariable name="motor_drain.P_loss" valueReference="37" description="power dissipated in motor_drain" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.speed" valueReference="29" description="shaft speed (flywheel)" causality="output" variability="continuous">
+    <ScalarVariable name="flywheel.speed" valueReference="38" description="shaft speed (flywheel)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.P_loss" valueReference="30" description="power dissipated in flywheel" causality="output" variability="continuous">
+    <ScalarVariable name="flywheel.P_loss" valueReference="39" description="power dissipated in flywheel" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.q" valueReference="31" description="net flow from a to b (geometric flow minus leakage) (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.q" valueReference="40" description="net flow from a to b (geometric flow minus leakage) (boost)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.q_leak" valueReference="32" description="total leakage from b back to a (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.q_leak" valueReference="41" description="total leakage from b back to a (boost)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque" valueReference="33" description="torque the unit takes from its shaft (negative when it drives the shaft) (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque" valueReference="42" description="torque the unit takes from its shaft (negative when it drives the shaft) (boost)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.speed" valueReference="34" description="shaft speed (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.speed" valueReference="43" description="shaft speed (boost)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.P_hyd" valueReference="35" description="hydraulic power q (p_b - p_a) delivered (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.P_hyd" valueReference="44" description="hydraulic power q (p_b - p_a) delivered (boost)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.P_shaft" valueReference="36" description="mechanical power torque * speed taken from the shaft (boost)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.P_shaft" valueReference="45" description="mechanical power torque * speed taken from the shaft (boost)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.P_loss" valueReference="37" description="power dissipated in boost" causality="output" variability="continuous">
+    <ScalarVariable name="boost.P_leak" valueReference="46" description="power lost to leakage, q_leak (p_b - p_a) (boost)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.q" valueReference="38" description="flow from a to b (boost_relief)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.P_friction" valueReference="47" description="power lost to the friction torques, their sum times the speed (boost)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.P_loss" valueReference="48" description="power dissipated in boost" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.q" valueReference="49" description="flow from a to b (boost_relief)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.P_loss" valueReference="39" description="power dissipated in boost_relief" causality="output" variability="continuous">
+    <ScalarVariable name="boost_relief.P_loss" valueReference="50" description="power dissipated in boost_relief" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.q" valueReference="40" description="flow from a to b (makeup_1)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_1.q" valueReference="51" description="flow from a to b (makeup_1)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.P_loss" valueReference="41" description="power dissipated in makeup_1" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_1.P_loss" valueReference="52" description="power dissipated in makeup_1" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.q" valueReference="42" description="flow from a to b (makeup_2)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_2.q" valueReference="53" description="flow from a to b (makeup_2)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.P_loss" valueReference="43" description="power dissipated in makeup_2" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_2.P_loss" valueReference="54" description="power dissipated in makeup_2" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.q" valueReference="44" description="flow from a to b (relief_check_1)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_1.q" valueReference="55" description="flow from a to b (relief_check_1)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.P_loss" valueReference="45" description="power dissipated in relief_check_1" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_1.P_loss" valueReference="56" description="power dissipated in relief_check_1" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.q" valueReference="46" description="flow from a to b (relief_check_2)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_2.q" valueReference="57" description="flow from a to b (relief_check_2)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.P_loss" valueReference="47" description="power dissipated in relief_check_2" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_2.P_loss" valueReference="58" description="power dissipated in relief_check_2" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.q" valueReference="48" description="flow from a to b (cross_relief)" causality="output" variability="continuous">
+    <ScalarVariable name="cross_relief.q" valueReference="59" description="flow from a to b (cross_relief)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.P_loss" valueReference="49" description="power dissipated in cross_relief" causality="output" variability="continuous">
+    <ScalarVariable name="cross_relief.P_loss" valueReference="60" description="power dissipated in cross_relief" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.P_loss" valueReference="50" description="power dissipated in tank" causality="output" variability="continuous">
+    <ScalarVariable name="tank.P_loss" valueReference="61" description="power dissipated in tank" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="51" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.enabled" valueReference="62" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_supplied" valueReference="63" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="52" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="64" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="53" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="65" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="54" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="66" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="55" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="67" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="56" description="energy the drives supplied while motoring" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="68" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="57" description="energy the drives took back while regenerating" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="69" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="58" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="70" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="59" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="71" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="60" description="energy dissipated in the components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="72" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="61" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.055e-5" min="0.0"/>
+    <ScalarVariable name="pump.D" valueReference="73" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="62" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="74" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="63" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="1.48167e-11" min="0.0"/>
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="75" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1.48167e-11" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="64" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="76" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_drain.K" valueReference="65" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.D" valueReference="66" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.055e-5" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="67" description="switches on the term of motor: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.K" valueReference="68" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q" valueReference="69" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="77" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="70" description="switches on the term of motor: Coulomb friction torque T_c sign(w)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_drain.K" valueReference="78" description="leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.D" valueReference="79" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="80" description="switches on the effect of motor: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="71" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="1.691" min="0.0"/>
+    <ScalarVariable name="motor.leak_laminar.K" valueReference="81" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="72" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
+    <ScalarVariable name="motor.leak_laminar.q" valueReference="82" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T" valueReference="73" description="Coulomb friction torque T_c sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="83" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="84" description="switches on the effect of motor: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="85" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="1.691" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="86" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.T" valueReference="87" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.enabled" valueReference="74" description="switches on the term of motor: pressure-proportional friction torque K_m |dp| sign(w)" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure_abs.enabled" valueReference="88" description="switches on the effect of motor: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.K_m" valueReference="75" description="torque per pressure difference" causality="parameter" variability="tunable">
-      <Real unit="m3/rad" start="1e-8" min="0.0"/>
+    <ScalarVariable name="motor.torque_pressure_abs.K_m" valueReference="89" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="1e-8" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.w_c" valueReference="76" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0"/>
+    <ScalarVariable name="motor.torque_pressure_abs.w_c" valueReference="90" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.T" valueReference="77" description="pressure-proportional friction torque K_m |dp| sign(w) (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_pressure_abs.T" valueReference="91" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="78" description="switches on the term of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="92" description="switches on the effect of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="79" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
-      <Real unit="m3" start="0.0" min="0.0"/>
+    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="93" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="80" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="94" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="81" description="switches on the term of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="95" description="switches on the effect of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="82" description="torque per speed squared" causality="parameter" variability="tunable">
-      <Real unit="N.m.s2/rad2" start="0.0" min="0.0"/>
+    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="96" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="83" description="hydrodynamic (churning) torque K_h w |w| (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="97" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_drain.K" valueReference="84" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0"/>
+    <ScalarVariable name="motor_drain.K" valueReference="98" description="leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.J" valueReference="85" description="moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.1635" min="0.0"/>
+    <ScalarVariable name="flywheel.J" valueReference="99" description="moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.1635" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.B" valueReference="86" description="viscous loss" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    <ScalarVariable name="flywheel.B" valueReference="100" description="viscous loss" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.D" valueReference="87" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.76e-6" min="0.0"/>
+    <ScalarVariable name="boost.D" valueReference="101" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.76e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.p_set" valueReference="88" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1000000.0" min="0.0"/>
+    <ScalarVariable name="boost_relief.p_set" valueReference="102" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.gain" valueReference="89" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="boost_relief.gain" valueReference="103" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.p_crack" valueReference="90" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="34500.0" min="0.0"/>
+    <ScalarVariable name="makeup_1.p_crack" valueReference="104" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.gain" valueReference="91" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="makeup_1.gain" valueReference="105" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.p_crack" valueReference="92" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="34500.0" min="0.0"/>
+    <ScalarVariable name="makeup_2.p_crack" valueReference="106" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.gain" valueReference="93" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="makeup_2.gain" valueReference="107" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.p_crack" valueReference="94" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="34500.0" min="0.0"/>
+    <ScalarVariable name="relief_check_1.p_crack" valueReference="108" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.gain" valueReference="95" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_check_1.gain" valueReference="109" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.p_crack" valueReference="96" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="34500.0" min="0.0"/>
+    <ScalarVariable name="relief_check_2.p_crack" valueReference="110" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.gain" valueReference="97" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="relief_check_2.gain" valueReference="111" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.p_set" valueReference="98" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="7500000.0" min="0.0"/>
+    <ScalarVariable name="cross_relief.p_set" valueReference="112" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="7500000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.gain" valueReference="99" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
+    <ScalarVariable name="cross_relief.gain" valueReference="113" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="100" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="tank.p" valueReference="114" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="101" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1500000000.0" min="0.0"/>
+    <ScalarVariable name="P1.p0" valueReference="115" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="102" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0" min="0.0" max="0.5"/>
+    <ScalarVariable name="P2.p0" valueReference="116" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="103" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
+    <ScalarVariable name="charge.p0" valueReference="117" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_line.p0" valueReference="118" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="119" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="120" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="875.2" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="121" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="122" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="123" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="3.2e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="124" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="125" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.3e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="126" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="127" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="128" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="129" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="104" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="130" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="105" description="oil density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="875.2" min="0.0"/>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="131" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="106" description="oil temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="132" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="107" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="3.2e-5" min="0.0"/>
+    <ScalarVariable name="fluid.heating.R_th" valueReference="133" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="108" description="temperature of nu_1" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="134" description="temperature of the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="109" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="6.3e-6" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T0" valueReference="135" description="initial oil temperature" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="110" description="temperature of nu_2" causality="parameter" variability="fixed">
-      <Real unit="K" start="373.15" min="0.0"/>
+    <ScalarVariable name="fluid.heating.T" valueReference="136" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="111" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="137" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="138" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -492,12 +584,27 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="64"/>
       <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
       <Unknown index="70"/>
-      <Unknown index="74"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="77"/>
       <Unknown index="78"/>
-      <Unknown index="81"/>
+      <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="88"/>
+      <Unknown index="92"/>
+      <Unknown index="95"/>
+      <Unknown index="98"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -558,12 +665,27 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="64"/>
       <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
       <Unknown index="70"/>
-      <Unknown index="74"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="77"/>
       <Unknown index="78"/>
-      <Unknown index="81"/>
+      <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="88"/>
+      <Unknown index="92"/>
+      <Unknown index="95"/>
+      <Unknown index="98"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

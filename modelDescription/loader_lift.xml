@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{ec6e578e-413b-b0fc-2ea5-bd7012c40dc8}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{aa5ca298-e2a9-74f1-9981-7a2b2273e96e}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -25,6 +28,9 @@
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="K/J">
+      <BaseUnit kg="-1" m="-2" s="2" K="1"/>
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
@@ -115,6 +121,8 @@
       <Annotations>
         <Effect name="pump.leak_laminar" switch="pump.leak_laminar.enabled" magnitude="pump.leak_laminar.K" fit="pump.leak_laminar.K"/>
         <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
+        <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
+        <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="drive.R_s"/>
         <PlantParameter name="drive.L_s"/>
         <PlantParameter name="drive.pole_pairs"/>
@@ -164,28 +172,28 @@
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="drive.x_ref" valueReference="0" description="rod position set point (control = position)" causality="input" variability="continuous">
-      <Real unit="m" start="0.2"/>
+      <Real unit="m" start="0.2" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="drive.v_ref" valueReference="1" description="rod velocity feedforward (control = position)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="drive.lhv_command" valueReference="2" description="the open command (&gt; 0.5) the load-holding valves get (control = position): while they are closed by their rule the speed set point is 0" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.load_force" valueReference="3" description="external load on the rod, + opposing extension" causality="input" variability="continuous">
-      <Real unit="N" start="50000.0"/>
+      <Real unit="N" start="50000.0" min="-100000000.0" max="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="lhv_A.command" valueReference="4" description="open command (&gt; 0.5: open)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="lhv_A.x_ref" valueReference="5" description="position set point (rule = command_or_error)" causality="input" variability="continuous">
-      <Real unit="m" start="0.2"/>
+      <Real unit="m" start="0.2" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="lhv_B.command" valueReference="6" description="open command (&gt; 0.5: open)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="lhv_B.x_ref" valueReference="7" description="position set point (rule = command_or_error)" causality="input" variability="continuous">
-      <Real unit="m" start="0.2"/>
+      <Real unit="m" start="0.2" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="A.p" valueReference="8" description="absolute pressure of node A" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -202,386 +210,452 @@
     <ScalarVariable name="ACC.p" valueReference="12" description="absolute pressure of node ACC" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.torque" valueReference="13" description="electromagnetic torque (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="A.beta" valueReference="13" description="effective bulk modulus of the oil at node A (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.beta" valueReference="14" description="effective bulk modulus of the oil at node B (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="PA.beta" valueReference="15" description="effective bulk modulus of the oil at node PA (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="PB.beta" valueReference="16" description="effective bulk modulus of the oil at node PB (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="ACC.beta" valueReference="17" description="effective bulk modulus of the oil at node ACC (with entrained air, if on)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.torque" valueReference="18" description="electromagnetic torque (drive)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.speed" valueReference="14" description="shaft speed (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.speed" valueReference="19" description="shaft speed (drive)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.i_d" valueReference="15" description="d-axis current (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.i_d" valueReference="20" description="d-axis current (drive)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.i_q" valueReference="16" description="q-axis current (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.i_q" valueReference="21" description="q-axis current (drive)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_el" valueReference="17" description="electrical power at the machine terminals (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_el" valueReference="22" description="electrical power at the machine terminals (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_dc" valueReference="18" description="power drawn from the DC link (negative: regenerating) (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_dc" valueReference="23" description="power drawn from the DC link (negative: regenerating) (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_copper" valueReference="19" description="copper loss 3/2 R_s (i_d^2 + i_q^2) (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_copper" valueReference="24" description="copper loss 3/2 R_s (i_d^2 + i_q^2) (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_iron" valueReference="20" description="iron loss K_Fe m eps |p w|^1.5 / (1000 pi^1.5) (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_iron" valueReference="25" description="iron loss K_Fe m eps |p w|^1.5 / (1000 pi^1.5) (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_inverter" valueReference="21" description="inverter loss (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_inverter" valueReference="26" description="inverter loss (drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.speed_set" valueReference="22" description="speed set point of the speed loop (drive)" causality="output" variability="continuous">
+    <ScalarVariable name="drive.speed_set" valueReference="27" description="speed set point of the speed loop (drive)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.P_loss" valueReference="23" description="power dissipated in drive" causality="output" variability="continuous">
+    <ScalarVariable name="drive.P_loss" valueReference="28" description="power dissipated in drive" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.q" valueReference="24" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.q" valueReference="29" description="net flow from a to b (geometric flow minus leakage) (pump)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.q_leak" valueReference="25" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.q_leak" valueReference="30" description="total leakage from b back to a (pump)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque" valueReference="26" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque" valueReference="31" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.speed" valueReference="27" description="shaft speed (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.speed" valueReference="32" description="shaft speed (pump)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_hyd" valueReference="28" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_hyd" valueReference="33" description="hydraulic power q (p_b - p_a) delivered (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_shaft" valueReference="29" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_shaft" valueReference="34" description="mechanical power torque * speed taken from the shaft (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_loss" valueReference="30" description="power dissipated in pump" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_leak" valueReference="35" description="power lost to leakage, q_leak (p_b - p_a) (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x" valueReference="31" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.P_friction" valueReference="36" description="power lost to the friction torques, their sum times the speed (pump)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_loss" valueReference="37" description="power dissipated in pump" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x" valueReference="38" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.v" valueReference="32" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.v" valueReference="39" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_pressure" valueReference="33" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_pressure" valueReference="40" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_friction" valueReference="34" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_friction" valueReference="41" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_end" valueReference="35" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_end" valueReference="42" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_cylinder" valueReference="36" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="43" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="37" description="power dissipated in cylinder" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_loss" valueReference="44" description="power dissipated in cylinder" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.q" valueReference="38" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.q" valueReference="45" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.opening" valueReference="39" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.opening" valueReference="46" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.dp" valueReference="40" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.dp" valueReference="47" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.P_loss" valueReference="41" description="power dissipated in lhv_A" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.P_loss" valueReference="48" description="power dissipated in lhv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.q" valueReference="42" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.q" valueReference="49" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.opening" valueReference="43" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.opening" valueReference="50" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.dp" valueReference="44" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.dp" valueReference="51" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.P_loss" valueReference="45" description="power dissipated in lhv_B" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.P_loss" valueReference="52" description="power dissipated in lhv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.q" valueReference="46" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.q" valueReference="53" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.opening" valueReference="47" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.opening" valueReference="54" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.P_loss" valueReference="48" description="power dissipated in pocv_A" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.P_loss" valueReference="55" description="power dissipated in pocv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.q" valueReference="49" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.q" valueReference="56" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.opening" valueReference="50" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.opening" valueReference="57" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.P_loss" valueReference="51" description="power dissipated in pocv_B" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.P_loss" valueReference="58" description="power dissipated in pocv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="52" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="59" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="53" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="60" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="54" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="61" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="55" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="62" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="56" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.V_oil" valueReference="63" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="57" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="64" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="58" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="65" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="59" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="60" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="61" description="power dissipated in all components" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="62" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="63" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases" causality="output" variability="continuous">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="64" description="energy the drives supplied while motoring" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="65" description="energy the drives took back while regenerating" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="66" description="energy delivered to external loads (resistive phases)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="67" description="energy external loads gave to the plant (assistive phases)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="68" description="energy dissipated in the components" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.R_s" valueReference="69" description="stator phase resistance" causality="parameter" variability="fixed">
-      <Real unit="Ohm" start="0.08435211983870454" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.L_s" valueReference="70" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
-      <Real unit="H" start="0.002506690353697352" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.pole_pairs" valueReference="71" description="pole pairs" causality="parameter" variability="fixed">
-      <Real unit="1" start="3.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.psi" valueReference="72" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
-      <Real unit="Wb" start="0.08573547202779162" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.J" valueReference="73" description="rotor inertia J_PM" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.0035" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_pc" valueReference="74" description="current loop proportional gain" causality="parameter" variability="fixed">
-      <Real unit="V/A" start="3.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_ic" valueReference="75" description="current loop integral gain" causality="parameter" variability="fixed">
-      <Real unit="V/(A.s)" start="106.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_ps" valueReference="76" description="speed loop proportional gain" causality="parameter" variability="fixed">
-      <Real unit="A.s/rad" start="2.28" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_is" valueReference="77" description="speed loop integral gain" causality="parameter" variability="fixed">
-      <Real unit="A/rad" start="115.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.U_dc" valueReference="78" description="DC-link voltage" causality="parameter" variability="fixed">
-      <Real unit="V" start="650.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.eta_inv" valueReference="79" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.97" min="0.5" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.i_max" valueReference="80" description="current limit" causality="parameter" variability="fixed">
-      <Real unit="A" start="300.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.m_Fe" valueReference="81" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
-      <Real unit="kg" start="25.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.eps_Fe" valueReference="82" description="iron fraction of that mass" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.5" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_p" valueReference="83" description="position loop gain" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="2.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_ff" valueReference="84" description="velocity feedforward gain" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.w_pf" valueReference="85" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="6.6" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.K_pf" valueReference="86" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
-      <Real unit="m/(s.Pa)" start="1.5e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.D_pump" valueReference="87" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="5.07e-5" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.A_a" valueReference="88" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.01005" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.A_b" valueReference="89" description="annulus area (load pressure)" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.00687" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.p_load0" valueReference="90" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="4975124.4"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.T0" valueReference="91" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="36.571"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="92" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="5.07e-5" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="93" description="switches on the term of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="94" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="95" description="laminar leakage K dp across the unit (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="96" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.11311966" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="97" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06363098" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="98" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.64" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="99" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="100" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="101" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="1000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="102" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="103" description="end-stop stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="104" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="100000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="105" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="106" description="switches on the term of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="energy.enabled" valueReference="66" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="107" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="5000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="108" description="viscous friction force b v (the term&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="109" description="fully open area" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.0002" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="110" description="fully open area" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.0002" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="111" description="fully open area" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="112" description="fully open area" causality="parameter" variability="fixed">
-      <Real unit="m2" start="0.0001" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="113" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="28000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="114" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="115" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="28000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="116" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="117" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.006" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="118" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="550000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="119" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="120" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="121" description="bulk modulus of the oil without air" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1500000000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.X0" valueReference="122" description="free-air volume fraction at p_ref (Nykanen model; 0: constant beta_oil)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.n_air" valueReference="123" description="polytropic exponent of the entrained air" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.p_ref" valueReference="124" description="absolute pressure at which X0 is given" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="125" description="oil density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" start="870.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="126" description="oil temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="127" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="4.6e-5" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="128" description="temperature of nu_1" causality="parameter" variability="fixed">
-      <Real unit="K" start="313.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="129" description="kinematic viscosity at T_2" causality="parameter" variability="fixed">
-      <Real unit="m2/s" start="6.8e-6" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="130" description="temperature of nu_2" causality="parameter" variability="fixed">
-      <Real unit="K" start="373.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="131" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
-      <Real unit="kg" start="7.39" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="132" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
-      <Real unit="kg" start="160.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="133" description="surrounding air temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="293.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="134" description="initial oil temperature" causality="parameter" variability="fixed">
-      <Real unit="K" start="293.15" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="135" description="scales every convection coefficient" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="136" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
-      <Real unit="K/W" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="137" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="138" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="67" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="139" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="0.0" max="1.0"/>
+    <ScalarVariable name="energy.P_delivered" valueReference="68" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_loss" valueReference="69" description="power dissipated in all components" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_stored" valueReference="70" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.eta_cycle" valueReference="71" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_supplied" valueReference="72" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_regenerated" valueReference="73" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_delivered" valueReference="74" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_assisted" valueReference="75" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_loss" valueReference="76" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.R_s" valueReference="77" description="stator phase resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" start="0.08435211983870454" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.L_s" valueReference="78" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
+      <Real unit="H" start="0.002506690353697352" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.pole_pairs" valueReference="79" description="pole pairs" causality="parameter" variability="fixed">
+      <Real unit="1" start="3.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.psi" valueReference="80" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
+      <Real unit="Wb" start="0.08573547202779162" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.J" valueReference="81" description="rotor inertia J_PM" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0035" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_pc" valueReference="82" description="current loop proportional gain" causality="parameter" variability="fixed">
+      <Real unit="V/A" start="3.15" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_ic" valueReference="83" description="current loop integral gain" causality="parameter" variability="fixed">
+      <Real unit="V/(A.s)" start="106.0" min="0.0" max="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_ps" valueReference="84" description="speed loop proportional gain" causality="parameter" variability="fixed">
+      <Real unit="A.s/rad" start="2.28" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_is" valueReference="85" description="speed loop integral gain" causality="parameter" variability="fixed">
+      <Real unit="A/rad" start="115.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.U_dc" valueReference="86" description="DC-link voltage" causality="parameter" variability="fixed">
+      <Real unit="V" start="650.0" min="0.0" max="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.eta_inv" valueReference="87" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.97" min="0.5" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.i_max" valueReference="88" description="current limit" causality="parameter" variability="fixed">
+      <Real unit="A" start="300.0" min="0.0" max="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.m_Fe" valueReference="89" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
+      <Real unit="kg" start="25.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.eps_Fe" valueReference="90" description="iron fraction of that mass" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.5" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_p" valueReference="91" description="position loop gain" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="2.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_ff" valueReference="92" description="velocity feedforward gain" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.w_pf" valueReference="93" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="6.6" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.K_pf" valueReference="94" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
+      <Real unit="m/(s.Pa)" start="1.5e-9" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.D_pump" valueReference="95" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="5.07e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.A_a" valueReference="96" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.01005" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.A_b" valueReference="97" description="annulus area (load pressure)" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.00687" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.p_load0" valueReference="98" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="4975124.4" min="-100000000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.T0" valueReference="99" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="36.571" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.D" valueReference="100" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="5.07e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="101" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="102" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="103" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="104" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="105" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.11311966" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod" valueReference="106" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06363098" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="107" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.64" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_a0" valueReference="108" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="109" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="110" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="1000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="111" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.2" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="112" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="113" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="114" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="115" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="116" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="117" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="118" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.area" valueReference="119" description="fully open area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.area" valueReference="120" description="fully open area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.area" valueReference="121" description="fully open area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.area" valueReference="122" description="fully open area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="123" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.gain" valueReference="124" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="125" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.gain" valueReference="126" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="127" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.p_pre" valueReference="128" description="absolute precharge pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.n" valueReference="129" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.margin" valueReference="130" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="131" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p0" valueReference="132" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PA.p0" valueReference="133" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PB.p0" valueReference="134" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ACC.p0" valueReference="135" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="136" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="137" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="138" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="139" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="140" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="141" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="142" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="143" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="144" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="145" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="146" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="147" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="148" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="149" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.R_th" valueReference="150" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="151" description="temperature of the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.T0" valueReference="152" description="initial oil temperature" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.oil_mass" valueReference="153" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+      <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.steel_mass" valueReference="154" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+      <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.ambient" valueReference="155" description="surrounding air temperature" causality="parameter" variability="fixed">
+      <Real unit="K" start="293.15" min="200.0" max="400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.T0" valueReference="156" description="initial oil temperature" causality="parameter" variability="fixed">
+      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.convection_factor" valueReference="157" description="scales every convection coefficient" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.R_th" valueReference="158" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+      <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.T" valueReference="159" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermal.P_rejected" valueReference="160" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="161" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -644,13 +718,22 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
-      <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
-      <Unknown index="96"/>
-      <Unknown index="109"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -711,13 +794,22 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
-      <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
-      <Unknown index="96"/>
-      <Unknown index="109"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -536,6 +536,7 @@ impl Network {
                 fluid: &fluid,
                 terms: &c.terms,
             };
+            (ty.check_start)(&ctx).map_err(|m| format!("{}: {m}", c.name))?;
             let k = layout.component_state[i];
             (ty.initial)(&ctx, &mut y[k..k + ty.states.len()]);
         }

@@ -77,6 +77,15 @@ pub static GAS_RESERVOIR: ComponentType = ComponentType {
     states: &[(signal("V_oil", "m3", "oil volume inside"), 1e-3)],
     role: Role::Reservoir { pressure: reservoir_pressure },
     initial: |c, s| s[0] = gas(c.p).oil_volume_at(c.ports[0].p),
+    check_start: |c| {
+        let (p0, p_pre) = (c.ports[0].p, c.p[1]);
+        if p0 < p_pre {
+            return Err(format!(
+                "its node starts at {p0} Pa, below its precharge p_pre = {p_pre} Pa: it would hold negative oil"
+            ));
+        }
+        Ok(())
+    },
     check: |p, _| {
         if p[1] <= 0.0 {
             return Err(format!("p_pre = {} Pa must be positive", p[1]));

@@ -217,6 +217,8 @@ pub struct ComponentType {
     /// An initial pressure this component sets for the node at one of its ports, from the other
     /// initial values (a cylinder at rest under its load): (port, pressure).
     pub settle: fn(&Ctx) -> Option<(usize, f64)>,
+    /// Checks the initial values its ports see (a reservoir cannot start below its precharge).
+    pub check_start: fn(&Ctx) -> Result<(), String>,
     pub eval: fn(&Ctx, &mut Out),
 }
 
@@ -234,6 +236,10 @@ pub fn zero_initial(_: &Ctx, s: &mut [f64]) {
 
 pub fn no_settle(_: &Ctx) -> Option<(usize, f64)> {
     None
+}
+
+pub fn no_start_check(_: &Ctx) -> Result<(), String> {
+    Ok(())
 }
 
 /// Shorthands for the parameter tables.
@@ -338,6 +344,7 @@ impl ComponentType {
         check: no_check,
         initial: zero_initial,
         settle: no_settle,
+        check_start: no_start_check,
         eval: |_, _| {},
     };
 
