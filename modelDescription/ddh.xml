@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{270b184e-4f6e-7a04-449e-ff62fc54cbbc}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{2db5ae88-b310-1ec5-8003-4561518ce40a}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -26,8 +26,17 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/Pa">
+      <BaseUnit m="2"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -62,7 +71,13 @@
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
+    <Unit name="m3/(s.Pa.rad/s)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
+    </Unit>
     <Unit name="m3/(s.Pa0.5)">
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
     </Unit>
     <Unit name="m3/rev">
       <BaseUnit m="3" rad="-1" factor="0.15915494309189535"/>
@@ -92,7 +107,37 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump_A.leak_regression" switch="pump_A.leak_regression.enabled" magnitude="pump_A.leak_regression.alpha0" fit="pump_A.leak_regression.alpha0 pump_A.leak_regression.beta1 pump_A.leak_regression.beta2 pump_A.leak_regression.beta3"/>
+        <Effect name="pump_A.leak_laminar" switch="pump_A.leak_laminar.enabled" magnitude="pump_A.leak_laminar.K" fit="pump_A.leak_laminar.K"/>
+        <Effect name="pump_A.leak_laminar_mu" switch="pump_A.leak_laminar_mu.enabled" magnitude="pump_A.leak_laminar_mu.K_mu" fit="pump_A.leak_laminar_mu.K_mu"/>
+        <Effect name="pump_A.leak_turbulent" switch="pump_A.leak_turbulent.enabled" magnitude="pump_A.leak_turbulent.K_t" fit="pump_A.leak_turbulent.K_t"/>
+        <Effect name="pump_A.leak_speed" switch="pump_A.leak_speed.enabled" magnitude="pump_A.leak_speed.C" fit="pump_A.leak_speed.C"/>
+        <Effect name="pump_A.leak_motoring" switch="pump_A.leak_motoring.enabled" magnitude="pump_A.leak_motoring.K_m" fit="pump_A.leak_motoring.K_m"/>
+        <Effect name="pump_A.torque_viscous" switch="pump_A.torque_viscous.enabled" magnitude="pump_A.torque_viscous.B" fit="pump_A.torque_viscous.B"/>
+        <Effect name="pump_A.torque_viscous_mu" switch="pump_A.torque_viscous_mu.enabled" magnitude="pump_A.torque_viscous_mu.K_v" fit="pump_A.torque_viscous_mu.K_v"/>
+        <Effect name="pump_A.torque_coulomb" switch="pump_A.torque_coulomb.enabled" magnitude="pump_A.torque_coulomb.T_c" fit="pump_A.torque_coulomb.T_c"/>
+        <Effect name="pump_A.torque_stribeck" switch="pump_A.torque_stribeck.enabled" magnitude="pump_A.torque_stribeck.T_s" fit="pump_A.torque_stribeck.T_s pump_A.torque_stribeck.w_s"/>
+        <Effect name="pump_A.torque_pressure" switch="pump_A.torque_pressure.enabled" magnitude="pump_A.torque_pressure.c_p" fit="pump_A.torque_pressure.c_p"/>
+        <Effect name="pump_A.torque_pressure_abs" switch="pump_A.torque_pressure_abs.enabled" magnitude="pump_A.torque_pressure_abs.K_m" fit="pump_A.torque_pressure_abs.K_m"/>
+        <Effect name="pump_A.torque_hydrodynamic" switch="pump_A.torque_hydrodynamic.enabled" magnitude="pump_A.torque_hydrodynamic.K_h" fit="pump_A.torque_hydrodynamic.K_h"/>
         <Effect name="pump_B.leak_regression" switch="pump_B.leak_regression.enabled" magnitude="pump_B.leak_regression.alpha0" fit="pump_B.leak_regression.alpha0 pump_B.leak_regression.beta1 pump_B.leak_regression.beta2 pump_B.leak_regression.beta3"/>
+        <Effect name="pump_B.leak_laminar" switch="pump_B.leak_laminar.enabled" magnitude="pump_B.leak_laminar.K" fit="pump_B.leak_laminar.K"/>
+        <Effect name="pump_B.leak_laminar_mu" switch="pump_B.leak_laminar_mu.enabled" magnitude="pump_B.leak_laminar_mu.K_mu" fit="pump_B.leak_laminar_mu.K_mu"/>
+        <Effect name="pump_B.leak_turbulent" switch="pump_B.leak_turbulent.enabled" magnitude="pump_B.leak_turbulent.K_t" fit="pump_B.leak_turbulent.K_t"/>
+        <Effect name="pump_B.leak_speed" switch="pump_B.leak_speed.enabled" magnitude="pump_B.leak_speed.C" fit="pump_B.leak_speed.C"/>
+        <Effect name="pump_B.leak_motoring" switch="pump_B.leak_motoring.enabled" magnitude="pump_B.leak_motoring.K_m" fit="pump_B.leak_motoring.K_m"/>
+        <Effect name="pump_B.torque_viscous" switch="pump_B.torque_viscous.enabled" magnitude="pump_B.torque_viscous.B" fit="pump_B.torque_viscous.B"/>
+        <Effect name="pump_B.torque_viscous_mu" switch="pump_B.torque_viscous_mu.enabled" magnitude="pump_B.torque_viscous_mu.K_v" fit="pump_B.torque_viscous_mu.K_v"/>
+        <Effect name="pump_B.torque_coulomb" switch="pump_B.torque_coulomb.enabled" magnitude="pump_B.torque_coulomb.T_c" fit="pump_B.torque_coulomb.T_c"/>
+        <Effect name="pump_B.torque_stribeck" switch="pump_B.torque_stribeck.enabled" magnitude="pump_B.torque_stribeck.T_s" fit="pump_B.torque_stribeck.T_s pump_B.torque_stribeck.w_s"/>
+        <Effect name="pump_B.torque_pressure" switch="pump_B.torque_pressure.enabled" magnitude="pump_B.torque_pressure.c_p" fit="pump_B.torque_pressure.c_p"/>
+        <Effect name="pump_B.torque_pressure_abs" switch="pump_B.torque_pressure_abs.enabled" magnitude="pump_B.torque_pressure_abs.K_m" fit="pump_B.torque_pressure_abs.K_m"/>
+        <Effect name="pump_B.torque_hydrodynamic" switch="pump_B.torque_hydrodynamic.enabled" magnitude="pump_B.torque_hydrodynamic.K_h" fit="pump_B.torque_hydrodynamic.K_h"/>
+        <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
+        <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
+        <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
+        <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
+        <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
+        <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="gearbox.ratio"/>
@@ -387,238 +432,583 @@
     <ScalarVariable name="pump_A.leak_regression.q" valueReference="79" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="80" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.44e-5" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="81" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="82" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="-0.0004744843" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="83" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="-3.484801e-13" min="-1e-6" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="84" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="5.823753e-9" min="-0.001" max="0.001"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="85" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="8.271646e-5" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="86" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.q" valueReference="87" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="88" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="89" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="90" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="91" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="5.58e-5" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="92" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="1.82e-5" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="93" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="94" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="95" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="170000000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="96" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="19900.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="97" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="98" description="bristle stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="99" description="bristle damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="100" description="viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="41195.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="101" description="Coulomb force" causality="parameter" variability="fixed">
-      <Real unit="N" start="87.61" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="102" description="static (breakaway) force" causality="parameter" variability="fixed">
-      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="103" description="Stribeck velocity" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="104" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="105" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="106" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.637" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="107" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="108" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.07451901" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="109" description="boom mass (its first link)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="17.06" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="110" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.394" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="111" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.92602" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="112" description="payload at the tip" causality="parameter" variability="fixed">
-      <Real unit="kg" start="58.32" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="113" description="distance of the payload from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.72" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="114" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="115" description="a second link&apos;s mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="29.65" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="116" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.11" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="117" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="118" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.gain" valueReference="119" description="conductance when fully open" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.tau" valueReference="120" description="time constant of the opening" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.05" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc_valve.open0" valueReference="121" description="initial opening" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="122" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="123" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="124" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="125" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="126" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="127" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="128" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="129" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="130" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="131" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="132" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="133" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="134" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="135" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="136" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc.p0" valueReference="137" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="138" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="139" description="oil density at the reference temperature" causality="parameter" variability="tunable">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="140" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
-      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="141" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
-      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="142" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="143" description="temperature of nu_1" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="144" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="145" description="temperature of nu_2" causality="parameter" variability="tunable">
-      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="146" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="147" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.045" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="148" description="polytropic exponent of the air" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="149" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="150" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="80" description="switches on the effect of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="151" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="81" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="82" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.q_visc" valueReference="83" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.enabled" valueReference="84" description="switches on the effect of pump_A: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.K_mu" valueReference="85" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.q" valueReference="86" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.enabled" valueReference="87" description="switches on the effect of pump_A: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.K_t" valueReference="88" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.dp_s" valueReference="89" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.q" valueReference="90" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.enabled" valueReference="91" description="switches on the effect of pump_A: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.C" valueReference="92" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.q" valueReference="93" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.enabled" valueReference="94" description="switches on the effect of pump_A: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.K_m" valueReference="95" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.w_c" valueReference="96" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.q" valueReference="97" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="98" description="switches on the effect of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="99" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="100" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.T_visc" valueReference="101" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.enabled" valueReference="102" description="switches on the effect of pump_A: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.K_v" valueReference="103" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.T" valueReference="104" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.enabled" valueReference="105" description="switches on the effect of pump_A: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T_c" valueReference="106" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.w_c" valueReference="107" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T" valueReference="108" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.enabled" valueReference="109" description="switches on the effect of pump_A: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T_s" valueReference="110" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_s" valueReference="111" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_c" valueReference="112" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T" valueReference="113" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.enabled" valueReference="114" description="switches on the effect of pump_A: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.c_p" valueReference="115" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.w_c" valueReference="116" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.T" valueReference="117" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.enabled" valueReference="118" description="switches on the effect of pump_A: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.K_m" valueReference="119" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.w_c" valueReference="120" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.T" valueReference="121" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.enabled" valueReference="122" description="switches on the effect of pump_A: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.K_h" valueReference="123" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.T" valueReference="124" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.D" valueReference="125" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.44e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="126" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="127" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="-0.0004744843" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="128" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="-3.484801e-13" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="129" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="5.823753e-9" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="130" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="8.271646e-5" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="131" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.q" valueReference="132" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="133" description="switches on the effect of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="134" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="135" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="136" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.enabled" valueReference="137" description="switches on the effect of pump_B: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.K_mu" valueReference="138" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.q" valueReference="139" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.enabled" valueReference="140" description="switches on the effect of pump_B: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.K_t" valueReference="141" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.dp_s" valueReference="142" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.q" valueReference="143" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="144" description="switches on the effect of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.C" valueReference="145" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.q" valueReference="146" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.enabled" valueReference="147" description="switches on the effect of pump_B: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.K_m" valueReference="148" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.w_c" valueReference="149" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.q" valueReference="150" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.enabled" valueReference="151" description="switches on the effect of pump_B: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.B" valueReference="152" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T" valueReference="153" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T_visc" valueReference="154" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.enabled" valueReference="155" description="switches on the effect of pump_B: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.K_v" valueReference="156" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.T" valueReference="157" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.enabled" valueReference="158" description="switches on the effect of pump_B: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T_c" valueReference="159" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.w_c" valueReference="160" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T" valueReference="161" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.enabled" valueReference="162" description="switches on the effect of pump_B: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T_s" valueReference="163" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_s" valueReference="164" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_c" valueReference="165" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T" valueReference="166" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.enabled" valueReference="167" description="switches on the effect of pump_B: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.c_p" valueReference="168" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.w_c" valueReference="169" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.T" valueReference="170" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.enabled" valueReference="171" description="switches on the effect of pump_B: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.K_m" valueReference="172" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.w_c" valueReference="173" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.T" valueReference="174" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.enabled" valueReference="175" description="switches on the effect of pump_B: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.K_h" valueReference="176" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.T" valueReference="177" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="178" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod" valueReference="179" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="180" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_a0" valueReference="181" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="5.58e-5" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="182" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="1.82e-5" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="183" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="184" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.1" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="185" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="170000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="186" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="19900.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="187" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="188" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="189" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="190" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="191" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="192" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="193" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="194" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="195" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="196" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="197" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="198" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="199" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="200" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="201" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="202" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="203" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="204" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="205" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="206" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="207" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="208" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="209" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="210" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="211" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="212" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="213" description="bristle stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma1" valueReference="214" description="bristle damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma2" valueReference="215" description="viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="41195.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_c" valueReference="216" description="Coulomb force" causality="parameter" variability="fixed">
+      <Real unit="N" start="87.61" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_s" valueReference="217" description="static (breakaway) force" causality="parameter" variability="fixed">
+      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.v_s" valueReference="218" description="Stribeck velocity" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.x_A" valueReference="219" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.y_A" valueReference="220" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_B" valueReference="221" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.637" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_B" valueReference="222" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.L0" valueReference="223" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.07451901" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_boom" valueReference="224" description="boom mass (its first link)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="17.06" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_boom" valueReference="225" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.394" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.J_boom" valueReference="226" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.92602" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_load" valueReference="227" description="payload at the tip" causality="parameter" variability="fixed">
+      <Real unit="kg" start="58.32" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_load" valueReference="228" description="distance of the payload from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.72" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_boom" valueReference="229" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_2" valueReference="230" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="29.65" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_2" valueReference="231" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.11" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_2" valueReference="232" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_load" valueReference="233" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.gain" valueReference="234" description="conductance when fully open" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.tau" valueReference="235" description="time constant of the opening" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.05" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.open0" valueReference="236" description="initial opening" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="237" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.p_pre" valueReference="238" description="absolute precharge pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.n" valueReference="239" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.margin" valueReference="240" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.p_crack" valueReference="241" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.gain" valueReference="242" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="243" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.gain" valueReference="244" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="245" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.gain" valueReference="246" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="247" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.gain" valueReference="248" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="249" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="250" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p0" valueReference="251" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc.p0" valueReference="252" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="253" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="254" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="255" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="256" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="257" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="258" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="259" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="260" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="261" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="262" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.045" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="263" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="264" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="265" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="266" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="152" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="267" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="153" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="268" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="154" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="269" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="155" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="270" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="156" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="271" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="157" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -692,9 +1082,46 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="80"/>
-      <Unknown index="88"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="87"/>
+      <Unknown index="91"/>
+      <Unknown index="94"/>
+      <Unknown index="98"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="114"/>
+      <Unknown index="118"/>
+      <Unknown index="122"/>
+      <Unknown index="125"/>
+      <Unknown index="133"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="140"/>
+      <Unknown index="144"/>
+      <Unknown index="147"/>
+      <Unknown index="151"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="158"/>
+      <Unknown index="162"/>
+      <Unknown index="167"/>
+      <Unknown index="171"/>
+      <Unknown index="175"/>
+      <Unknown index="178"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="209"/>
+      <Unknown index="213"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -765,9 +1192,46 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="80"/>
-      <Unknown index="88"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="87"/>
+      <Unknown index="91"/>
+      <Unknown index="94"/>
+      <Unknown index="98"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="114"/>
+      <Unknown index="118"/>
+      <Unknown index="122"/>
+      <Unknown index="125"/>
+      <Unknown index="133"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="140"/>
+      <Unknown index="144"/>
+      <Unknown index="147"/>
+      <Unknown index="151"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="158"/>
+      <Unknown index="162"/>
+      <Unknown index="167"/>
+      <Unknown index="171"/>
+      <Unknown index="175"/>
+      <Unknown index="178"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="209"/>
+      <Unknown index="213"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

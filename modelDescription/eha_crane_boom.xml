@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{0199a0ba-2ae5-dce8-5fcc-175856803989}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{32913917-47f0-a0d6-2517-7a3399cfb32e}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,8 +29,14 @@
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/Pa">
+      <BaseUnit m="2"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -68,6 +74,11 @@
     <Unit name="m3/(s.Pa.rad/s)">
       <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
     </Unit>
+    <Unit name="m3/(s.Pa0.5)">
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
+    </Unit>
     <Unit name="m3/rev">
       <BaseUnit m="3" rad="-1" factor="0.15915494309189535"/>
     </Unit>
@@ -95,8 +106,35 @@
         <Effect name="pump_A.leak_laminar" switch="pump_A.leak_laminar.enabled" magnitude="pump_A.leak_laminar.K" fit="pump_A.leak_laminar.K"/>
         <Effect name="pump_A.leak_speed" switch="pump_A.leak_speed.enabled" magnitude="pump_A.leak_speed.C" fit="pump_A.leak_speed.C"/>
         <Effect name="pump_A.torque_viscous" switch="pump_A.torque_viscous.enabled" magnitude="pump_A.torque_viscous.B" fit="pump_A.torque_viscous.B"/>
+        <Effect name="pump_A.leak_laminar_mu" switch="pump_A.leak_laminar_mu.enabled" magnitude="pump_A.leak_laminar_mu.K_mu" fit="pump_A.leak_laminar_mu.K_mu"/>
+        <Effect name="pump_A.leak_turbulent" switch="pump_A.leak_turbulent.enabled" magnitude="pump_A.leak_turbulent.K_t" fit="pump_A.leak_turbulent.K_t"/>
+        <Effect name="pump_A.leak_regression" switch="pump_A.leak_regression.enabled" magnitude="pump_A.leak_regression.alpha0" fit="pump_A.leak_regression.alpha0 pump_A.leak_regression.beta1 pump_A.leak_regression.beta2 pump_A.leak_regression.beta3"/>
+        <Effect name="pump_A.leak_motoring" switch="pump_A.leak_motoring.enabled" magnitude="pump_A.leak_motoring.K_m" fit="pump_A.leak_motoring.K_m"/>
+        <Effect name="pump_A.torque_viscous_mu" switch="pump_A.torque_viscous_mu.enabled" magnitude="pump_A.torque_viscous_mu.K_v" fit="pump_A.torque_viscous_mu.K_v"/>
+        <Effect name="pump_A.torque_coulomb" switch="pump_A.torque_coulomb.enabled" magnitude="pump_A.torque_coulomb.T_c" fit="pump_A.torque_coulomb.T_c"/>
+        <Effect name="pump_A.torque_stribeck" switch="pump_A.torque_stribeck.enabled" magnitude="pump_A.torque_stribeck.T_s" fit="pump_A.torque_stribeck.T_s pump_A.torque_stribeck.w_s"/>
+        <Effect name="pump_A.torque_pressure" switch="pump_A.torque_pressure.enabled" magnitude="pump_A.torque_pressure.c_p" fit="pump_A.torque_pressure.c_p"/>
+        <Effect name="pump_A.torque_pressure_abs" switch="pump_A.torque_pressure_abs.enabled" magnitude="pump_A.torque_pressure_abs.K_m" fit="pump_A.torque_pressure_abs.K_m"/>
+        <Effect name="pump_A.torque_hydrodynamic" switch="pump_A.torque_hydrodynamic.enabled" magnitude="pump_A.torque_hydrodynamic.K_h" fit="pump_A.torque_hydrodynamic.K_h"/>
         <Effect name="pump_B.leak_laminar" switch="pump_B.leak_laminar.enabled" magnitude="pump_B.leak_laminar.K" fit="pump_B.leak_laminar.K"/>
         <Effect name="pump_B.leak_speed" switch="pump_B.leak_speed.enabled" magnitude="pump_B.leak_speed.C" fit="pump_B.leak_speed.C"/>
+        <Effect name="pump_B.leak_laminar_mu" switch="pump_B.leak_laminar_mu.enabled" magnitude="pump_B.leak_laminar_mu.K_mu" fit="pump_B.leak_laminar_mu.K_mu"/>
+        <Effect name="pump_B.leak_turbulent" switch="pump_B.leak_turbulent.enabled" magnitude="pump_B.leak_turbulent.K_t" fit="pump_B.leak_turbulent.K_t"/>
+        <Effect name="pump_B.leak_regression" switch="pump_B.leak_regression.enabled" magnitude="pump_B.leak_regression.alpha0" fit="pump_B.leak_regression.alpha0 pump_B.leak_regression.beta1 pump_B.leak_regression.beta2 pump_B.leak_regression.beta3"/>
+        <Effect name="pump_B.leak_motoring" switch="pump_B.leak_motoring.enabled" magnitude="pump_B.leak_motoring.K_m" fit="pump_B.leak_motoring.K_m"/>
+        <Effect name="pump_B.torque_viscous" switch="pump_B.torque_viscous.enabled" magnitude="pump_B.torque_viscous.B" fit="pump_B.torque_viscous.B"/>
+        <Effect name="pump_B.torque_viscous_mu" switch="pump_B.torque_viscous_mu.enabled" magnitude="pump_B.torque_viscous_mu.K_v" fit="pump_B.torque_viscous_mu.K_v"/>
+        <Effect name="pump_B.torque_coulomb" switch="pump_B.torque_coulomb.enabled" magnitude="pump_B.torque_coulomb.T_c" fit="pump_B.torque_coulomb.T_c"/>
+        <Effect name="pump_B.torque_stribeck" switch="pump_B.torque_stribeck.enabled" magnitude="pump_B.torque_stribeck.T_s" fit="pump_B.torque_stribeck.T_s pump_B.torque_stribeck.w_s"/>
+        <Effect name="pump_B.torque_pressure" switch="pump_B.torque_pressure.enabled" magnitude="pump_B.torque_pressure.c_p" fit="pump_B.torque_pressure.c_p"/>
+        <Effect name="pump_B.torque_pressure_abs" switch="pump_B.torque_pressure_abs.enabled" magnitude="pump_B.torque_pressure_abs.K_m" fit="pump_B.torque_pressure_abs.K_m"/>
+        <Effect name="pump_B.torque_hydrodynamic" switch="pump_B.torque_hydrodynamic.enabled" magnitude="pump_B.torque_hydrodynamic.K_h" fit="pump_B.torque_hydrodynamic.K_h"/>
+        <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
+        <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
+        <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
+        <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
+        <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
+        <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="pump_A.D"/>
@@ -371,226 +409,559 @@
     <ScalarVariable name="pump_A.torque_viscous.T_visc" valueReference="74" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="75" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_A.leak_laminar_mu.enabled" valueReference="75" description="switches on the effect of pump_A: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.K_mu" valueReference="76" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.q" valueReference="77" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.enabled" valueReference="78" description="switches on the effect of pump_A: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.K_t" valueReference="79" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.dp_s" valueReference="80" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.q" valueReference="81" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="82" description="switches on the effect of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="83" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="84" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="85" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="86" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="87" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.q" valueReference="88" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.enabled" valueReference="89" description="switches on the effect of pump_A: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.K_m" valueReference="90" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.w_c" valueReference="91" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.q" valueReference="92" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.enabled" valueReference="93" description="switches on the effect of pump_A: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.K_v" valueReference="94" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.T" valueReference="95" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.enabled" valueReference="96" description="switches on the effect of pump_A: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T_c" valueReference="97" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.w_c" valueReference="98" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T" valueReference="99" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.enabled" valueReference="100" description="switches on the effect of pump_A: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T_s" valueReference="101" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_s" valueReference="102" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_c" valueReference="103" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T" valueReference="104" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.enabled" valueReference="105" description="switches on the effect of pump_A: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.c_p" valueReference="106" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.w_c" valueReference="107" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.T" valueReference="108" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.enabled" valueReference="109" description="switches on the effect of pump_A: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.K_m" valueReference="110" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.w_c" valueReference="111" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.T" valueReference="112" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.enabled" valueReference="113" description="switches on the effect of pump_A: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.K_h" valueReference="114" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.T" valueReference="115" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.D" valueReference="116" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="9.35e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="76" description="switches on the effect of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="117" description="switches on the effect of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="77" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="118" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="78" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="119" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="79" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="120" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="80" description="switches on the effect of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="121" description="switches on the effect of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.C" valueReference="81" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_speed.C" valueReference="122" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.q" valueReference="82" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_speed.q" valueReference="123" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="83" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump_B.leak_laminar_mu.enabled" valueReference="124" description="switches on the effect of pump_B: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.K_mu" valueReference="125" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.q" valueReference="126" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.enabled" valueReference="127" description="switches on the effect of pump_B: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.K_t" valueReference="128" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.dp_s" valueReference="129" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.q" valueReference="130" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="131" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="132" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="133" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="134" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="135" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="136" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.q" valueReference="137" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.enabled" valueReference="138" description="switches on the effect of pump_B: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.K_m" valueReference="139" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.w_c" valueReference="140" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.q" valueReference="141" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.enabled" valueReference="142" description="switches on the effect of pump_B: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.B" valueReference="143" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T" valueReference="144" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T_visc" valueReference="145" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.enabled" valueReference="146" description="switches on the effect of pump_B: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.K_v" valueReference="147" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.T" valueReference="148" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.enabled" valueReference="149" description="switches on the effect of pump_B: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T_c" valueReference="150" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.w_c" valueReference="151" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T" valueReference="152" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.enabled" valueReference="153" description="switches on the effect of pump_B: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T_s" valueReference="154" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_s" valueReference="155" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_c" valueReference="156" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T" valueReference="157" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.enabled" valueReference="158" description="switches on the effect of pump_B: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.c_p" valueReference="159" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.w_c" valueReference="160" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.T" valueReference="161" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.enabled" valueReference="162" description="switches on the effect of pump_B: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.K_m" valueReference="163" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.w_c" valueReference="164" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.T" valueReference="165" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.enabled" valueReference="166" description="switches on the effect of pump_B: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.K_h" valueReference="167" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.T" valueReference="168" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="169" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="84" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="170" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="85" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="171" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="86" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="172" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="87" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="173" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="88" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="174" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="89" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="175" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.09952306" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="90" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="176" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="91" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="177" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="20000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="92" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="178" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="93" description="bristle stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="179" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="180" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="181" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="182" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="183" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="184" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="185" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="186" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="187" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="188" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="189" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="190" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="191" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="192" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="193" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="194" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="195" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="196" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="197" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="198" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="199" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="200" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="201" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="202" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="203" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="204" description="bristle stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="94" description="bristle damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma1" valueReference="205" description="bristle damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="95" description="viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma2" valueReference="206" description="viscous friction" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="10000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="96" description="Coulomb force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_c" valueReference="207" description="Coulomb force" causality="parameter" variability="fixed">
       <Real unit="N" start="240.61" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="97" description="static (breakaway) force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_s" valueReference="208" description="static (breakaway) force" causality="parameter" variability="fixed">
       <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="98" description="Stribeck velocity" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.v_s" valueReference="209" description="Stribeck velocity" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="99" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.x_A" valueReference="210" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="100" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.y_A" valueReference="211" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
       <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="101" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_B" valueReference="212" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
       <Real unit="m" start="0.647" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="102" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_B" valueReference="213" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="103" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.L0" valueReference="214" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
       <Real unit="m" start="1.07889627" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="104" description="boom mass (its first link)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_boom" valueReference="215" description="boom mass (its first link)" causality="parameter" variability="fixed">
       <Real unit="kg" start="25.11" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="105" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_boom" valueReference="216" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.693" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="106" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.J_boom" valueReference="217" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="107" description="payload at the tip" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_load" valueReference="218" description="payload at the tip" causality="parameter" variability="fixed">
       <Real unit="kg" start="40.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="108" description="distance of the payload from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_load" valueReference="219" description="distance of the payload from O" causality="parameter" variability="fixed">
       <Real unit="m" start="1.674" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="109" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_boom" valueReference="220" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="-0.0606" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="110" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_2" valueReference="221" description="a second link&apos;s mass" causality="parameter" variability="fixed">
       <Real unit="kg" start="21.4" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="111" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_2" valueReference="222" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.977" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="112" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_2" valueReference="223" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="-0.0203" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="113" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_load" valueReference="224" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="114" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="225" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="115" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="226" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="400000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="116" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="227" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="117" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="228" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="118" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="229" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="119" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="230" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="120" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="231" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="121" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="232" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="122" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="233" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="123" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="234" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="124" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="235" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="125" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="236" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="126" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="237" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1142326.9" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="127" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="238" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="R.p0" valueReference="128" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
+    <ScalarVariable name="R.p0" valueReference="239" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="129" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="240" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="466666670.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="130" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="241" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="131" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="242" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="132" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="243" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="133" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="244" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="134" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="245" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="135" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="246" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="136" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="247" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="137" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="248" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="138" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="249" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="139" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="250" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="140" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="251" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="141" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="252" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="142" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="253" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="143" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="254" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="144" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="255" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="145" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="256" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="146" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="257" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="147" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="258" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="148" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="259" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -661,11 +1032,42 @@
       <Unknown index="71"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="83"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
+      <Unknown index="78"/>
+      <Unknown index="82"/>
+      <Unknown index="89"/>
+      <Unknown index="93"/>
+      <Unknown index="96"/>
+      <Unknown index="100"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="113"/>
+      <Unknown index="116"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="124"/>
+      <Unknown index="127"/>
+      <Unknown index="131"/>
+      <Unknown index="138"/>
+      <Unknown index="142"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="149"/>
+      <Unknown index="153"/>
+      <Unknown index="158"/>
+      <Unknown index="162"/>
+      <Unknown index="166"/>
+      <Unknown index="169"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="195"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -733,11 +1135,42 @@
       <Unknown index="71"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="83"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
+      <Unknown index="78"/>
+      <Unknown index="82"/>
+      <Unknown index="89"/>
+      <Unknown index="93"/>
+      <Unknown index="96"/>
+      <Unknown index="100"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="113"/>
+      <Unknown index="116"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="124"/>
+      <Unknown index="127"/>
+      <Unknown index="131"/>
+      <Unknown index="138"/>
+      <Unknown index="142"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="149"/>
+      <Unknown index="153"/>
+      <Unknown index="158"/>
+      <Unknown index="162"/>
+      <Unknown index="166"/>
+      <Unknown index="169"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="195"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

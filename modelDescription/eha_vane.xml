@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{7d2656ed-da05-ef60-a3c2-627064e941a3}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{98d08808-9dc3-4ccb-9854-78c3da38297a}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,11 +29,17 @@
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/Pa">
+      <BaseUnit m="2"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -74,6 +80,8 @@
     <Unit name="m3/(s.Pa.rad/s)">
       <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
     </Unit>
+    <Unit name="m3/(s.Pa0.5)">
+    </Unit>
     <Unit name="m3/rad">
       <BaseUnit m="3" rad="-1"/>
     </Unit>
@@ -110,7 +118,19 @@
         <Effect name="pump.torque_viscous" switch="pump.torque_viscous.enabled" magnitude="pump.torque_viscous.B" fit="pump.torque_viscous.B"/>
         <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
         <Effect name="pump.leak_motoring" switch="pump.leak_motoring.enabled" magnitude="pump.leak_motoring.K_m" fit="pump.leak_motoring.K_m"/>
+        <Effect name="pump.leak_laminar_mu" switch="pump.leak_laminar_mu.enabled" magnitude="pump.leak_laminar_mu.K_mu" fit="pump.leak_laminar_mu.K_mu"/>
+        <Effect name="pump.leak_turbulent" switch="pump.leak_turbulent.enabled" magnitude="pump.leak_turbulent.K_t" fit="pump.leak_turbulent.K_t"/>
+        <Effect name="pump.leak_regression" switch="pump.leak_regression.enabled" magnitude="pump.leak_regression.alpha0" fit="pump.leak_regression.alpha0 pump.leak_regression.beta1 pump.leak_regression.beta2 pump.leak_regression.beta3"/>
+        <Effect name="pump.torque_viscous_mu" switch="pump.torque_viscous_mu.enabled" magnitude="pump.torque_viscous_mu.K_v" fit="pump.torque_viscous_mu.K_v"/>
+        <Effect name="pump.torque_stribeck" switch="pump.torque_stribeck.enabled" magnitude="pump.torque_stribeck.T_s" fit="pump.torque_stribeck.T_s pump.torque_stribeck.w_s"/>
+        <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
+        <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
         <Effect name="jack.friction_viscous" switch="jack.friction_viscous.enabled" magnitude="jack.friction_viscous.b" fit="jack.friction_viscous.b"/>
+        <Effect name="jack.leak_internal" switch="jack.leak_internal.enabled" magnitude="jack.leak_internal.K" fit="jack.leak_internal.K"/>
+        <Effect name="jack.leak_rod_seal" switch="jack.leak_rod_seal.enabled" magnitude="jack.leak_rod_seal.K" fit="jack.leak_rod_seal.K"/>
+        <Effect name="jack.friction_coulomb" switch="jack.friction_coulomb.enabled" magnitude="jack.friction_coulomb.F_c" fit="jack.friction_coulomb.F_c"/>
+        <Effect name="jack.friction_stribeck" switch="jack.friction_stribeck.enabled" magnitude="jack.friction_stribeck.F_s" fit="jack.friction_stribeck.F_s jack.friction_stribeck.v_s"/>
+        <Effect name="jack.friction_pressure" switch="jack.friction_pressure.enabled" magnitude="jack.friction_pressure.k_pf" fit="jack.friction_pressure.k_pf"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="servo.J"/>
@@ -392,139 +412,289 @@
     <ScalarVariable name="pump.leak_motoring.q" valueReference="82" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_piston" valueReference="83" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_laminar_mu.enabled" valueReference="83" description="switches on the effect of pump: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar_mu.K_mu" valueReference="84" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar_mu.q" valueReference="85" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.enabled" valueReference="86" description="switches on the effect of pump: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.K_t" valueReference="87" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.dp_s" valueReference="88" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.q" valueReference="89" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.enabled" valueReference="90" description="switches on the effect of pump: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.alpha0" valueReference="91" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta1" valueReference="92" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta2" valueReference="93" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta3" valueReference="94" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.dp_s" valueReference="95" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.q" valueReference="96" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.enabled" valueReference="97" description="switches on the effect of pump: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.K_v" valueReference="98" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.T" valueReference="99" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.enabled" valueReference="100" description="switches on the effect of pump: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T_s" valueReference="101" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_s" valueReference="102" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_c" valueReference="103" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T" valueReference="104" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="105" description="switches on the effect of pump: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.c_p" valueReference="106" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="107" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.T" valueReference="108" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.enabled" valueReference="109" description="switches on the effect of pump: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.K_h" valueReference="110" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="111" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_piston" valueReference="112" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod" valueReference="84" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod" valueReference="113" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.stroke" valueReference="85" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.stroke" valueReference="114" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_a0" valueReference="86" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_a0" valueReference="115" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_b0" valueReference="87" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_b0" valueReference="116" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.mass" valueReference="88" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.mass" valueReference="117" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="500.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.x0" valueReference="89" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.x0" valueReference="118" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.k_stop" valueReference="90" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.k_stop" valueReference="119" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_stop" valueReference="91" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_stop" valueReference="120" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod_a" valueReference="92" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod_a" valueReference="121" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="93" description="switches on the effect of jack: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="122" description="switches on the effect of jack: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.b" valueReference="94" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.b" valueReference="123" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="2000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F" valueReference="95" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F" valueReference="124" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F_visc" valueReference="96" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F_visc" valueReference="125" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="97" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.leak_internal.enabled" valueReference="126" description="switches on the effect of jack: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_internal.K" valueReference="127" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_internal.q" valueReference="128" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_internal.q_visc" valueReference="129" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_rod_seal.enabled" valueReference="130" description="switches on the effect of jack: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_rod_seal.K" valueReference="131" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_rod_seal.q" valueReference="132" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_rod_seal.q_visc" valueReference="133" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_coulomb.enabled" valueReference="134" description="switches on the effect of jack: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_coulomb.F_c" valueReference="135" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_coulomb.v_c" valueReference="136" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_coulomb.F" valueReference="137" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_stribeck.enabled" valueReference="138" description="switches on the effect of jack: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_stribeck.F_s" valueReference="139" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_stribeck.v_s" valueReference="140" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_stribeck.v_c" valueReference="141" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_stribeck.F" valueReference="142" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_pressure.enabled" valueReference="143" description="switches on the effect of jack: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_pressure.k_pf" valueReference="144" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_pressure.v_c" valueReference="145" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_pressure.F" valueReference="146" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="147" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="98" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="148" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="99" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="149" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="100" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="150" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="101" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="151" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="102" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="152" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="103" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="153" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="104" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="154" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="105" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="155" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="106" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="156" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="107" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="157" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="108" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="158" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="109" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="159" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="110" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="160" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="111" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="161" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="112" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="162" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="113" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="163" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="114" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="164" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="115" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="165" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="116" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="166" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="117" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="167" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="118" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="168" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="119" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="169" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="120" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="170" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="121" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="171" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="122" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="172" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="123" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="173" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="124" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="174" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="125" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="175" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="126" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="176" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="127" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="177" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -586,10 +756,24 @@
       <Unknown index="75"/>
       <Unknown index="79"/>
       <Unknown index="83"/>
-      <Unknown index="96"/>
+      <Unknown index="86"/>
+      <Unknown index="90"/>
       <Unknown index="97"/>
+      <Unknown index="100"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="112"/>
+      <Unknown index="125"/>
       <Unknown index="126"/>
-      <Unknown index="127"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="138"/>
+      <Unknown index="143"/>
+      <Unknown index="147"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -648,10 +832,24 @@
       <Unknown index="75"/>
       <Unknown index="79"/>
       <Unknown index="83"/>
-      <Unknown index="96"/>
+      <Unknown index="86"/>
+      <Unknown index="90"/>
       <Unknown index="97"/>
+      <Unknown index="100"/>
+      <Unknown index="105"/>
+      <Unknown index="109"/>
+      <Unknown index="112"/>
+      <Unknown index="125"/>
       <Unknown index="126"/>
-      <Unknown index="127"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="138"/>
+      <Unknown index="143"/>
+      <Unknown index="147"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

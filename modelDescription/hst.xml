@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{93acb1c0-d58e-2ca0-237c-14b4a506bbe9}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{07da2998-f8cf-89de-1647-dc5d8f119a0a}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -50,6 +50,11 @@
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
+    <Unit name="m3/(s.Pa.rad/s)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa0.5)">
+    </Unit>
     <Unit name="m3/rad">
       <BaseUnit m="3" rad="-1"/>
     </Unit>
@@ -75,11 +80,44 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump.leak_laminar" switch="pump.leak_laminar.enabled" magnitude="pump.leak_laminar.K" fit="pump.leak_laminar.K"/>
+        <Effect name="pump.leak_laminar_mu" switch="pump.leak_laminar_mu.enabled" magnitude="pump.leak_laminar_mu.K_mu" fit="pump.leak_laminar_mu.K_mu"/>
+        <Effect name="pump.leak_turbulent" switch="pump.leak_turbulent.enabled" magnitude="pump.leak_turbulent.K_t" fit="pump.leak_turbulent.K_t"/>
+        <Effect name="pump.leak_speed" switch="pump.leak_speed.enabled" magnitude="pump.leak_speed.C" fit="pump.leak_speed.C"/>
+        <Effect name="pump.leak_regression" switch="pump.leak_regression.enabled" magnitude="pump.leak_regression.alpha0" fit="pump.leak_regression.alpha0 pump.leak_regression.beta1 pump.leak_regression.beta2 pump.leak_regression.beta3"/>
+        <Effect name="pump.leak_motoring" switch="pump.leak_motoring.enabled" magnitude="pump.leak_motoring.K_m" fit="pump.leak_motoring.K_m"/>
+        <Effect name="pump.torque_viscous" switch="pump.torque_viscous.enabled" magnitude="pump.torque_viscous.B" fit="pump.torque_viscous.B"/>
+        <Effect name="pump.torque_viscous_mu" switch="pump.torque_viscous_mu.enabled" magnitude="pump.torque_viscous_mu.K_v" fit="pump.torque_viscous_mu.K_v"/>
+        <Effect name="pump.torque_coulomb" switch="pump.torque_coulomb.enabled" magnitude="pump.torque_coulomb.T_c" fit="pump.torque_coulomb.T_c"/>
+        <Effect name="pump.torque_stribeck" switch="pump.torque_stribeck.enabled" magnitude="pump.torque_stribeck.T_s" fit="pump.torque_stribeck.T_s pump.torque_stribeck.w_s"/>
+        <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
+        <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
+        <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
         <Effect name="motor.leak_laminar" switch="motor.leak_laminar.enabled" magnitude="motor.leak_laminar.K" fit="motor.leak_laminar.K"/>
         <Effect name="motor.torque_coulomb" switch="motor.torque_coulomb.enabled" magnitude="motor.torque_coulomb.T_c" fit="motor.torque_coulomb.T_c"/>
         <Effect name="motor.torque_pressure_abs" switch="motor.torque_pressure_abs.enabled" magnitude="motor.torque_pressure_abs.K_m" fit="motor.torque_pressure_abs.K_m"/>
         <Effect name="motor.torque_viscous_mu" switch="motor.torque_viscous_mu.enabled" magnitude="motor.torque_viscous_mu.K_v" fit="motor.torque_viscous_mu.K_v"/>
         <Effect name="motor.torque_hydrodynamic" switch="motor.torque_hydrodynamic.enabled" magnitude="motor.torque_hydrodynamic.K_h" fit="motor.torque_hydrodynamic.K_h"/>
+        <Effect name="motor.leak_laminar_mu" switch="motor.leak_laminar_mu.enabled" magnitude="motor.leak_laminar_mu.K_mu" fit="motor.leak_laminar_mu.K_mu"/>
+        <Effect name="motor.leak_turbulent" switch="motor.leak_turbulent.enabled" magnitude="motor.leak_turbulent.K_t" fit="motor.leak_turbulent.K_t"/>
+        <Effect name="motor.leak_speed" switch="motor.leak_speed.enabled" magnitude="motor.leak_speed.C" fit="motor.leak_speed.C"/>
+        <Effect name="motor.leak_regression" switch="motor.leak_regression.enabled" magnitude="motor.leak_regression.alpha0" fit="motor.leak_regression.alpha0 motor.leak_regression.beta1 motor.leak_regression.beta2 motor.leak_regression.beta3"/>
+        <Effect name="motor.leak_motoring" switch="motor.leak_motoring.enabled" magnitude="motor.leak_motoring.K_m" fit="motor.leak_motoring.K_m"/>
+        <Effect name="motor.torque_viscous" switch="motor.torque_viscous.enabled" magnitude="motor.torque_viscous.B" fit="motor.torque_viscous.B"/>
+        <Effect name="motor.torque_stribeck" switch="motor.torque_stribeck.enabled" magnitude="motor.torque_stribeck.T_s" fit="motor.torque_stribeck.T_s motor.torque_stribeck.w_s"/>
+        <Effect name="motor.torque_pressure" switch="motor.torque_pressure.enabled" magnitude="motor.torque_pressure.c_p" fit="motor.torque_pressure.c_p"/>
+        <Effect name="boost.leak_laminar" switch="boost.leak_laminar.enabled" magnitude="boost.leak_laminar.K" fit="boost.leak_laminar.K"/>
+        <Effect name="boost.leak_laminar_mu" switch="boost.leak_laminar_mu.enabled" magnitude="boost.leak_laminar_mu.K_mu" fit="boost.leak_laminar_mu.K_mu"/>
+        <Effect name="boost.leak_turbulent" switch="boost.leak_turbulent.enabled" magnitude="boost.leak_turbulent.K_t" fit="boost.leak_turbulent.K_t"/>
+        <Effect name="boost.leak_speed" switch="boost.leak_speed.enabled" magnitude="boost.leak_speed.C" fit="boost.leak_speed.C"/>
+        <Effect name="boost.leak_regression" switch="boost.leak_regression.enabled" magnitude="boost.leak_regression.alpha0" fit="boost.leak_regression.alpha0 boost.leak_regression.beta1 boost.leak_regression.beta2 boost.leak_regression.beta3"/>
+        <Effect name="boost.leak_motoring" switch="boost.leak_motoring.enabled" magnitude="boost.leak_motoring.K_m" fit="boost.leak_motoring.K_m"/>
+        <Effect name="boost.torque_viscous" switch="boost.torque_viscous.enabled" magnitude="boost.torque_viscous.B" fit="boost.torque_viscous.B"/>
+        <Effect name="boost.torque_viscous_mu" switch="boost.torque_viscous_mu.enabled" magnitude="boost.torque_viscous_mu.K_v" fit="boost.torque_viscous_mu.K_v"/>
+        <Effect name="boost.torque_coulomb" switch="boost.torque_coulomb.enabled" magnitude="boost.torque_coulomb.T_c" fit="boost.torque_coulomb.T_c"/>
+        <Effect name="boost.torque_stribeck" switch="boost.torque_stribeck.enabled" magnitude="boost.torque_stribeck.T_s" fit="boost.torque_stribeck.T_s boost.torque_stribeck.w_s"/>
+        <Effect name="boost.torque_pressure" switch="boost.torque_pressure.enabled" magnitude="boost.torque_pressure.c_p" fit="boost.torque_pressure.c_p"/>
+        <Effect name="boost.torque_pressure_abs" switch="boost.torque_pressure_abs.enabled" magnitude="boost.torque_pressure_abs.K_m" fit="boost.torque_pressure_abs.K_m"/>
+        <Effect name="boost.torque_hydrodynamic" switch="boost.torque_hydrodynamic.enabled" magnitude="boost.torque_hydrodynamic.K_h" fit="boost.torque_hydrodynamic.K_h"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="pump.D"/>
@@ -340,187 +378,589 @@
     <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="77" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_drain.K" valueReference="78" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.D" valueReference="79" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="80" description="switches on the effect of motor: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.K" valueReference="81" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q" valueReference="82" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="83" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="84" description="switches on the effect of motor: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="85" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="1.691" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="86" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T" valueReference="87" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.enabled" valueReference="88" description="switches on the effect of motor: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar_mu.enabled" valueReference="78" description="switches on the effect of pump: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.K_m" valueReference="89" description="torque per pressure difference" causality="parameter" variability="tunable">
-      <Real unit="m3/rad" start="1e-8" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.w_c" valueReference="90" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.T" valueReference="91" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="92" description="switches on the effect of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="93" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar_mu.K_mu" valueReference="79" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="94" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="pump.leak_laminar_mu.q" valueReference="80" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="95" description="switches on the effect of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_turbulent.enabled" valueReference="81" description="switches on the effect of pump: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="96" description="torque per speed squared" causality="parameter" variability="tunable">
-      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="pump.leak_turbulent.K_t" valueReference="82" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="97" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="pump.leak_turbulent.dp_s" valueReference="83" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_drain.K" valueReference="98" description="leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
+    <ScalarVariable name="pump.leak_turbulent.q" valueReference="84" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.J" valueReference="99" description="moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.1635" min="0.0" max="10000.0"/>
+    <ScalarVariable name="pump.leak_speed.enabled" valueReference="85" description="switches on the effect of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.B" valueReference="100" description="viscous loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_speed.C" valueReference="86" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_speed.q" valueReference="87" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.enabled" valueReference="88" description="switches on the effect of pump: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.alpha0" valueReference="89" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta1" valueReference="90" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta2" valueReference="91" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta3" valueReference="92" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.dp_s" valueReference="93" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.q" valueReference="94" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="95" description="switches on the effect of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="96" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="97" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.q" valueReference="98" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="99" description="switches on the effect of pump: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.B" valueReference="100" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.D" valueReference="101" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.torque_viscous.T" valueReference="101" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T_visc" valueReference="102" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.enabled" valueReference="103" description="switches on the effect of pump: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.K_v" valueReference="104" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.T" valueReference="105" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="106" description="switches on the effect of pump: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="107" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="108" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T" valueReference="109" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.enabled" valueReference="110" description="switches on the effect of pump: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T_s" valueReference="111" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_s" valueReference="112" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_c" valueReference="113" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T" valueReference="114" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="115" description="switches on the effect of pump: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.c_p" valueReference="116" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="117" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.T" valueReference="118" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.enabled" valueReference="119" description="switches on the effect of pump: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.K_m" valueReference="120" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.w_c" valueReference="121" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.T" valueReference="122" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.enabled" valueReference="123" description="switches on the effect of pump: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.K_h" valueReference="124" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="125" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_drain.K" valueReference="126" description="leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.D" valueReference="127" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="128" description="switches on the effect of motor: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar.K" valueReference="129" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar.q" valueReference="130" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="131" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="132" description="switches on the effect of motor: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="133" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="1.691" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="134" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_coulomb.T" valueReference="135" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure_abs.enabled" valueReference="136" description="switches on the effect of motor: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure_abs.K_m" valueReference="137" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="1e-8" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure_abs.w_c" valueReference="138" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure_abs.T" valueReference="139" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="140" description="switches on the effect of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="141" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="142" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="143" description="switches on the effect of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="144" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="145" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar_mu.enabled" valueReference="146" description="switches on the effect of motor: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar_mu.K_mu" valueReference="147" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_laminar_mu.q" valueReference="148" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_turbulent.enabled" valueReference="149" description="switches on the effect of motor: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_turbulent.K_t" valueReference="150" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_turbulent.dp_s" valueReference="151" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_turbulent.q" valueReference="152" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_speed.enabled" valueReference="153" description="switches on the effect of motor: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_speed.C" valueReference="154" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_speed.q" valueReference="155" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.enabled" valueReference="156" description="switches on the effect of motor: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.alpha0" valueReference="157" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.beta1" valueReference="158" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.beta2" valueReference="159" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.beta3" valueReference="160" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.dp_s" valueReference="161" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_regression.q" valueReference="162" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_motoring.enabled" valueReference="163" description="switches on the effect of motor: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_motoring.K_m" valueReference="164" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_motoring.w_c" valueReference="165" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_motoring.q" valueReference="166" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous.enabled" valueReference="167" description="switches on the effect of motor: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous.B" valueReference="168" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous.T" valueReference="169" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_viscous.T_visc" valueReference="170" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_stribeck.enabled" valueReference="171" description="switches on the effect of motor: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_stribeck.T_s" valueReference="172" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_stribeck.w_s" valueReference="173" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_stribeck.w_c" valueReference="174" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_stribeck.T" valueReference="175" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure.enabled" valueReference="176" description="switches on the effect of motor: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure.c_p" valueReference="177" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure.w_c" valueReference="178" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_pressure.T" valueReference="179" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_drain.K" valueReference="180" description="leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="flywheel.J" valueReference="181" description="moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.1635" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="flywheel.B" valueReference="182" description="viscous loss" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.D" valueReference="183" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.76e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.p_set" valueReference="102" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost.leak_laminar.enabled" valueReference="184" description="switches on the effect of boost: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar.K" valueReference="185" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar.q" valueReference="186" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar.q_visc" valueReference="187" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar_mu.enabled" valueReference="188" description="switches on the effect of boost: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar_mu.K_mu" valueReference="189" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_laminar_mu.q" valueReference="190" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_turbulent.enabled" valueReference="191" description="switches on the effect of boost: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_turbulent.K_t" valueReference="192" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_turbulent.dp_s" valueReference="193" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_turbulent.q" valueReference="194" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_speed.enabled" valueReference="195" description="switches on the effect of boost: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_speed.C" valueReference="196" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_speed.q" valueReference="197" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.enabled" valueReference="198" description="switches on the effect of boost: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.alpha0" valueReference="199" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.beta1" valueReference="200" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.beta2" valueReference="201" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.beta3" valueReference="202" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.dp_s" valueReference="203" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_regression.q" valueReference="204" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_motoring.enabled" valueReference="205" description="switches on the effect of boost: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_motoring.K_m" valueReference="206" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_motoring.w_c" valueReference="207" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_motoring.q" valueReference="208" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous.enabled" valueReference="209" description="switches on the effect of boost: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous.B" valueReference="210" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous.T" valueReference="211" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous.T_visc" valueReference="212" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous_mu.enabled" valueReference="213" description="switches on the effect of boost: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous_mu.K_v" valueReference="214" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_viscous_mu.T" valueReference="215" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_coulomb.enabled" valueReference="216" description="switches on the effect of boost: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_coulomb.T_c" valueReference="217" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_coulomb.w_c" valueReference="218" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_coulomb.T" valueReference="219" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_stribeck.enabled" valueReference="220" description="switches on the effect of boost: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_stribeck.T_s" valueReference="221" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_stribeck.w_s" valueReference="222" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_stribeck.w_c" valueReference="223" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_stribeck.T" valueReference="224" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure.enabled" valueReference="225" description="switches on the effect of boost: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure.c_p" valueReference="226" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure.w_c" valueReference="227" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure.T" valueReference="228" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure_abs.enabled" valueReference="229" description="switches on the effect of boost: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure_abs.K_m" valueReference="230" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure_abs.w_c" valueReference="231" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_pressure_abs.T" valueReference="232" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_hydrodynamic.enabled" valueReference="233" description="switches on the effect of boost: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_hydrodynamic.K_h" valueReference="234" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_hydrodynamic.T" valueReference="235" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.p_set" valueReference="236" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.gain" valueReference="103" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost_relief.gain" valueReference="237" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.p_crack" valueReference="104" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.p_crack" valueReference="238" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.gain" valueReference="105" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.gain" valueReference="239" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.p_crack" valueReference="106" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.p_crack" valueReference="240" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.gain" valueReference="107" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.gain" valueReference="241" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.p_crack" valueReference="108" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.p_crack" valueReference="242" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.gain" valueReference="109" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.gain" valueReference="243" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.p_crack" valueReference="110" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.p_crack" valueReference="244" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.gain" valueReference="111" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.gain" valueReference="245" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.p_set" valueReference="112" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.p_set" valueReference="246" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="7500000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.gain" valueReference="113" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.gain" valueReference="247" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="114" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="248" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.p0" valueReference="115" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
+    <ScalarVariable name="P1.p0" valueReference="249" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.p0" valueReference="116" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
+    <ScalarVariable name="P2.p0" valueReference="250" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="charge.p0" valueReference="117" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
+    <ScalarVariable name="charge.p0" valueReference="251" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_line.p0" valueReference="118" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_line.p0" valueReference="252" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="119" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="253" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="120" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="254" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="875.2" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="121" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="255" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="122" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="256" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="123" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="257" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="3.2e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="124" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="258" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="125" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="259" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.3e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="126" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="260" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="127" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="261" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="128" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="262" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="129" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="263" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="130" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="264" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="131" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="265" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="132" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="266" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="133" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="267" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="134" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="268" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="135" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="269" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="136" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="270" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="137" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="271" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="138" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -597,14 +1037,51 @@
       <Unknown index="73"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="81"/>
+      <Unknown index="85"/>
       <Unknown index="88"/>
-      <Unknown index="92"/>
       <Unknown index="95"/>
-      <Unknown index="98"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
+      <Unknown index="99"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="106"/>
+      <Unknown index="110"/>
+      <Unknown index="115"/>
+      <Unknown index="119"/>
+      <Unknown index="123"/>
+      <Unknown index="126"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="136"/>
+      <Unknown index="140"/>
+      <Unknown index="143"/>
+      <Unknown index="146"/>
+      <Unknown index="149"/>
+      <Unknown index="153"/>
+      <Unknown index="156"/>
+      <Unknown index="163"/>
+      <Unknown index="167"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="176"/>
+      <Unknown index="180"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="191"/>
+      <Unknown index="195"/>
+      <Unknown index="198"/>
+      <Unknown index="205"/>
+      <Unknown index="209"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="216"/>
+      <Unknown index="220"/>
+      <Unknown index="225"/>
+      <Unknown index="229"/>
+      <Unknown index="233"/>
+      <Unknown index="236"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -678,14 +1155,51 @@
       <Unknown index="73"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="81"/>
+      <Unknown index="85"/>
       <Unknown index="88"/>
-      <Unknown index="92"/>
       <Unknown index="95"/>
-      <Unknown index="98"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
+      <Unknown index="99"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="106"/>
+      <Unknown index="110"/>
+      <Unknown index="115"/>
+      <Unknown index="119"/>
+      <Unknown index="123"/>
+      <Unknown index="126"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="136"/>
+      <Unknown index="140"/>
+      <Unknown index="143"/>
+      <Unknown index="146"/>
+      <Unknown index="149"/>
+      <Unknown index="153"/>
+      <Unknown index="156"/>
+      <Unknown index="163"/>
+      <Unknown index="167"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="176"/>
+      <Unknown index="180"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="191"/>
+      <Unknown index="195"/>
+      <Unknown index="198"/>
+      <Unknown index="205"/>
+      <Unknown index="209"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="216"/>
+      <Unknown index="220"/>
+      <Unknown index="225"/>
+      <Unknown index="229"/>
+      <Unknown index="233"/>
+      <Unknown index="236"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

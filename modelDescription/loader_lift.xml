@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{aa5ca298-e2a9-74f1-9981-7a2b2273e96e}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{083a8b21-0e32-929d-fc1a-5d35735dc40c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -41,8 +41,17 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/Pa">
+      <BaseUnit m="2"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -98,6 +107,14 @@
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
+    <Unit name="m3/(s.Pa.rad/s)">
+      <BaseUnit kg="-1" m="4" s="2" rad="-1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa0.5)">
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
+    </Unit>
     <Unit name="m3/rev">
       <BaseUnit m="3" rad="-1" factor="0.15915494309189535"/>
     </Unit>
@@ -120,7 +137,24 @@
     <Tool name="eha">
       <Annotations>
         <Effect name="pump.leak_laminar" switch="pump.leak_laminar.enabled" magnitude="pump.leak_laminar.K" fit="pump.leak_laminar.K"/>
+        <Effect name="pump.leak_laminar_mu" switch="pump.leak_laminar_mu.enabled" magnitude="pump.leak_laminar_mu.K_mu" fit="pump.leak_laminar_mu.K_mu"/>
+        <Effect name="pump.leak_turbulent" switch="pump.leak_turbulent.enabled" magnitude="pump.leak_turbulent.K_t" fit="pump.leak_turbulent.K_t"/>
+        <Effect name="pump.leak_speed" switch="pump.leak_speed.enabled" magnitude="pump.leak_speed.C" fit="pump.leak_speed.C"/>
+        <Effect name="pump.leak_regression" switch="pump.leak_regression.enabled" magnitude="pump.leak_regression.alpha0" fit="pump.leak_regression.alpha0 pump.leak_regression.beta1 pump.leak_regression.beta2 pump.leak_regression.beta3"/>
+        <Effect name="pump.leak_motoring" switch="pump.leak_motoring.enabled" magnitude="pump.leak_motoring.K_m" fit="pump.leak_motoring.K_m"/>
+        <Effect name="pump.torque_viscous" switch="pump.torque_viscous.enabled" magnitude="pump.torque_viscous.B" fit="pump.torque_viscous.B"/>
+        <Effect name="pump.torque_viscous_mu" switch="pump.torque_viscous_mu.enabled" magnitude="pump.torque_viscous_mu.K_v" fit="pump.torque_viscous_mu.K_v"/>
+        <Effect name="pump.torque_coulomb" switch="pump.torque_coulomb.enabled" magnitude="pump.torque_coulomb.T_c" fit="pump.torque_coulomb.T_c"/>
+        <Effect name="pump.torque_stribeck" switch="pump.torque_stribeck.enabled" magnitude="pump.torque_stribeck.T_s" fit="pump.torque_stribeck.T_s pump.torque_stribeck.w_s"/>
+        <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
+        <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
+        <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
         <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
+        <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
+        <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
+        <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
+        <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
+        <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="drive.R_s"/>
@@ -486,175 +520,382 @@
     <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="104" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="105" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_laminar_mu.enabled" valueReference="105" description="switches on the effect of pump: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar_mu.K_mu" valueReference="106" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_laminar_mu.q" valueReference="107" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.enabled" valueReference="108" description="switches on the effect of pump: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.K_t" valueReference="109" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.dp_s" valueReference="110" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_turbulent.q" valueReference="111" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_speed.enabled" valueReference="112" description="switches on the effect of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_speed.C" valueReference="113" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_speed.q" valueReference="114" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.enabled" valueReference="115" description="switches on the effect of pump: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.alpha0" valueReference="116" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta1" valueReference="117" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta2" valueReference="118" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.beta3" valueReference="119" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.dp_s" valueReference="120" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_regression.q" valueReference="121" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="122" description="switches on the effect of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="123" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="124" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_motoring.q" valueReference="125" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="126" description="switches on the effect of pump: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.B" valueReference="127" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T" valueReference="128" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous.T_visc" valueReference="129" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.enabled" valueReference="130" description="switches on the effect of pump: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.K_v" valueReference="131" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_viscous_mu.T" valueReference="132" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="133" description="switches on the effect of pump: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="134" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="135" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_coulomb.T" valueReference="136" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.enabled" valueReference="137" description="switches on the effect of pump: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T_s" valueReference="138" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_s" valueReference="139" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.w_c" valueReference="140" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_stribeck.T" valueReference="141" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="142" description="switches on the effect of pump: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.c_p" valueReference="143" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="144" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure.T" valueReference="145" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.enabled" valueReference="146" description="switches on the effect of pump: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.K_m" valueReference="147" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.w_c" valueReference="148" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_pressure_abs.T" valueReference="149" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.enabled" valueReference="150" description="switches on the effect of pump: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.K_h" valueReference="151" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="152" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="153" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.11311966" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="106" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="154" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06363098" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="107" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="155" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.64" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="108" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="156" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="109" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="157" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="110" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="158" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="1000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="111" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="159" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="112" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="160" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="113" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="161" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="114" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="162" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="115" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="163" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="116" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="164" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="5000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="117" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="165" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="118" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="166" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="119" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="167" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="168" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="169" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="170" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="171" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="172" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="173" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="174" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="175" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="176" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="177" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="178" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="179" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="180" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="181" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="182" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="183" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="184" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="185" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="186" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="187" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.area" valueReference="188" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="120" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.area" valueReference="189" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="121" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.area" valueReference="190" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="122" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.area" valueReference="191" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="123" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="192" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="124" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="193" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="125" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="194" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="126" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="195" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="127" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="196" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="128" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="197" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="129" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="198" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="130" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="199" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="131" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="200" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="132" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="201" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p0" valueReference="133" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p0" valueReference="202" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p0" valueReference="134" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p0" valueReference="203" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p0" valueReference="135" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p0" valueReference="204" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="136" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="205" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="137" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="206" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="138" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="207" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="139" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="208" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="140" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="209" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="141" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="210" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="142" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="211" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="143" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="212" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="144" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="213" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="145" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="214" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="146" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="215" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="147" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="216" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="148" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="217" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="149" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="218" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="150" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="219" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="151" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="220" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="152" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="221" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="153" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="222" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="154" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="223" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="155" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="224" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="156" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="225" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="157" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="226" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="158" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="227" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="159" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="228" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="160" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="229" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="161" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="230" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -730,10 +971,30 @@
       <Unknown index="77"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
+      <Unknown index="108"/>
+      <Unknown index="112"/>
+      <Unknown index="115"/>
+      <Unknown index="122"/>
+      <Unknown index="126"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="133"/>
+      <Unknown index="137"/>
+      <Unknown index="142"/>
+      <Unknown index="146"/>
+      <Unknown index="150"/>
+      <Unknown index="153"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="179"/>
+      <Unknown index="184"/>
+      <Unknown index="188"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -806,10 +1067,30 @@
       <Unknown index="77"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
+      <Unknown index="108"/>
+      <Unknown index="112"/>
+      <Unknown index="115"/>
+      <Unknown index="122"/>
+      <Unknown index="126"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="133"/>
+      <Unknown index="137"/>
+      <Unknown index="142"/>
+      <Unknown index="146"/>
+      <Unknown index="150"/>
+      <Unknown index="153"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="179"/>
+      <Unknown index="184"/>
+      <Unknown index="188"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

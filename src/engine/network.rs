@@ -67,16 +67,62 @@ pub enum Link {
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "SavedComponent")]
 pub struct Component {
     pub name: String,
     /// Index into `library::TYPES`.
     pub ty: usize,
     pub params: Vec<f64>,
     pub options: Vec<usize>,
+    /// Every effect the component carries, on or off.
     pub terms: Vec<TermSetting>,
     /// Every input of the type (those the options drop stay at 0).
     pub inputs: Vec<f64>,
     pub links: Vec<Link>,
+    /// The indices of the effects that are on (an effect that is off costs nothing then).
+    #[serde(skip)]
+    pub active: Vec<usize>,
+}
+
+/// A component as stored (its active effects follow from the switches).
+#[derive(Deserialize)]
+struct SavedComponent {
+    name: String,
+    ty: usize,
+    params: Vec<f64>,
+    options: Vec<usize>,
+    terms: Vec<TermSetting>,
+    inputs: Vec<f64>,
+    links: Vec<Link>,
+}
+
+impl From<SavedComponent> for Component {
+    fn from(s: SavedComponent) -> Self {
+        let mut c = Component::new(s.name, s.ty, s.params, s.options, s.terms, s.inputs);
+        c.links = s.links;
+        c
+    }
+}
+
+impl Component {
+    pub fn new(
+        name: String,
+        ty: usize,
+        params: Vec<f64>,
+        options: Vec<usize>,
+        terms: Vec<TermSetting>,
+        inputs: Vec<f64>,
+    ) -> Self {
+        let mut c =
+            Component { name, ty, params, options, terms, inputs, links: Vec::new(), active: Vec::new() };
+        c.switched();
+        c
+    }
+
+    /// Call after switching an effect: the list of active ones follows.
+    pub fn switched(&mut self) {
+        self.active = (0..self.terms.len()).filter(|&t| self.terms[t].enabled).collect();
+    }
 }
 
 /// What sets a node's pressure.
@@ -505,6 +551,7 @@ impl Network {
                 ports: &ports,
                 fluid: &fluid,
                 terms: &c.terms,
+                active: &c.active,
             };
             if let Some((port, p)) = (ty.settle)(&ctx) {
                 if let Link::Node(n) = c.links[port] {
@@ -535,6 +582,7 @@ impl Network {
                 ports: &ports,
                 fluid: &fluid,
                 terms: &c.terms,
+                active: &c.active,
             };
             (ty.check_start)(&ctx).map_err(|m| format!("{}: {m}", c.name))?;
             let k = layout.component_state[i];
@@ -597,6 +645,8 @@ impl Network {
             scratch;
         ports_out.fill(PortOut::default());
         node_flow.fill(0.0);
+        // Only the effects that are on write their outputs; those that are off read 0.
+        e.term_y.fill(0.0);
         for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.derivative] {
             v.fill(0.0);
         }
@@ -661,6 +711,7 @@ impl Network {
                 ports: my_in,
                 fluid: &fluid,
                 terms: &c.terms,
+                active: &c.active,
             };
             let mut sink = Power::default();
             let mut out = Out {

@@ -323,7 +323,11 @@ impl Simulation {
     pub fn set_switch(&mut self, q: Quantity, on: bool) -> Result<(), String> {
         use Quantity::*;
         match q {
-            TermEnabled(c, t) => self.network.components[c].terms[t].enabled = on,
+            TermEnabled(c, t) => {
+                let comp = &mut self.network.components[c];
+                comp.terms[t].enabled = on;
+                comp.switched();
+            }
             EnergyEnabled => self.network.energy = on,
             FluidEnabled(x) => {
                 let was = self.network.has_temperature();

@@ -11,11 +11,14 @@ use super::syntax::{
 use crate::engine::library::{self, TermSetting, TYPES};
 use crate::engine::network::Component;
 
-/// The components in the order of the description, with the span of each one's key.
+/// The components in the order of the description, with the span of each one's key. With
+/// `every_effect`, each carries, after the effects it declares, every other effect of the
+/// library that applies to its type, switched off at its defaults.
 pub fn read(
     src: &Source,
     ctable: &DeTable,
     cspan: Range<usize>,
+    every_effect: bool,
 ) -> Result<(Vec<Component>, Vec<Range<usize>>), DescriptionError> {
     let mut comps: Vec<Component> = Vec::new();
     let mut spans: Vec<Range<usize>> = Vec::new();
@@ -118,7 +121,16 @@ pub fn read(
             .collect::<Result<_, _>>()?;
         (decl.check)(&values, &options)
             .map_err(|m| src.error(k.span(), &cname, format!("non-physical parameters: {m}")))?;
-        comps.push(Component { name: cname, ty, params: values, options, terms, inputs, links: Vec::new() });
+        if every_effect {
+            for e in decl.effects() {
+                if !terms.iter().any(|s| s.term == e) {
+                    let values =
+                        crate::physics::effects::LIBRARY[e].params.iter().map(|p| p.default).collect();
+                    terms.push(TermSetting::new(decl, e, false, values).expect("the effect applies here"));
+                }
+            }
+        }
+        comps.push(Component::new(cname, ty, values, options, terms, inputs));
         spans.push(k.span());
     }
     if comps.is_empty() {

@@ -59,7 +59,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     let whole = 0..0;
     let plant =
         plant.ok_or_else(|| src.error(whole.clone(), "plant", "missing section [plant] (its name)"))?;
-    let (name, description, experiment, energy) = read_plant(&src, plant)?;
+    let (name, description, experiment, energy, every_effect) = read_plant(&src, plant)?;
     let fluid = match fluid {
         Some((t, span)) => read_fluid(&src, t, span)?,
         None => Fluid::default(),
@@ -73,7 +73,7 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     };
     let (ctable, cspan) =
         components.ok_or_else(|| src.error(whole.clone(), "components", "missing section [components]"))?;
-    let (mut comps, comp_spans) = components::read(&src, ctable, cspan)?;
+    let (mut comps, comp_spans) = components::read(&src, ctable, cspan, every_effect)?;
     let (nodes, bodies) = topology::read(&src, connects, &mut comps, &comp_spans)?;
     let network =
         Network { name, description, fluid, components: comps, nodes, bodies, experiment, thermal, energy };
@@ -90,12 +90,18 @@ pub fn parse(file: &str, text: &str) -> Result<Description, DescriptionError> {
     Ok(Description { network, interface })
 }
 
-/// `[plant]`: name, description, default experiment, energy counters.
-fn read_plant(src: &Source, plant: &DeTable) -> Result<(String, String, Experiment, bool), DescriptionError> {
+/// `[plant]`: name, description, default experiment, energy counters, and whether every
+/// component carries every effect that applies to it (`effects = "all"`, the default) or only
+/// those the description declares (`effects = "declared"`).
+fn read_plant(
+    src: &Source,
+    plant: &DeTable,
+) -> Result<(String, String, Experiment, bool, bool), DescriptionError> {
     let mut name = None;
     let mut description = String::new();
     let mut experiment = Experiment { stop_time: 10.0, step_size: 1e-3, tolerance: 1e-6 };
     let mut energy = true;
+    let mut every_effect = true;
     for (k, v) in in_order(plant) {
         let key = format!("plant.{}", k.get_ref());
         match k.get_ref().as_ref() {
@@ -108,6 +114,19 @@ fn read_plant(src: &Source, plant: &DeTable) -> Result<(String, String, Experime
             }
             "description" => description = string(src, v, &key)?.to_string(),
             "energy" => energy = boolean(src, v, &key)?,
+            "effects" => {
+                every_effect = match string(src, v, &key)? {
+                    "all" => true,
+                    "declared" => false,
+                    other => {
+                        return Err(src.error(
+                            v.span(),
+                            &key,
+                            format!("unknown choice `{other}` (known: all, declared)"),
+                        ))
+                    }
+                }
+            }
             "stop_time" | "step_size" | "tolerance" => {
                 let x = number(src, v, &key)?;
                 if !(x > 0.0) || (k.get_ref().as_ref() == "tolerance" && x >= 1.0) {
@@ -123,13 +142,13 @@ fn read_plant(src: &Source, plant: &DeTable) -> Result<(String, String, Experime
                 return Err(src.error(
                     k.span(),
                     &key,
-                    "unknown key (known: name, description, energy, stop_time, step_size, tolerance)",
+                    "unknown key (known: name, description, energy, effects, stop_time, step_size, tolerance)",
                 ));
             }
         }
     }
     let name = name.ok_or_else(|| src.error(0..0, "plant.name", "missing the plant's name"))?;
-    Ok((name, description, experiment, energy))
+    Ok((name, description, experiment, energy, every_effect))
 }
 
 /// `[fluid]`: the oil's parameters, and its effects as sub-tables (`[fluid.entrained_air]`).

@@ -103,8 +103,9 @@ pub struct Ctx<'a> {
     /// What each port sees.
     pub ports: &'a [PortIn],
     pub fluid: &'a FluidState,
-    /// The effects this component has (in the description's order), with their switches.
+    /// The effects this component carries, with their switches, and the indices of those on.
     pub terms: &'a [TermSetting],
+    pub active: &'a [usize],
 }
 
 /// What a port sees: pressure (hydraulic), speed (rotational: rad/s, translational: m/s) and,
@@ -377,20 +378,17 @@ pub fn through(o: &mut Out, q: f64) {
     o.ports[1].flow = q;
 }
 
-/// The component's effects at point `at`, summed per site (index `Site as usize`); each one's
-/// output and viscosity share go into `term_y`. Effects that are off give 0.
+/// The component's effects that are on, at point `at`, summed per site (index `Site as usize`);
+/// each one's output and viscosity share go into `term_y` (those of the effects that are off stay
+/// 0: the evaluation zeroes them).
 #[inline]
 pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], at: &Point) -> [f64; effects::SITES] {
     let mut sums = [0.0; effects::SITES];
-    for (t, y) in ctx.terms.iter().zip(term_y.chunks_exact_mut(2)) {
-        if !t.enabled {
-            y[0] = 0.0;
-            y[1] = 0.0;
-            continue;
-        }
+    for &k in ctx.active {
+        let t = &ctx.terms[k];
         let (v, visc) = effects::evaluate(LIBRARY[t.term], &t.values, at, ctx.fluid.fluidity);
-        y[0] = v;
-        y[1] = visc;
+        term_y[2 * k] = v;
+        term_y[2 * k + 1] = visc;
         sums[t.site as usize] += v;
     }
     sums
