@@ -152,7 +152,9 @@ pub struct Body {
     pub domain: Domain,
     /// A speed source imposing the speed, with its port's factor.
     pub speed_source: Option<(usize, f64)>,
-    pub x0: f64,
+    /// The component parameter that sets the initial position (component, parameter, the port's
+    /// factor): read at each initialization, so a tuned start value takes effect.
+    pub x0_from: Option<(usize, usize, f64)>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -516,6 +518,11 @@ impl Network {
     /// The initial state: node pressures from their p0 (chambers a component settles from the
     /// others), bodies at their x0 and at rest, component states from their types, the oil at
     /// its initial temperature.
+    /// The initial position of body `b` (0 unless a component sets it).
+    pub fn body_x0(&self, b: usize) -> f64 {
+        self.bodies[b].x0_from.map_or(0.0, |(c, i, f)| self.components[c].params[i] / f)
+    }
+
     pub fn initial_state(&self, layout: &Layout) -> Result<Vec<f64>, NetworkError> {
         let mut y = vec![0.0; layout.n_states];
         let mut p0: Vec<f64> = self.nodes.iter().map(|n| n.p0).collect();
@@ -535,7 +542,7 @@ impl Network {
                 .iter()
                 .map(|link| match *link {
                     Link::Node(n) => PortIn { p: p0[n], ..PortIn::default() },
-                    Link::Body(b, f) => PortIn { x: f * self.bodies[b].x0, ..PortIn::default() },
+                    Link::Body(b, f) => PortIn { x: f * self.body_x0(b), ..PortIn::default() },
                 })
                 .collect()
         };
@@ -566,9 +573,9 @@ impl Network {
                 y[*k] = p0[i];
             }
         }
-        for (i, body) in self.bodies.iter().enumerate() {
+        for i in 0..self.bodies.len() {
             if let Some(k) = layout.body_position[i] {
-                y[k] = body.x0;
+                y[k] = self.body_x0(i);
             }
         }
         for (i, c) in self.components.iter().enumerate() {

@@ -250,7 +250,7 @@ fn bodies(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec
             let u = &g.uses[0];
             format!("{}.{}", comps[u.component].name, TYPES[comps[u.component].ty].ports[u.port].name)
         });
-        bodies.push(Body { name: bname, domain: g.domain, speed_source: None, x0: 0.0 });
+        bodies.push(Body { name: bname, domain: g.domain, speed_source: None, x0_from: None });
         body_of[start] = Some((b, 1.0));
         let mut stack = vec![start];
         while let Some(s) = stack.pop() {
@@ -299,7 +299,7 @@ fn bodies(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec
             }
             if g.domain == Domain::Translational {
                 if let Some(i) = decl.param("x0") {
-                    bodies[b].x0 = c.params[i] / f;
+                    bodies[b].x0_from = Some((u.component, i, f));
                 }
             }
         }
