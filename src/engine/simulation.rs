@@ -434,9 +434,9 @@ impl Simulation {
         Ok(e.y[self.layout.component_output[i] + k])
     }
 
-    /// The pressures that are states or held by a reservoir, with their nodes' names (for the
+    /// The pressures that are states or held by a reservoir, with their nodes' indices (for the
     /// cavitation watch).
-    pub fn pressures(&self) -> impl Iterator<Item = (&str, f64)> + '_ {
+    pub fn pressures(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
         self.network.nodes.iter().enumerate().filter_map(move |(i, node)| {
             let p = match node.holder {
                 Holder::State => self.state[self.layout.node_state[i]?],
@@ -449,7 +449,7 @@ impl Simulation {
                 },
                 Holder::Tank(_) => return None,
             };
-            Some((node.name.as_str(), p))
+            Some((i, p))
         })
     }
 }

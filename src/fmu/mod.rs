@@ -71,6 +71,8 @@ pub struct Model {
     evaluated: Cell<bool>,
     /// The pressures against cavitation, and what the last step found.
     cavitation: CavitationWatch,
+    /// Each node's pressure under the name the FMU publishes it (the node's name if none).
+    pressure_names: Vec<String>,
     #[serde(skip)]
     warnings: Vec<String>,
 }
@@ -202,6 +204,14 @@ impl FmuModel for Model {
             scratch: RefCell::new(Scratch::default()),
             evaluated: Cell::new(false),
             cavitation: CavitationWatch::default(),
+            pressure_names: (0..net.nodes.len())
+                .map(|n| {
+                    let published = config.interface().variables.iter().find(
+                        |v| matches!(v.targets[..], [(f, Quantity::Pressure(m))] if f == 1.0 && m == n),
+                    );
+                    published.map_or_else(|| net.nodes[n].name.clone(), |v| v.info.name.clone())
+                })
+                .collect(),
             warnings: Vec::new(),
         }
     }
@@ -311,7 +321,9 @@ impl FmuModel for Model {
     fn do_step(&mut self, h: f64) -> Result<(), String> {
         self.changed();
         self.sim.step(h).map_err(|e| format!("the integrator failed: {e}"))?;
-        self.warnings = self.cavitation.check(self.sim.time, self.sim.pressures());
+        let names = &self.pressure_names;
+        self.warnings =
+            self.cavitation.check(self.sim.time, self.sim.pressures().map(|(n, p)| (names[n].as_str(), p)));
         Ok(())
     }
 
