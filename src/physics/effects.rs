@@ -20,6 +20,8 @@ pub enum Kind {
     Leakage,
     /// A force (N) or torque (N m) opposing the motion.
     Friction,
+    /// A compliance (dV/dp per unit volume, 1/Pa) that adds to the oil's.
+    Compliance,
 }
 
 /// Where in a component a law acts.
@@ -37,6 +39,10 @@ pub enum Site {
     RodSealLeak,
     /// Friction force on a rod (needs the speed and the chamber pressures).
     Rod,
+    /// Leakage across a valve's seat, a to b, open or closed (`dp` = p_a - p_b).
+    ValveLeak,
+    /// The compliance of a hose's wall: added to the oil's, per unit of the hose's volume.
+    HoseWall,
 }
 
 /// How a law depends on the oil's viscosity: its coefficients hold at the fluid's reference
@@ -82,7 +88,7 @@ pub struct Effect {
 }
 
 /// How many sites there are (`Site as usize` indexes per-site sums).
-pub const SITES: usize = 6;
+pub const SITES: usize = 8;
 
 impl Effect {
     pub fn applies_at(&self, sites: &[Site]) -> bool {
@@ -155,6 +161,10 @@ fn motoring_bypass(p: &[f64], at: &Point) -> f64 {
     leak_motoring(p[0], at.dp, at.w, p[1])
 }
 
+fn wall_compliance(p: &[f64], _: &Point) -> f64 {
+    p[0]
+}
+
 fn viscous(p: &[f64], at: &Point) -> f64 {
     p[0] * at.w
 }
@@ -193,9 +203,9 @@ const ROTATING: &[Site] = &[Site::Rotary];
 
 pub static LEAK_LAMINAR: Effect = Effect {
     name: "leak_laminar",
-    description: "laminar leakage K dp across the unit",
+    description: "laminar leakage K dp across a unit's gaps or a valve's seat",
     kind: Kind::Leakage,
-    sites: &[Site::UnitLeak],
+    sites: &[Site::UnitLeak, Site::ValveLeak],
     params: &[magnitude("K", "m3/(s.Pa)", 0.0, "laminar leakage coefficient")],
     unit: "m3/s",
     output: "q",
@@ -458,6 +468,21 @@ pub static FRICTION_PRESSURE: Effect = Effect {
 };
 
 /// Every effect, in a fixed order (it orders the FMU's variables of a component's effects).
+/// An elastic hose wall: the bore widens with the pressure, dV/(V dp) = c_wall, on top of the oil's
+/// 1/beta (a thin wall of Young's modulus E and thickness s: c_wall = d / (E s), see
+/// `lines::thin_wall_bulk_modulus`; rubber hoses are far softer than steel tube).
+pub static WALL_COMPLIANCE: Effect = Effect {
+    name: "wall_compliance",
+    description: "the hose wall's compliance c_wall = dV/(V dp), adding to the oil's 1/beta",
+    kind: Kind::Compliance,
+    sites: &[Site::HoseWall],
+    params: &[magnitude("c_wall", "1/Pa", 0.0, "volumetric compliance of the wall per unit volume")],
+    unit: "1/Pa",
+    output: "c",
+    viscous: Viscous::No,
+    law: wall_compliance,
+};
+
 pub static LIBRARY: &[&Effect] = &[
     &LEAK_LAMINAR,
     &LEAK_LAMINAR_MU,
@@ -478,6 +503,7 @@ pub static LIBRARY: &[&Effect] = &[
     &FRICTION_COULOMB,
     &FRICTION_STRIBECK,
     &FRICTION_PRESSURE,
+    &WALL_COMPLIANCE,
 ];
 
 /// The effect of that name, by its index in `LIBRARY`.
