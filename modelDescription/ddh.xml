@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{2db5ae88-b310-1ec5-8003-4561518ce40a}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{bfc59e5d-c941-b364-812e-767e65dab103}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -138,6 +138,11 @@
         <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
         <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
+        <Effect name="acc_valve.leak_laminar" switch="acc_valve.leak_laminar.enabled" magnitude="acc_valve.leak_laminar.K" fit="acc_valve.leak_laminar.K"/>
+        <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
+        <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
+        <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
+        <Effect name="relief_B.leak_laminar" switch="relief_B.leak_laminar.enabled" magnitude="relief_B.leak_laminar.K" fit="relief_B.leak_laminar.K"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="gearbox.ratio"/>
@@ -432,13 +437,13 @@
     <ScalarVariable name="pump_A.leak_regression.q" valueReference="79" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="80" description="switches on the effect of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="80" description="switches on the effect of pump_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_laminar.K" valueReference="81" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="82" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="82" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_laminar.q_visc" valueReference="83" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -591,13 +596,13 @@
     <ScalarVariable name="pump_B.leak_regression.q" valueReference="132" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="133" description="switches on the effect of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="133" description="switches on the effect of pump_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="pump_B.leak_laminar.K" valueReference="134" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="135" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="135" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="136" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -903,112 +908,172 @@
     <ScalarVariable name="acc_valve.open0" valueReference="236" description="initial opening" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="237" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="238" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="239" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="240" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="241" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="242" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="243" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="244" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="245" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="246" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="247" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="248" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="249" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="250" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="251" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc.p0" valueReference="252" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="253" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="254" description="oil density at the reference temperature" causality="parameter" variability="tunable">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="255" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
-      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="256" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
-      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="257" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="258" description="temperature of nu_1" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="259" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="260" description="temperature of nu_2" causality="parameter" variability="tunable">
-      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="261" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="262" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.045" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="263" description="polytropic exponent of the air" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="264" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="265" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="acc_valve.leak_laminar.enabled" valueReference="237" description="switches on the effect of acc_valve: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="266" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="acc_valve.leak_laminar.K" valueReference="238" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.leak_laminar.q" valueReference="239" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.leak_laminar.q_visc" valueReference="240" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="241" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.p_pre" valueReference="242" description="absolute precharge pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.n" valueReference="243" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.margin" valueReference="244" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.p_crack" valueReference="245" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.gain" valueReference="246" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="247" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="248" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="249" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="250" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="251" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.gain" valueReference="252" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="253" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="254" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="255" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="256" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="257" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.gain" valueReference="258" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="259" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="260" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="261" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="262" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="263" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.gain" valueReference="264" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="265" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="266" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="267" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="268" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="269" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="270" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p0" valueReference="271" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc.p0" valueReference="272" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="273" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="274" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="275" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="276" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="293.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="277" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="278" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="279" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="280" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="281" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="282" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.045" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="283" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="284" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="285" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="286" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="267" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="287" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="268" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="288" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="269" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="289" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="270" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="290" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="271" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="291" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="292" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1120,8 +1185,18 @@
       <Unknown index="204"/>
       <Unknown index="209"/>
       <Unknown index="213"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1230,8 +1305,18 @@
       <Unknown index="204"/>
       <Unknown index="209"/>
       <Unknown index="213"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

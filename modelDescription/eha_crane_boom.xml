@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{32913917-47f0-a0d6-2517-7a3399cfb32e}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{3cd3693e-581b-9d5b-62df-127a3f5c62d5}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -135,6 +135,10 @@
         <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
         <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
+        <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
+        <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
+        <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
+        <Effect name="relief_B.leak_laminar" switch="relief_B.leak_laminar.enabled" magnitude="relief_B.leak_laminar.K" fit="relief_B.leak_laminar.K"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="pump_A.D"/>
@@ -376,13 +380,13 @@
     <ScalarVariable name="pump_A.D" valueReference="63" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.303e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="64" description="switches on the effect of pump_A: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="64" description="switches on the effect of pump_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_laminar.K" valueReference="65" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="66" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="66" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump_A.leak_laminar.q_visc" valueReference="67" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -535,13 +539,13 @@
     <ScalarVariable name="pump_B.D" valueReference="116" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="9.35e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="117" description="switches on the effect of pump_B: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="117" description="switches on the effect of pump_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump_B.leak_laminar.K" valueReference="118" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="119" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="119" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="120" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -877,91 +881,139 @@
     <ScalarVariable name="check_A.gain" valueReference="230" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="231" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="231" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="232" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="233" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="234" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="235" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="232" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="236" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="233" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="237" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="238" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="239" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="240" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="241" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="234" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="242" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="235" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="243" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="244" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="245" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="246" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="247" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="236" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="248" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="237" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="249" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="250" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="251" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="253" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1142326.9" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="238" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="254" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="R.p0" valueReference="239" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
+    <ScalarVariable name="R.p0" valueReference="255" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="240" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="256" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="466666670.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="241" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="257" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="242" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="258" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="243" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="259" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="244" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="260" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="245" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="261" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="246" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="262" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="247" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="263" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="248" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="264" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="249" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="265" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="250" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="266" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="251" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="267" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="252" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="268" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="253" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="269" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="254" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="270" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="255" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="271" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="256" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="272" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="257" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="273" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="258" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="274" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="259" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="275" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1066,8 +1118,16 @@
       <Unknown index="195"/>
       <Unknown index="200"/>
       <Unknown index="204"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1169,8 +1229,16 @@
       <Unknown index="195"/>
       <Unknown index="200"/>
       <Unknown index="204"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

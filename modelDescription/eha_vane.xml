@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{98d08808-9dc3-4ccb-9854-78c3da38297a}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{2db1a4cc-60f7-f9f0-2821-9c247c16097e}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -131,6 +131,10 @@
         <Effect name="jack.friction_coulomb" switch="jack.friction_coulomb.enabled" magnitude="jack.friction_coulomb.F_c" fit="jack.friction_coulomb.F_c"/>
         <Effect name="jack.friction_stribeck" switch="jack.friction_stribeck.enabled" magnitude="jack.friction_stribeck.F_s" fit="jack.friction_stribeck.F_s jack.friction_stribeck.v_s"/>
         <Effect name="jack.friction_pressure" switch="jack.friction_pressure.enabled" magnitude="jack.friction_pressure.k_pf" fit="jack.friction_pressure.k_pf"/>
+        <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
+        <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
+        <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
+        <Effect name="relief_B.leak_laminar" switch="relief_B.leak_laminar.enabled" magnitude="relief_B.leak_laminar.K" fit="relief_B.leak_laminar.K"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="servo.J"/>
@@ -343,13 +347,13 @@
     <ScalarVariable name="pump.D" valueReference="59" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="6e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="60" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="60" description="switches on the effect of pump: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.K" valueReference="61" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="5e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="62" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="62" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="63" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -613,88 +617,136 @@
     <ScalarVariable name="check_A.gain" valueReference="149" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="150" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="150" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="151" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="152" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="153" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="154" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="151" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="155" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="152" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="156" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="157" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="158" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="159" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="160" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="153" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="161" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="154" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="162" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="163" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="164" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="165" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="166" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="155" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="167" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="156" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="168" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="169" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="170" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="171" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="172" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="157" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="173" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="158" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="174" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="159" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="175" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="160" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="176" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="161" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="177" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="162" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="178" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="163" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="179" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="164" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="180" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="165" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="181" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="166" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="182" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="167" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="183" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="168" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="184" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="169" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="185" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="170" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="186" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="171" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="187" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="172" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="188" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="173" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="189" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="174" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="190" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="175" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="191" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="176" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="192" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="177" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="193" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -772,8 +824,16 @@
       <Unknown index="138"/>
       <Unknown index="143"/>
       <Unknown index="147"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -848,8 +908,16 @@
       <Unknown index="138"/>
       <Unknown index="143"/>
       <Unknown index="147"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

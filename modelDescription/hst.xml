@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{07da2998-f8cf-89de-1647-dc5d8f119a0a}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{03de5232-65c0-6515-eec1-2aa8bd58b236}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -118,6 +118,12 @@
         <Effect name="boost.torque_pressure" switch="boost.torque_pressure.enabled" magnitude="boost.torque_pressure.c_p" fit="boost.torque_pressure.c_p"/>
         <Effect name="boost.torque_pressure_abs" switch="boost.torque_pressure_abs.enabled" magnitude="boost.torque_pressure_abs.K_m" fit="boost.torque_pressure_abs.K_m"/>
         <Effect name="boost.torque_hydrodynamic" switch="boost.torque_hydrodynamic.enabled" magnitude="boost.torque_hydrodynamic.K_h" fit="boost.torque_hydrodynamic.K_h"/>
+        <Effect name="boost_relief.leak_laminar" switch="boost_relief.leak_laminar.enabled" magnitude="boost_relief.leak_laminar.K" fit="boost_relief.leak_laminar.K"/>
+        <Effect name="makeup_1.leak_laminar" switch="makeup_1.leak_laminar.enabled" magnitude="makeup_1.leak_laminar.K" fit="makeup_1.leak_laminar.K"/>
+        <Effect name="makeup_2.leak_laminar" switch="makeup_2.leak_laminar.enabled" magnitude="makeup_2.leak_laminar.K" fit="makeup_2.leak_laminar.K"/>
+        <Effect name="relief_check_1.leak_laminar" switch="relief_check_1.leak_laminar.enabled" magnitude="relief_check_1.leak_laminar.K" fit="relief_check_1.leak_laminar.K"/>
+        <Effect name="relief_check_2.leak_laminar" switch="relief_check_2.leak_laminar.enabled" magnitude="relief_check_2.leak_laminar.K" fit="relief_check_2.leak_laminar.K"/>
+        <Effect name="cross_relief.leak_laminar" switch="cross_relief.leak_laminar.enabled" magnitude="cross_relief.leak_laminar.K" fit="cross_relief.leak_laminar.K"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="pump.D"/>
@@ -366,13 +372,13 @@
     <ScalarVariable name="pump.D" valueReference="73" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="74" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="74" description="switches on the effect of pump: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.K" valueReference="75" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1.48167e-11" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="76" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="76" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="77" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -528,13 +534,13 @@
     <ScalarVariable name="motor.D" valueReference="127" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="128" description="switches on the effect of motor: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="128" description="switches on the effect of motor: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="motor.leak_laminar.K" valueReference="129" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q" valueReference="130" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_laminar.q" valueReference="130" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="131" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -696,13 +702,13 @@
     <ScalarVariable name="boost.D" valueReference="183" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.76e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.enabled" valueReference="184" description="switches on the effect of boost: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_laminar.enabled" valueReference="184" description="switches on the effect of boost: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="boost.leak_laminar.K" valueReference="185" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.q" valueReference="186" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_laminar.q" valueReference="186" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="boost.leak_laminar.q_visc" valueReference="187" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -858,109 +864,181 @@
     <ScalarVariable name="boost_relief.gain" valueReference="237" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.p_crack" valueReference="238" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost_relief.leak_laminar.enabled" valueReference="238" description="switches on the effect of boost_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.leak_laminar.K" valueReference="239" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.leak_laminar.q" valueReference="240" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.leak_laminar.q_visc" valueReference="241" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_1.p_crack" valueReference="242" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.gain" valueReference="239" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.gain" valueReference="243" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.p_crack" valueReference="240" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.leak_laminar.enabled" valueReference="244" description="switches on the effect of makeup_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_1.leak_laminar.K" valueReference="245" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_1.leak_laminar.q" valueReference="246" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_1.leak_laminar.q_visc" valueReference="247" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_2.p_crack" valueReference="248" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.gain" valueReference="241" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.gain" valueReference="249" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.p_crack" valueReference="242" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.leak_laminar.enabled" valueReference="250" description="switches on the effect of makeup_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_2.leak_laminar.K" valueReference="251" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_2.leak_laminar.q" valueReference="252" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="makeup_2.leak_laminar.q_visc" valueReference="253" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_1.p_crack" valueReference="254" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.gain" valueReference="243" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.gain" valueReference="255" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.p_crack" valueReference="244" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.leak_laminar.enabled" valueReference="256" description="switches on the effect of relief_check_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_1.leak_laminar.K" valueReference="257" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_1.leak_laminar.q" valueReference="258" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_1.leak_laminar.q_visc" valueReference="259" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_2.p_crack" valueReference="260" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.gain" valueReference="245" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.gain" valueReference="261" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.p_set" valueReference="246" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.leak_laminar.enabled" valueReference="262" description="switches on the effect of relief_check_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_2.leak_laminar.K" valueReference="263" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_2.leak_laminar.q" valueReference="264" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_check_2.leak_laminar.q_visc" valueReference="265" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cross_relief.p_set" valueReference="266" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="7500000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.gain" valueReference="247" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.gain" valueReference="267" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="248" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.leak_laminar.enabled" valueReference="268" description="switches on the effect of cross_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cross_relief.leak_laminar.K" valueReference="269" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cross_relief.leak_laminar.q" valueReference="270" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cross_relief.leak_laminar.q_visc" valueReference="271" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="272" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.p0" valueReference="249" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
+    <ScalarVariable name="P1.p0" valueReference="273" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.p0" valueReference="250" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
+    <ScalarVariable name="P2.p0" valueReference="274" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="charge.p0" valueReference="251" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
+    <ScalarVariable name="charge.p0" valueReference="275" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_line.p0" valueReference="252" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_line.p0" valueReference="276" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="253" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="277" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="254" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="278" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="875.2" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="255" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="279" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="256" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="280" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="257" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="281" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="3.2e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="258" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="282" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="259" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="283" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.3e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="260" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="284" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="261" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="285" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="262" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="286" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="263" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="287" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="264" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="288" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="265" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="289" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="266" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="290" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="267" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="291" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="268" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="292" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="269" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="293" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="270" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="294" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="271" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="295" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="296" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1080,8 +1158,20 @@
       <Unknown index="229"/>
       <Unknown index="233"/>
       <Unknown index="236"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1198,8 +1288,20 @@
       <Unknown index="229"/>
       <Unknown index="233"/>
       <Unknown index="236"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{083a8b21-0e32-929d-fc1a-5d35735dc40c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{f25426f9-a0fb-19db-1311-a7767699aa0e}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -155,6 +155,12 @@
         <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
         <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
+        <Effect name="lhv_A.leak_laminar" switch="lhv_A.leak_laminar.enabled" magnitude="lhv_A.leak_laminar.K" fit="lhv_A.leak_laminar.K"/>
+        <Effect name="lhv_B.leak_laminar" switch="lhv_B.leak_laminar.enabled" magnitude="lhv_B.leak_laminar.K" fit="lhv_B.leak_laminar.K"/>
+        <Effect name="pocv_A.leak_laminar" switch="pocv_A.leak_laminar.enabled" magnitude="pocv_A.leak_laminar.K" fit="pocv_A.leak_laminar.K"/>
+        <Effect name="pocv_B.leak_laminar" switch="pocv_B.leak_laminar.enabled" magnitude="pocv_B.leak_laminar.K" fit="pocv_B.leak_laminar.K"/>
+        <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
+        <Effect name="relief_B.leak_laminar" switch="relief_B.leak_laminar.enabled" magnitude="relief_B.leak_laminar.K" fit="relief_B.leak_laminar.K"/>
         <Effect name="fluid.entrained_air" switch="fluid.entrained_air.enabled" magnitude="fluid.entrained_air.X0" fit="fluid.entrained_air.X0"/>
         <Effect name="fluid.heating" switch="fluid.heating.enabled" magnitude="fluid.heating.inv_C" fit="fluid.heating.inv_C"/>
         <PlantParameter name="drive.R_s"/>
@@ -508,13 +514,13 @@
     <ScalarVariable name="pump.D" valueReference="100" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="5.07e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="101" description="switches on the effect of pump: laminar leakage K dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="101" description="switches on the effect of pump: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.K" valueReference="102" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="103" description="laminar leakage K dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="103" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
     <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="104" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
@@ -772,130 +778,202 @@
     <ScalarVariable name="lhv_A.area" valueReference="188" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="189" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="189" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="190" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="191" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="192" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.area" valueReference="193" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="190" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="194" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="195" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="196" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="197" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.area" valueReference="198" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="191" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="199" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="200" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="201" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="202" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.area" valueReference="203" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="192" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="204" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="205" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="206" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="207" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="208" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="193" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="209" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="194" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="210" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="211" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="212" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="213" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="214" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="195" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="215" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="196" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="216" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="217" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="218" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="219" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="220" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="197" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="221" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="198" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="222" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="199" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="223" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="200" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="224" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="201" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="225" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p0" valueReference="202" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p0" valueReference="226" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p0" valueReference="203" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p0" valueReference="227" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p0" valueReference="204" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p0" valueReference="228" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="205" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="229" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="206" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="230" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="207" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="231" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="208" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="232" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="209" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="233" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="210" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="234" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="211" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="235" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="212" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="236" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="213" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="237" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="214" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="238" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="215" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="239" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="216" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="240" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="217" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="241" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="218" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="242" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="219" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="243" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="220" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="244" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="221" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="245" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="222" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="246" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="223" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="247" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="224" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="248" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="225" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="249" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="226" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="250" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="227" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="251" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="228" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="252" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="229" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="253" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="230" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="254" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -993,8 +1071,20 @@
       <Unknown index="179"/>
       <Unknown index="184"/>
       <Unknown index="188"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -1089,8 +1179,20 @@
       <Unknown index="179"/>
       <Unknown index="184"/>
       <Unknown index="188"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -277,4 +277,49 @@ mod tests {
         assert_eq!(e.line, 1);
         assert!(e.message.contains("not valid TOML"), "{e}");
     }
+
+    /// Every component carries every effect of the library that applies to its type, off at the
+    /// library's defaults, after those it declares; `effects = "declared"` keeps only its own.
+    #[test]
+    fn every_applicable_effect_is_carried_unless_declared_only() {
+        use crate::engine::library::TYPES;
+        use crate::physics::effects::LIBRARY;
+        let all = parse("hst.toml", HST).unwrap().network;
+        for c in &all.components {
+            let ty = TYPES[c.ty];
+            let carried: Vec<usize> = c.terms.iter().map(|t| t.term).collect();
+            let mut expected: Vec<usize> = ty.effects().collect();
+            expected.sort();
+            let mut got = carried.clone();
+            got.sort();
+            assert_eq!(got, expected, "{}: every applicable effect, each once", c.name);
+            for t in &c.terms {
+                let declared =
+                    HST.contains(&format!("[components.{}.terms.{}]", c.name, LIBRARY[t.term].name));
+                if !declared {
+                    assert!(!t.enabled, "{}.{} is off", c.name, LIBRARY[t.term].name);
+                    let defaults: Vec<f64> = LIBRARY[t.term].params.iter().map(|p| p.default).collect();
+                    assert_eq!(t.values, defaults, "{}.{} at its defaults", c.name, LIBRARY[t.term].name);
+                }
+            }
+            assert_eq!(c.active, (0..c.terms.len()).filter(|&k| c.terms[k].enabled).collect::<Vec<_>>());
+        }
+        let pump = all.components.iter().find(|c| c.name == "pump").unwrap();
+        assert!(pump.terms.iter().any(|t| LIBRARY[t.term].name == "torque_stribeck"));
+        let valve = all.components.iter().find(|c| TYPES[c.ty].name == "relief_valve").unwrap();
+        assert!(valve.terms.iter().any(|t| LIBRARY[t.term].name == "leak_laminar"), "a valve's seat leak");
+
+        let text = HST.replacen("[plant]\n", "[plant]\neffects = \"declared\"\n", 1);
+        let declared = parse("hst.toml", &text).unwrap().network;
+        for c in &declared.components {
+            for t in &c.terms {
+                let name = LIBRARY[t.term].name;
+                assert!(text.contains(&format!("[components.{}.terms.{name}]", c.name)), "{}.{name}", c.name);
+            }
+        }
+        let e =
+            parse("hst.toml", &HST.replacen("[plant]\n", "[plant]\neffects = \"some\"\n", 1)).unwrap_err();
+        assert_eq!((e.key.as_str(), e.line), ("plant.effects", line_of(HST, "[plant]") + 1));
+        assert!(e.message.contains("known: all, declared"), "{e}");
+    }
 }

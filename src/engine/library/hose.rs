@@ -1,16 +1,28 @@
 //! A hose between two nodes: its volume, half at each end, and its pressure drop (laminar
 //! Hagen-Poiseuille blended into turbulent Blasius, `physics::lines`). The flow is the drop law
-//! inverted.
+//! inverted. Its wall may be compliant (the `wall_compliance` effect).
 
 use super::*;
 use crate::physics::lines::Hose;
 
 fn eval(c: &Ctx, o: &mut Out) {
     let h = Hose { length: c.p[0], diameter: c.p[1], wall_bulk_modulus: None };
-    let q = h.flow(c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
+    let (p_a, p_b) = (c.ports[0].p, c.ports[1].p);
+    let q = h.flow(p_a - p_b, c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
-    o.ports[0].volume = 0.5 * h.volume();
-    o.ports[1].volume = 0.5 * h.volume();
+    let at = Point {
+        dp: p_a - p_b,
+        p_a,
+        p_b,
+        mu: c.fluid.viscosity,
+        temperature: c.fluid.temperature,
+        ..Point::default()
+    };
+    let wall = sum_terms(c, o.term_y, &at)[Site::HoseWall as usize];
+    for port in &mut o.ports[..2] {
+        port.volume = 0.5 * h.volume();
+        port.compliance = 0.5 * h.volume() * wall;
+    }
     o.y[0] = q;
 }
 
@@ -23,6 +35,7 @@ pub static HOSE: ComponentType = ComponentType {
         required("diameter", "m", Bound::Positive, "inner diameter"),
     ],
     outputs: &[signal("q", "m3/s", "flow from a to b")],
+    sites: &[Site::HoseWall],
     eval,
     ..ComponentType::DEFAULT
 };

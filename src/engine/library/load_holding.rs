@@ -11,7 +11,8 @@ fn pocv(p: &[f64]) -> PilotCheckValve {
 fn pilot_check(c: &Ctx, o: &mut Out) {
     let v = pocv(c.p);
     let opening = c.s[0].clamp(0.0, 1.0);
-    let q = v.flow(opening, c.ports[0].p, c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
+    let q = v.flow(opening, c.ports[0].p, c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity)
+        + valves::seat_leak(c, o);
     through(o, q);
     // Eq. 3.9: the pilot acts against the inlet pressure, all absolute.
     o.ds[0] = v.opening_rate(c.s[0], c.ports[0].p, c.ports[1].p, c.ports[2].p);
@@ -29,6 +30,7 @@ pub static PILOT_CHECK_VALVE: ComponentType = ComponentType {
     params: &[optional("area", "m2", 1e-4, Bound::Positive, "fully open area")],
     outputs: &[signal("q", "m3/s", "flow from a to b"), signal("opening", "1", "opening, 0 .. 1")],
     states: &[(signal("opening", "1", "opening"), 1.0)],
+    sites: valves::SEAT,
     eval: pilot_check,
     ..ComponentType::DEFAULT
 };
@@ -38,7 +40,8 @@ fn lhv(c: &Ctx, o: &mut Out) {
     let opening = c.s[0].clamp(0.0, 1.0);
     let error = if c.options[0] == 1 { c.u[1] - c.ports[2].x } else { 0.0 };
     let open = v.rule(c.u[0] > 0.5, error);
-    let q = v.flow(opening, c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
+    let q = v.flow(opening, c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity)
+        + valves::seat_leak(c, o);
     through(o, q);
     o.ds[0] = v.opening_rate(c.s[0], open);
     o.y.copy_from_slice(&[q, opening, c.ports[0].p - c.ports[1].p]);
@@ -70,6 +73,7 @@ pub static LOAD_HOLDING_VALVE: ComponentType = ComponentType {
     ],
     states: &[(signal("opening", "1", "opening"), 1.0)],
     has_input: |options, i| i == 0 || options[0] == 1,
+    sites: valves::SEAT,
     eval: lhv,
     ..ComponentType::DEFAULT
 };

@@ -1,6 +1,25 @@
 //! Boundaries, volumes and valves: one- and two-port hydraulic elements without states.
 
 use super::*;
+
+/// A valve's seat: leaks across it (the effects at `Site::ValveLeak`), a to b, added to its flow.
+pub(super) fn seat_leak(c: &Ctx, o: &mut Out) -> f64 {
+    if c.active.is_empty() {
+        return 0.0;
+    }
+    let (p_a, p_b) = (c.ports[0].p, c.ports[1].p);
+    let at = Point {
+        dp: p_a - p_b,
+        p_a,
+        p_b,
+        mu: c.fluid.viscosity,
+        temperature: c.fluid.temperature,
+        ..Point::default()
+    };
+    sum_terms(c, o.term_y, &at)[Site::ValveLeak as usize]
+}
+
+pub(super) const SEAT: &[Site] = &[Site::ValveLeak];
 use crate::physics::orifice::{hydraulic_diameter, Orifice};
 use crate::physics::valves::{CheckValve, ReliefValve};
 
@@ -24,7 +43,8 @@ pub static VOLUME: ComponentType = ComponentType {
 };
 
 fn check_valve(c: &Ctx, o: &mut Out) {
-    let q = CheckValve { cracking_pressure: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p);
+    let q = CheckValve { cracking_pressure: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p)
+        + seat_leak(c, o);
     through(o, q);
     o.y[0] = q;
 }
@@ -38,12 +58,13 @@ pub static CHECK_VALVE: ComponentType = ComponentType {
         optional("gain", "m3/(s.Pa)", 2e-9, Bound::Positive, "flow gain above cracking"),
     ],
     outputs: &[signal("q", "m3/s", "flow from a to b")],
+    sites: SEAT,
     eval: check_valve,
     ..ComponentType::DEFAULT
 };
 
 fn relief_valve(c: &Ctx, o: &mut Out) {
-    let q = ReliefValve { setting: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p);
+    let q = ReliefValve { setting: c.p[0], gain: c.p[1] }.flow(c.ports[0].p, c.ports[1].p) + seat_leak(c, o);
     through(o, q);
     o.y[0] = q;
 }
@@ -57,6 +78,7 @@ pub static RELIEF_VALVE: ComponentType = ComponentType {
         optional("gain", "m3/(s.Pa)", 2e-9, Bound::Positive, "flow gain above the setting"),
     ],
     outputs: &[signal("q", "m3/s", "flow from a to b")],
+    sites: SEAT,
     eval: relief_valve,
     ..ComponentType::DEFAULT
 };
@@ -92,7 +114,7 @@ pub static ORIFICE: ComponentType = ComponentType {
 
 fn on_off_valve(c: &Ctx, o: &mut Out) {
     let opening = c.s[0].clamp(0.0, 1.0);
-    let q = c.p[0] * opening * (c.ports[0].p - c.ports[1].p);
+    let q = c.p[0] * opening * (c.ports[0].p - c.ports[1].p) + seat_leak(c, o);
     through(o, q);
     o.ds[0] = (c.u[0].clamp(0.0, 1.0) - c.s[0]) / c.p[1];
     o.y.copy_from_slice(&[q, opening]);
@@ -110,6 +132,7 @@ pub static ON_OFF_VALVE: ComponentType = ComponentType {
     inputs: &[signal("command", "1", "opening command, 0 closed .. 1 open")],
     outputs: &[signal("q", "m3/s", "flow from a to b"), signal("opening", "1", "opening, 0 .. 1")],
     states: &[(signal("opening_state", "1", "opening"), 1.0)],
+    sites: SEAT,
     initial: |c, s| s[0] = c.p[2],
     eval: on_off_valve,
     ..ComponentType::DEFAULT

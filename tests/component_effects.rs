@@ -1,0 +1,122 @@
+//! Effects that act on a valve's seat and a hose's wall (issue 11: every component brings its
+//! effects), checked against their closed-form consequences on small plants written here.
+
+use eha::engine::description::parse;
+use eha::engine::simulation::Simulation;
+
+/// A closed relief valve (setting far above the pressure) between a charged volume and a tank.
+fn leaking_valve(k: f64) -> String {
+    format!(
+        r#"
+[plant]
+name = "seat"
+[fluid]
+beta_oil = 1.5e9
+[components.tank]
+type = "tank"
+p = 1e5
+[components.volume]
+type = "volume"
+V = 1e-3
+[components.valve]
+type = "relief_valve"
+p_set = 300e5
+[components.valve.terms.leak_laminar]
+K = {k:e}
+[[connect]]
+name = "A"
+ports = ["volume.a", "valve.a"]
+p0 = 50e5
+[[connect]]
+name = "T"
+ports = ["valve.b", "tank.a"]
+"#
+    )
+}
+
+fn pressure_a(sim: &Simulation) -> f64 {
+    let a = sim.network.nodes.iter().position(|n| n.name == "A").unwrap();
+    sim.state[sim.layout().node_state[a].unwrap()]
+}
+
+/// The seat leaks K (p_A - p_T): the volume's pressure decays as
+/// p_T + (p0 - p_T) exp(-K beta t / V), with beta the oil's (no air).
+#[test]
+fn a_closed_valve_with_a_seat_leak_bleeds_its_volume_exponentially() {
+    let (k, beta, v, p0, p_t) = (1e-12, 1.5e9, 1e-3, 50e5, 1e5);
+    let mut sim = Simulation::new(parse("seat.toml", &leaking_valve(k)).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    for _ in 0..1000 {
+        sim.step(1e-3).unwrap();
+    }
+    let expected = p_t + (p0 - p_t) * (-k * beta * 1.0 / v).exp();
+    let got = pressure_a(&sim);
+    assert!((got - expected).abs() < 1e-4 * (p0 - p_t), "p_A(1 s) = {got}, expected {expected}");
+
+    // Switched off, the seat is tight: nothing flows.
+    let text = leaking_valve(k).replace("K = 1e-12", "K = 1e-12\nenabled = false");
+    let mut sim = Simulation::new(parse("seat.toml", &text).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    sim.step(0.1).unwrap();
+    assert_eq!(pressure_a(&sim), p0);
+}
+
+/// A hose (2 m, 10 mm) between two equal volumes at one pressure, a laminar leak draining the
+/// first: at the start dp_A/dt = -q / C_A, where C_A = V/beta + (V_hose/2)(1/beta + c_wall).
+#[test]
+fn a_compliant_hose_wall_adds_its_compliance_to_its_nodes() {
+    let text = |c_wall: f64| {
+        format!(
+            r#"
+[plant]
+name = "wall"
+[fluid]
+beta_oil = 1.5e9
+[components.tank]
+type = "tank"
+[components.va]
+type = "volume"
+V = 1e-3
+[components.vb]
+type = "volume"
+V = 1e-3
+[components.hose]
+type = "hose"
+length = 2.0
+diameter = 0.01
+[components.hose.terms.wall_compliance]
+c_wall = {c_wall}
+[components.drain]
+type = "laminar_leak"
+K = 1e-11
+[[connect]]
+name = "A"
+ports = ["va.a", "hose.a", "drain.a"]
+p0 = 50e5
+[[connect]]
+name = "B"
+ports = ["vb.a", "hose.b"]
+p0 = 50e5
+[[connect]]
+name = "T"
+ports = ["drain.b", "tank.a"]
+"#
+        )
+    };
+    let (beta, v, q) = (1.5e9, 1e-3, 1e-11 * (50e5 - 1e5));
+    let v_hose = std::f64::consts::PI / 4.0 * 0.01f64.powi(2) * 2.0;
+    for c_wall in [0.0, 2e-9] {
+        let mut sim = Simulation::new(parse("wall.toml", &text(c_wall)).unwrap().network);
+        sim.initialize(0.0).unwrap();
+        let a = sim.network.nodes.iter().position(|n| n.name == "A").unwrap();
+        let k = sim.layout().node_state[a].unwrap();
+        let mut scratch = sim.network.scratch(sim.layout());
+        let rate = sim.evaluate(&mut scratch).derivative[k];
+        let compliance = v / beta + 0.5 * v_hose * (1.0 / beta + c_wall);
+        let expected = -q / compliance;
+        assert!(
+            (rate - expected).abs() < 1e-9 * expected.abs(),
+            "c_wall {c_wall}: {rate} against {expected}"
+        );
+    }
+}
