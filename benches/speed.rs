@@ -323,5 +323,44 @@ fn main() {
             println!("      max error vs SPEC's trace (fraction of range): {}", worst.join(", "));
         }
     }
+    if filter.as_ref().is_none_or(|f| "effects".contains(f.as_str())) {
+        effects_off(&dir);
+    }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Issue 11: an effect costs nothing while it is off. The hst cycle on the preset as shipped
+/// (every applicable effect present, those it does not declare off) against the same plant built
+/// with `effects = "declared"` (only its own), through the FMI API, run alternately.
+fn effects_off(dir: &Path) {
+    let all = hst();
+    let (_, text) = preset("hst");
+    let declared_text = text.replacen("[plant]\n", "[plant]\neffects = \"declared\"\n", 1);
+    assert_ne!(declared_text, text, "hst.toml has no [plant] line");
+    let declared = Cycle {
+        config: Config::parse("hst_declared.toml", &declared_text).unwrap_or_else(|e| panic!("{e}")),
+        resource: Some(declared_text),
+        ..hst()
+    };
+    let count = |c: &Cycle| c.config.0.network.components.iter().map(|k| k.terms.len()).sum::<usize>();
+    let (mut a, mut d) = (Vec::new(), Vec::new());
+    for _ in 0..REPEATS {
+        for (c, v) in [(&all, &mut a), (&declared, &mut d)] {
+            std::fs::write(dir.join("resources").join(eha::fmu::PLANT_FILE), c.resource.as_ref().unwrap())
+                .unwrap();
+            v.push(run_fmi(c, dir).wall);
+        }
+    }
+    let (ma, md) = (median(a), median(d));
+    let ratio = ma / md;
+    println!(
+        "  {:<46} {} effects (all) {:.2} ms against {} (declared) {:.2} ms: ratio {:.3} (target <= 1.030{})",
+        "hst, every effect present and off",
+        count(&all),
+        ma * 1e3,
+        count(&declared),
+        md * 1e3,
+        ratio,
+        if ratio <= 1.03 { ", met" } else { ", NOT met" }
+    );
 }
