@@ -399,30 +399,35 @@ mod tests {
     use super::*;
 
     #[test]
-    fn readme_documents_every_type_its_parameters_and_terms() {
-        let readme = include_str!("../../../README.md");
+    fn components_md_documents_every_type_its_parameters_and_effects() {
+        let doc = include_str!("../../../docs/components.md");
         for t in TYPES {
-            let row = readme
+            let row = doc
                 .lines()
                 .find(|l| {
                     l.starts_with("| `")
                         && l.split('|').nth(1).is_some_and(|c| c.contains(&format!("`{}`", t.name)))
                 })
-                .unwrap_or_else(|| panic!("README.md has no row for component type {}", t.name));
+                .unwrap_or_else(|| panic!("docs/components.md has no row for component type {}", t.name));
             for p in t.params {
                 assert!(
                     row.contains(&format!("`{}`", p.spec.name)),
-                    "README row of {} lacks {}",
+                    "docs/components.md: the row of {} lacks {}",
                     t.name,
                     p.spec.name
                 );
             }
             for s in t.inputs.iter().chain(t.outputs) {
-                assert!(row.contains(&format!("`{}`", s.name)), "README row of {} lacks {}", t.name, s.name);
+                assert!(
+                    row.contains(&format!("`{}`", s.name)),
+                    "docs/components.md: the row of {} lacks {}",
+                    t.name,
+                    s.name
+                );
             }
             for e in t.effects() {
                 let name = LIBRARY[e].name;
-                assert!(readme.contains(&format!("`{name}`")), "README lacks effect {name}");
+                assert!(doc.contains(&format!("`{name}`")), "docs/components.md lacks effect {name}");
             }
         }
     }
