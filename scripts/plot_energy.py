@@ -1,5 +1,5 @@
 """Power flows of one lift-and-lower cycle of fmu/loader_lift.fmu and the oil's temperature over
-repeated cycles, from the FMU's energy and thermal outputs (README, "Energy accounting").
+repeated cycles, from the FMU's energy and thermal outputs (docs/energy.md).
 Writes docs/loader_power.png and docs/loader_temperature.png."""
 
 from pathlib import Path

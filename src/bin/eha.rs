@@ -155,7 +155,7 @@ enum Command {
     },
     /// Generate an FMU from a plant description (TOML), without compiling anything.
     Build {
-        /// The plant description (see README.md, "Plant descriptions").
+        /// The plant description (see docs/descriptions.md).
         #[arg(long)]
         config: PathBuf,
         #[arg(long, value_name = "OUT.fmu")]

@@ -1,6 +1,6 @@
 //! Prints modelDescription.xml of a built-in variant (by modelIdentifier) or of a plant
 //! description (`--plant FILE`), for build.rs to package, or (`--markdown`) a variable table for
-//! README.md.
+//! docs/variables.md.
 
 use eha::fmi::{model_description, FmuModel};
 use eha::fmu::{Config, Model};

@@ -232,7 +232,7 @@ pub fn model_description<M: FmuModel>(config: &M::Config) -> String {
     render(&i.guid(), &i, true)
 }
 
-/// The variables as a Markdown table (README.md's), one row per variable in value-reference order.
+/// The variables as a Markdown table (docs/variables.md's), one row per variable in value-reference order.
 pub fn markdown_table(vars: &[Variable]) -> String {
     let mut s = String::from(
         "| name | causality | variability | unit | start | description |\n|---|---|---|---|---|---|\n",

@@ -71,7 +71,7 @@ def test_counters_close_the_balance_over_the_base_cycle(new_slave, speed_md):
     ]:
         integral = np.trapezoid(np.maximum(sign * rows[:, col[power]], 0.0), t)
         assert abs(rows[-1, col[counter]] - integral) < 1e-2 * supplied, (counter, rows[-1, col[counter]], integral)
-    # eta_cycle as defined in README.md.
+    # eta_cycle as defined in docs/energy.md.
     e = {n: last[n] for n in COUNTERS}
     eta = (e["energy.E_delivered"] + e["energy.E_regenerated"]) / (e["energy.E_supplied"] + e["energy.E_assisted"])
     assert last["energy.eta_cycle"] == pytest.approx(eta, rel=1e-12)

@@ -1,5 +1,5 @@
 """Steady-state experiments: `# experiment: steady` files, one row per operating point, each held
-until steady (README, "Steady-state experiments").
+until steady (docs/tools.md, "Steady-state experiments").
 
 The expected values do not come from the tool: the locked rod's chamber pressures follow from the
 force balance of SPEC's reference plant, and the synthetic measurement is made with fmpy (another
@@ -97,7 +97,7 @@ def test_a_leaking_hold_is_not_steady(tmp_path):
 POINTS = [(20.0, 2000.0), (50.0, 2000.0), (100.0, 5000.0), (-20.0, 2000.0), (-50.0, 0.0), (-100.0, -1000.0)]
 CHANNELS = ["x_rod", "p_A", "p_B", "p_R", "motor_torque"]
 TRUTH = {"rv_set": 3.3e6}  # the plant's relief setting is 3.0e6
-EXAMPLE = ROOT / "tests" / "data" / "steady" / "wrong_rv_set.csv"  # README's example: measurement(TRUTH, 11)
+EXAMPLE = ROOT / "tests" / "data" / "steady" / "wrong_rv_set.csv"  # docs/tools.md's example: measurement(TRUTH, 11)
 
 
 def steady_by_fmpy(start_values: dict, speed: float, force: float) -> dict:
