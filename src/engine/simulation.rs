@@ -50,7 +50,6 @@ impl TryFrom<Saved> for Simulation {
 
     fn try_from(s: Saved) -> Result<Self, String> {
         let layout = s.network.layout();
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if s.state.len() != layout.n_states || s.integrator.dim() != layout.n_states {
             return Err(format!(
                 "the state has {} values; the plant has {} states",
@@ -58,8 +57,10 @@ impl TryFrom<Saved> for Simulation {
                 layout.n_states
             ));
         }
-        if !(finite(&s.state) && finite(&s.energy) && s.time.is_finite() && s.rtol > 0.0 && s.rtol < 1.0) {
-            return Err("the state holds a non-finite value".into());
+        // Non-finite numbers are left to the caller's walk over every number, which names the
+        // one it finds (a message from here would be lost in the decoder's generic error).
+        if s.rtol.is_finite() && !(s.rtol > 0.0 && s.rtol < 1.0) {
+            return Err(format!("the relative tolerance {} is outside (0, 1)", s.rtol));
         }
         let scratch = s.network.scratch(&layout);
         Ok(Simulation {

@@ -531,6 +531,7 @@ pub fn evaluate(e: &Effect, p: &[f64], at: &Point, fluidity: f64) -> (f64, f64) 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::meta::math::Portable;
 
     fn point() -> Point {
         Point {
@@ -561,18 +562,18 @@ mod tests {
         // SPEC.md's effect table, at the trace values.
         let at = point();
         let f = |e: &Effect, p: &[f64]| (e.law)(p, &at);
-        assert_eq!(f(&FRICTION_COULOMB, &[300.0, 1e-3]), 300.0 * 50.0f64.tanh());
+        assert_eq!(f(&FRICTION_COULOMB, &[300.0, 1e-3]), 300.0 * 50.0f64.tanh_());
         let s = f(&FRICTION_STRIBECK, &[200.0, 5e-3, 1e-3]);
-        assert!((s - 200.0 * (-100.0f64).exp() * 50.0f64.tanh()).abs() < 1e-40);
+        assert!((s - 200.0 * (-100.0f64).exp_() * 50.0f64.tanh_()).abs() < 1e-40);
         let pf = f(&FRICTION_PRESSURE, &[1e-4, 1e-3]);
-        assert!((pf - 1e-4 * (39e5 + 6e5) * 50.0f64.tanh()).abs() < 1e-9);
+        assert!((pf - 1e-4 * (39e5 + 6e5) * 50.0f64.tanh_()).abs() < 1e-9);
         assert_eq!(f(&LEAK_INTERNAL, &[2e-12]), 2e-12 * 34e5);
         assert!((f(&LEAK_ROD_SEAL, &[5e-13]) - 5e-13 * 6e5).abs() < 1e-20);
         let t = f(&LEAK_TURBULENT, &[1.5e-9, 1e4]);
         assert!((t - 1.5e-9 * 34e5 / (34e5f64 + 1e4).sqrt()).abs() < 1e-18);
         assert_eq!(f(&LEAK_SPEED, &[5e-15]), 5e-15 * 0.05 * 34e5);
         let pt = f(&TORQUE_PRESSURE, &[0.05, 1.0]);
-        assert!((pt - 0.05 * at.d * 34e5 * 0.05f64.tanh()).abs() < 1e-12);
+        assert!((pt - 0.05 * at.d * 34e5 * 0.05f64.tanh_()).abs() < 1e-12);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Hydraulic fluid: compressibility of a chamber and the bulk modulus of oil with entrained air.
 
+use crate::meta::math::Portable;
 /// Pressure rate of a closed volume: dp/dt = beta / V * (net inflow).
 pub fn pressure_rate(bulk_modulus: f64, volume: f64, net_inflow: f64) -> f64 {
     bulk_modulus / volume * net_inflow
@@ -11,7 +12,7 @@ pub fn pressure_rate(bulk_modulus: f64, volume: f64, net_inflow: f64) -> f64 {
 /// `p` is absolute and floored at 1e3 Pa, where the air would otherwise expand without bound.
 pub fn nykanen_bulk_modulus(p: f64, x0: f64, beta_oil: f64, n: f64, p0: f64) -> f64 {
     let p = p.max(1e3);
-    let r = (p0 / p).powf(1.0 / n);
+    let r = (p0 / p).powf_(1.0 / n);
     let num = r * x0 + 1.0 - x0;
     num * num / (x0 / (n * p) * r + (1.0 - x0) / beta_oil)
 }

@@ -1,6 +1,7 @@
 //! Friction laws of sliding and rotating parts. Sign functions are smoothed with tanh so that the
 //! right-hand side stays Lipschitz for the stiff integrator.
 
+use crate::meta::math::Portable;
 /// Viscous friction: F = b v.
 pub fn viscous(b: f64, v: f64) -> f64 {
     b * v
@@ -8,7 +9,7 @@ pub fn viscous(b: f64, v: f64) -> f64 {
 
 /// Smoothed sign: tanh(v / v_c), with v_c the velocity below which the sign fades.
 pub fn smooth_sign(v: f64, v_c: f64) -> f64 {
-    (v / v_c).tanh()
+    (v / v_c).tanh_()
 }
 
 /// Coulomb friction F_c sign(v), smoothed over v_c.
@@ -18,7 +19,7 @@ pub fn coulomb(f_c: f64, v: f64, v_c: f64) -> f64 {
 
 /// The Stribeck excess over Coulomb friction: F_s exp(-(v/v_s)^2) sign(v), smoothed over v_c.
 pub fn stribeck(f_s: f64, v: f64, v_s: f64, v_c: f64) -> f64 {
-    f_s * (-(v / v_s).powi(2)).exp() * smooth_sign(v, v_c)
+    f_s * (-(v / v_s).powi(2)).exp_() * smooth_sign(v, v_c)
 }
 
 #[cfg(test)]
@@ -37,7 +38,7 @@ mod tests {
     fn stribeck_decays_with_speed() {
         // At v = v_s the excess is F_s e^-1 (times tanh(5) ~ 0.99991).
         let f = stribeck(200.0, 5e-3, 5e-3, 1e-3);
-        assert!((f - 200.0 * (-1.0f64).exp() * 5.0f64.tanh()).abs() < 1e-12);
+        assert!((f - 200.0 * (-1.0f64).exp_() * 5.0f64.tanh_()).abs() < 1e-12);
         assert!(stribeck(200.0, 0.05, 5e-3, 1e-3) < 1e-30);
     }
 

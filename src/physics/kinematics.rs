@@ -4,6 +4,7 @@
 //! Frame: O at the origin, x horizontal, y up; the boom angle theta is measured from the
 //! horizontal, positive upwards (counter-clockwise).
 
+use crate::meta::math::Portable;
 /// Standard gravity, m/s^2.
 pub const G: f64 = 9.80665;
 
@@ -21,32 +22,32 @@ pub struct BoomGeometry {
 
 impl BoomGeometry {
     fn a(&self) -> f64 {
-        self.base_pivot.0.hypot(self.base_pivot.1)
+        self.base_pivot.0.hypot_(self.base_pivot.1)
     }
 
     /// phi = theta + angle of OB on the boom - angle of OA.
     pub fn included_angle(&self, theta: f64) -> f64 {
-        theta + self.rod_pivot_angle - self.base_pivot.1.atan2(self.base_pivot.0)
+        theta + self.rod_pivot_angle - self.base_pivot.1.atan2_(self.base_pivot.0)
     }
 
     /// Law of cosines: L^2 = a^2 + b^2 - 2 a b cos(phi).
     pub fn cylinder_length(&self, theta: f64) -> f64 {
         let (a, b) = (self.a(), self.rod_pivot_radius);
-        (a * a + b * b - 2.0 * a * b * self.included_angle(theta).cos()).sqrt()
+        (a * a + b * b - 2.0 * a * b * self.included_angle(theta).cos_()).sqrt()
     }
 
     /// The inverse: phi = acos((a^2 + b^2 - L^2) / (2 a b)) on (0, pi), then theta. Lengths beyond
     /// the geometry's reach are clamped to the folded or stretched position.
     pub fn boom_angle(&self, length: f64) -> f64 {
         let (a, b) = (self.a(), self.rod_pivot_radius);
-        let phi = ((a * a + b * b - length * length) / (2.0 * a * b)).clamp(-1.0, 1.0).acos();
-        phi - self.rod_pivot_angle + self.base_pivot.1.atan2(self.base_pivot.0)
+        let phi = ((a * a + b * b - length * length) / (2.0 * a * b)).clamp(-1.0, 1.0).acos_();
+        phi - self.rod_pivot_angle + self.base_pivot.1.atan2_(self.base_pivot.0)
     }
 
     /// Perpendicular distance from O to the cylinder's line, r = a b sin(phi) / L (twice the area
     /// of OAB over its base AB); it is also dL/dtheta, so the cylinder's moment about O is F r.
     pub fn moment_arm(&self, theta: f64) -> f64 {
-        self.a() * self.rod_pivot_radius * self.included_angle(theta).sin() / self.cylinder_length(theta)
+        self.a() * self.rod_pivot_radius * self.included_angle(theta).sin_() / self.cylinder_length(theta)
     }
 }
 
@@ -77,7 +78,7 @@ pub struct Boom {
 impl Boom {
     /// Gravity moment about O that lowers the boom: sum of m g r cos(theta + angle), N m.
     pub fn gravity_moment(&self, theta: f64) -> f64 {
-        self.masses.iter().map(|m| m.mass * G * m.radius * (theta + m.angle).cos()).sum()
+        self.masses.iter().map(|m| m.mass * G * m.radius * (theta + m.angle).cos_()).sum()
     }
 
     /// Inertia about O: sum of J_cg + m r^2 (Steiner), kg m^2.

@@ -3,6 +3,7 @@
 //! with the compliance of the wall if it has one. The blend has compact support, so that the
 //! flow for a given drop has a closed form outside the transition band.
 
+use crate::meta::math::Portable;
 use std::f64::consts::PI;
 
 /// The laminar-turbulent blend: purely laminar below, purely turbulent above (Re).
@@ -51,7 +52,13 @@ impl Hose {
     /// stays finite at q = 0: dp = (0.3164 / 2) rho L nu^0.25 d^-1.25 v |v|^0.75.
     pub fn dp_turbulent(&self, q: f64, rho: f64, nu: f64) -> f64 {
         let v = q / self.area();
-        0.5 * 0.3164 * rho * self.length * nu.powf(0.25) * self.diameter.powf(-1.25) * v * v.abs().powf(0.75)
+        0.5 * 0.3164
+            * rho
+            * self.length
+            * nu.powf_(0.25)
+            * self.diameter.powf_(-1.25)
+            * v
+            * v.abs().powf_(0.75)
     }
 
     /// The two laws blended by the turbulent weight (`turbulent_weight`). Odd in q and monotone:
@@ -78,7 +85,7 @@ impl Hose {
             return q_lam * dp.signum();
         }
         // dp_turbulent(q) = c q^1.75.
-        let q_turb = (target / self.dp_turbulent(1.0, rho, nu)).powf(1.0 / 1.75);
+        let q_turb = (target / self.dp_turbulent(1.0, rho, nu)).powf_(1.0 / 1.75);
         let q_hi = RE_TURBULENT * per_re;
         if q_turb >= q_hi {
             return q_turb * dp.signum();
@@ -150,7 +157,7 @@ mod tests {
         let q = q_at(2e4);
         let v = q / HOSE.area();
         // f (L/d) rho v^2 / 2 with f = 0.3164 / 2e4^0.25.
-        let blasius = 0.3164 * 2e4f64.powf(-0.25) * (2.0 / 0.01) * RHO * v * v / 2.0;
+        let blasius = 0.3164 * 2e4f64.powf_(-0.25) * (2.0 / 0.01) * RHO * v * v / 2.0;
         assert!((HOSE.pressure_drop(q, RHO, NU) / blasius - 1.0).abs() < 1e-9);
         // The Re-free form equals the textbook one.
         assert!((HOSE.dp_turbulent(q, RHO, NU) / blasius - 1.0).abs() < 1e-12);

@@ -139,6 +139,7 @@ impl LoadHoldingValve {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::meta::math::Portable;
 
     const CV: PilotCheckValve = PilotCheckValve::WHEEL_LOADER;
     const LHV: LoadHoldingValve = LoadHoldingValve::WHEEL_LOADER;
@@ -197,7 +198,7 @@ mod tests {
         assert!(CV.steady_opening(5e5, 100e5, 36.9e5) > 0.0);
         // 45 bar: p_c = 25 bar, fully open; after 1 s (10 tau) the opening is 1 - exp(-10).
         let x = integrate(1.0, |x| CV.opening_rate(x, 5e5, 100e5, 45e5));
-        assert!((x - (1.0 - (-10.0f64).exp())).abs() < 1e-9);
+        assert!((x - (1.0 - (-10.0f64).exp_())).abs() < 1e-9);
         // The oil flows back from the load, turbulent at 95 bar:
         // -0.7 * 1e-4 m^2 * sqrt(2 * 95e5 / 870) = -1.0345e-2 m^3/s.
         let q = CV.flow(1.0, 5e5, 100e5, RHO, NU);
@@ -227,12 +228,12 @@ mod tests {
     fn lag_reaches_63_percent_at_tau() {
         // Opening: 1 - exp(-1) = 0.632 at t = 0.1 s; closing from fully open: exp(-1) left.
         let open = integrate(0.1, |x| LHV.opening_rate(x, true));
-        assert!((open - (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+        assert!((open - (1.0 - (-1.0f64).exp_())).abs() < 1e-12);
         assert!((open - 0.632).abs() < 1e-3);
         let closing = 1.0 - integrate(0.1, |y| -LHV.opening_rate(1.0 - y, false));
-        assert!((closing - (-1.0f64).exp()).abs() < 1e-12);
+        assert!((closing - (-1.0f64).exp_()).abs() < 1e-12);
         let cv = integrate(0.1, |x| CV.opening_rate(x, 10e5, 1e5, 10e5));
-        assert!((cv - (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+        assert!((cv - (1.0 - (-1.0f64).exp_())).abs() < 1e-12);
     }
 
     #[test]

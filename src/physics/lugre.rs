@@ -6,6 +6,7 @@
 //! Written for a slide (N, m/s); the same law holds for a shaft (N m, rad/s). The bristle
 //! dynamics relax with the time constant g / (sigma0 |v|): an explicit step must be well below it.
 
+use crate::meta::math::Portable;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LuGre {
     /// Bristle stiffness, N/m.
@@ -25,7 +26,7 @@ pub struct LuGre {
 impl LuGre {
     /// The Stribeck curve g(v) = F_c + (F_s - F_c) exp(-(v/v_s)^2).
     pub fn g(&self, v: f64) -> f64 {
-        self.f_c + (self.f_s - self.f_c) * (-(v / self.v_s).powi(2)).exp()
+        self.f_c + (self.f_s - self.f_c) * (-(v / self.v_s).powi(2)).exp_()
     }
 
     /// dz/dt = v - sigma0 |v| z / g(v).
@@ -66,7 +67,7 @@ mod tests {
     #[test]
     fn steady_state_law() {
         // At v = v_s: g = 100 + 50 / e, F_ss = g + 400 * 0.01.
-        let g = 100.0 + 50.0 * (-1.0f64).exp();
+        let g = 100.0 + 50.0 * (-1.0f64).exp_();
         assert!((L.g(0.01) - g).abs() < 1e-12);
         assert!((L.steady_state_force(0.01) - (g + 4.0)).abs() < 1e-12);
         assert!((L.steady_state_force(-0.01) + (g + 4.0)).abs() < 1e-12);

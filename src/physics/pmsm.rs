@@ -15,6 +15,7 @@
 //! Electro-Hydrostatic Actuators in Wheel Loader Application" (issue 5). Its machine's electrical
 //! data are not given: `Pmsm::WHEEL_LOADER` takes those its gain rules imply.
 
+use crate::meta::math::Portable;
 use std::f64::consts::PI;
 
 /// The machine's electrical parameters.
@@ -142,7 +143,7 @@ impl IronLoss {
 
     /// P_Fe at mechanical speed `w_mech` of a machine with `pole_pairs`, W.
     pub fn power(&self, pole_pairs: f64, w_mech: f64) -> f64 {
-        self.k_fe * self.mass * self.eps * (pole_pairs * w_mech).abs().powf(1.5) / (1000.0 * PI.powf(1.5))
+        self.k_fe * self.mass * self.eps * (pole_pairs * w_mech).abs().powf_(1.5) / (1000.0 * PI.powf_(1.5))
     }
 
     /// The drag torque that takes P_Fe from the shaft, P_Fe / w (0 at rest), N m, so that the
@@ -229,7 +230,7 @@ impl CurrentLoop {
     /// [u_d, u_q]: the unlimited voltages scaled down to |u| <= u_max (the direction is kept).
     pub fn output(&self, m: &Pmsm, z: [f64; 2], i_ref: [f64; 2], i: [f64; 2], w_mech: f64) -> [f64; 2] {
         let u = self.unlimited(m, z, i_ref, i, w_mech);
-        let norm = u[0].hypot(u[1]);
+        let norm = u[0].hypot_(u[1]);
         if norm > self.u_max {
             [u[0] * self.u_max / norm, u[1] * self.u_max / norm]
         } else {
@@ -241,7 +242,7 @@ impl CurrentLoop {
     /// push its own component further out (conditional integration against windup).
     pub fn rates(&self, m: &Pmsm, z: [f64; 2], i_ref: [f64; 2], i: [f64; 2], w_mech: f64) -> [f64; 2] {
         let u = self.unlimited(m, z, i_ref, i, w_mech);
-        let saturated = u[0].hypot(u[1]) > self.u_max;
+        let saturated = u[0].hypot_(u[1]) > self.u_max;
         let e = [i_ref[0] - i[0], i_ref[1] - i[1]];
         [0, 1].map(|k| if saturated && e[k] * u[k] > 0.0 { 0.0 } else { e[k] })
     }
@@ -426,12 +427,12 @@ mod tests {
             let mut worst: f64 = 0.0;
             for n in 1..=5000 {
                 y = rk4(y, dt, |y| current_loop_rhs(y, [0.0, step], w));
-                let exact = step * (1.0 - (-(n as f64) * dt / tau).exp());
+                let exact = step * (1.0 - (-(n as f64) * dt / tau).exp_());
                 worst = worst.max((y[1] - exact).abs()).max(y[0].abs());
             }
             assert!(worst < 1e-9, "w = {w}: {worst}");
             // After 5 tau: within 1 - exp(-5) = 99.33 % of the step.
-            assert!((y[1] - step * (1.0 - (-5.0f64).exp())).abs() < 1e-9);
+            assert!((y[1] - step * (1.0 - (-5.0f64).exp_())).abs() < 1e-9);
         }
     }
 
@@ -440,7 +441,7 @@ mod tests {
         // 300 A demanded at 3000 rpm: the voltage vector saturates at U_dc / sqrt(3) = 375.3 V.
         let (w, i_ref, i, z) = (314.16, [0.0, 300.0], [0.0, 0.0], [0.0, 0.0]);
         let u = CL.output(&M, z, i_ref, i, w);
-        assert!((u[0].hypot(u[1]) - CL.u_max).abs() < 1e-9);
+        assert!((u[0].hypot_(u[1]) - CL.u_max).abs() < 1e-9);
         assert_eq!(CL.rates(&M, z, i_ref, i, w)[1], 0.0);
         // At 1600 rad/s the back-EMF alone (0.085735 Wb * 4800 rad/s = 411.5 V) saturates u_q; an
         // error that lowers u_q is still integrated.
@@ -540,7 +541,7 @@ mod tests {
             y = rk4(y, dt, |y| [pl.rates(y[0], p1)]);
         }
         let t = 1515.0 * dt; // ~ 1 / w_pf
-        assert!((pl.output(y[0], 0.3, 0.0, 0.3, p1) + 3e-3 * (-6.6 * t).exp()).abs() < 1e-12);
+        assert!((pl.output(y[0], 0.3, 0.0, 0.3, p1) + 3e-3 * (-6.6 * t).exp_()).abs() < 1e-12);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! low port, so each law is odd in dp.
 
 use super::friction::smooth_sign;
+use crate::meta::math::Portable;
 
 /// Turbulent leakage K_t dp / sqrt(|dp| + dp_smooth): K_t sign(dp) sqrt(|dp|) far from zero, with
 /// a finite slope K_t / sqrt(dp_smooth) at dp = 0.
@@ -48,7 +49,7 @@ impl LeakageRegression {
     /// The regression at |dp|, clipped at 0 (a fit must not make the pump gain flow).
     pub fn magnitude(&self, dp: f64, temperature_k: f64) -> f64 {
         let dp = dp.abs();
-        (self.alpha0 + self.beta1 * dp + self.beta2 * dp.sqrt() + self.beta3 * temperature_k.ln()).max(0.0)
+        (self.alpha0 + self.beta1 * dp + self.beta2 * dp.sqrt() + self.beta3 * temperature_k.ln_()).max(0.0)
     }
 
     /// The 4-quadrant leakage, from the high to the low port: the magnitude times tanh(dp/dp_smooth),
@@ -74,7 +75,7 @@ mod tests {
     fn regression_adds_its_four_terms_and_clips_at_zero() {
         let r = LeakageRegression { alpha0: -2e-5, beta1: 1e-12, beta2: 1e-9, beta3: 3e-6 };
         // At 4 MPa and 323.15 K: -2e-5 + 4e-6 + 1e-9 * 2000 + 3e-6 ln(323.15).
-        let expected = -2e-5 + 4e-6 + 2e-6 + 3e-6 * 323.15f64.ln();
+        let expected = -2e-5 + 4e-6 + 2e-6 + 3e-6 * 323.15f64.ln_();
         assert!((r.magnitude(4e6, 323.15) - expected).abs() < 1e-18);
         assert!((r.flow(-4e6, 323.15, 1e3) + expected).abs() < 1e-18); // tanh(4000) = 1
                                                                        // Cold oil at small dp: the sum is negative and clipped.

@@ -7,6 +7,7 @@
 //! Application", its Table 4). Each surface is taken at the oil temperature (thin walls, well-mixed
 //! oil), which is what makes the model lumped. Air properties are taken at the film temperature.
 
+use crate::meta::math::Portable;
 /// W/(m^2 K^4), CODATA 2018 (exact in the 2019 SI).
 pub const STEFAN_BOLTZMANN: f64 = 5.670_374_419e-8;
 /// m/s^2, standard gravity.
@@ -43,7 +44,7 @@ impl Air {
         let t15 = t * t.sqrt();
         let density = P_AIR / (R_AIR * t);
         let mu = 1.458e-6 * t15 / (t + 110.4);
-        let conductivity = 2.646_38e-3 * t15 / (t + 245.4 * 10f64.powf(-12.0 / t));
+        let conductivity = 2.646_38e-3 * t15 / (t + 245.4 * 10f64.powf_(-12.0 / t));
         Air {
             density,
             conductivity,
@@ -70,7 +71,7 @@ pub fn rayleigh(length: f64, t_s: f64, t_sur: f64) -> (f64, Air) {
 /// Long horizontal cylinder, mean Nu_D: Churchill & Chu (1975), Int. J. Heat Mass Transfer 18,
 /// 1049; Incropera & DeWitt eq. 9.34, valid Ra_D <= 1e12.
 pub fn nusselt_horizontal_cylinder(ra: f64, pr: f64) -> f64 {
-    let s = 0.60 + 0.387 * ra.powf(1.0 / 6.0) / (1.0 + (0.559 / pr).powf(9.0 / 16.0)).powf(8.0 / 27.0);
+    let s = 0.60 + 0.387 * ra.powf_(1.0 / 6.0) / (1.0 + (0.559 / pr).powf_(9.0 / 16.0)).powf_(8.0 / 27.0);
     s * s
 }
 
@@ -85,7 +86,7 @@ pub fn nusselt_horizontal_cylinder(ra: f64, pr: f64) -> f64 {
 /// Table 4's own geometry), so this is the law the source's model used; see
 /// `tests::table3_cube_sign` for what the published correlation gives.
 pub fn nusselt_cube_table3(ra: f64, pr: f64) -> f64 {
-    5.748 + 0.752 * ra.powf(0.252) * (1.0 - (0.492 / pr).powf(9.0 / 16.0)).powf(-0.448)
+    5.748 + 0.752 * ra.powf_(0.252) * (1.0 - (0.492 / pr).powf_(9.0 / 16.0)).powf_(-0.448)
 }
 
 /// The shape that sets an element's free-convection correlation and its characteristic length.
@@ -512,7 +513,7 @@ mod tests {
         let (ts, tsur) = (354.73, WHEEL_LOADER_AMBIENT);
         let (ra, air) = rayleigh(0.798, ts, tsur);
         let plus =
-            5.748 + 0.752 * ra.powf(0.252) * (1.0 + (0.492 / air.prandtl).powf(9.0 / 16.0)).powf(-0.448);
+            5.748 + 0.752 * ra.powf_(0.252) * (1.0 + (0.492 / air.prandtl).powf_(9.0 / 16.0)).powf_(-0.448);
         let h_plus = plus * air.conductivity / 0.798;
         assert!((h_plus - 4.705).abs() < 1e-3, "{h_plus}");
         let pump = WHEEL_LOADER_LIFT[0];

@@ -2,6 +2,7 @@
 //! log10(log10(nu + 0.7)) = A - B log10(T), nu in cSt (mm^2/s), T in K, fitted through two points
 //! of the oil's datasheet; density follows a constant volumetric thermal expansion.
 
+use crate::meta::math::Portable;
 /// The Walther constants of one oil. Inputs and outputs are SI (m^2/s); the cSt of the standard
 /// stay inside.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -11,7 +12,7 @@ pub struct Walther {
 }
 
 fn walther_w(nu: f64) -> f64 {
-    (nu * 1e6 + 0.7).log10().log10()
+    (nu * 1e6 + 0.7).log10_().log10_()
 }
 
 impl Walther {
@@ -31,8 +32,8 @@ impl Walther {
         if t1 == t2 {
             return Err(format!("t1 = t2 = {t1} K: two distinct temperatures are needed"));
         }
-        let b = (walther_w(nu1) - walther_w(nu2)) / (t2.log10() - t1.log10());
-        Ok(Self { a: walther_w(nu1) + b * t1.log10(), b })
+        let b = (walther_w(nu1) - walther_w(nu2)) / (t2.log10_() - t1.log10_());
+        Ok(Self { a: walther_w(nu1) + b * t1.log10_(), b })
     }
 
     /// ISO VG 46 mineral oil: 46 cSt at 40 degC and 6.8 cSt at 100 degC (viscosity index ~100).
@@ -42,7 +43,7 @@ impl Walther {
 
     /// Kinematic viscosity at `t` K, m^2/s: (10^(10^(A - B log10 T)) - 0.7) cSt.
     pub fn kinematic(&self, t: f64) -> f64 {
-        (10f64.powf(10f64.powf(self.a - self.b * t.log10())) - 0.7) * 1e-6
+        (10f64.powf_(10f64.powf_(self.a - self.b * t.log10_())) - 0.7) * 1e-6
     }
 
     /// Dynamic viscosity mu = rho nu at `t` K, Pa s, for the oil's density there.

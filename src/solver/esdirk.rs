@@ -5,6 +5,7 @@
 use super::linalg::{mat_vec_add, wrms};
 use super::tableau::Tableau;
 use super::{Integrator, OdeSystem, StepFail, StepOutcome, Tolerance, Work, NEWTON_MAX_ITER};
+use crate::meta::math::Portable;
 
 impl Integrator {
     /// One ESDIRK step of size h from (t, y) with `w.k[..n] = f(t, y)`; on success `w.z` holds
@@ -35,7 +36,7 @@ impl Integrator {
         }
         // Contraction estimate from earlier steps, relaxed towards 1 so that fast convergence
         // has to be re-confirmed by a second iteration every few steps.
-        let mut eta = self.eta.max(f64::EPSILON).powf(0.8);
+        let mut eta = self.eta.max(f64::EPSILON).powf_(0.8);
         let mut theta_max: f64 = 0.0;
         let mut result = Ok(());
 

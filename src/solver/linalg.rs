@@ -227,6 +227,7 @@ pub(crate) fn wrms(v: &[f64], w: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::meta::math::Portable;
 
     #[test]
     fn large_systems_solve_like_small_ones() {
@@ -246,7 +247,7 @@ mod tests {
         let mut f = Factored::new(n);
         f.factor(&jac, gh);
         assert!(f.ok);
-        let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin_()).collect();
         let mut x = vec![0.0; n];
         f.solve(&b, &mut x);
         for i in 0..n {

@@ -53,6 +53,8 @@
 // Index loops over several parallel per-component arrays read more clearly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+use crate::meta::math::Portable;
+
 mod error;
 mod esdirk;
 mod linalg;
@@ -585,7 +587,7 @@ impl Integrator {
                     } else {
                         // For ESDIRK the Jacobian is not to blame (Newton converged).
                         let fac = if out.err.is_finite() {
-                            (SAFETY * out.err.powf(-err_exp)).clamp(FAC_MIN, 0.9)
+                            (SAFETY * out.err.powf_(-err_exp)).clamp(FAC_MIN, 0.9)
                         } else {
                             0.25
                         };
@@ -615,11 +617,11 @@ impl Integrator {
     /// Next step size after an accepted step of size `h_step` (planned: `h_plan`).
     fn propose(&mut self, err_exp: f64, h_plan: f64, h_step: f64, err: f64, rejected: bool) -> f64 {
         let e = err.max(ERR_FLOOR);
-        let mut fac = SAFETY * e.powf(-err_exp);
+        let mut fac = SAFETY * e.powf_(-err_exp);
         if self.h_acc > 0.0 {
             // Predictive controller (Gustafsson, as in RADAU5): take the smaller proposal; it
             // anticipates a growing error and so avoids rejections on stiff problems.
-            let fac_g = fac * (h_step / self.h_acc) * (self.err_acc / e).powf(err_exp);
+            let fac_g = fac * (h_step / self.h_acc) * (self.err_acc / e).powf_(err_exp);
             fac = fac.min(fac_g);
         }
         self.h_acc = h_step;
@@ -671,7 +673,7 @@ impl Integrator {
             return h0;
         }
         let dm = d1.max(d2);
-        let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf(self.method.err_exp()) };
+        let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf_(self.method.err_exp()) };
         (100.0 * h0).min(h1)
     }
 

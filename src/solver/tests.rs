@@ -2,6 +2,7 @@
 //! `#[ignore]`d measurements (run with `cargo test --release -- --ignored --nocapture bench`).
 
 use super::*;
+use crate::meta::math::Portable;
 use std::cell::Cell;
 
 // ---------------------------------------------------------------- test systems
@@ -14,14 +15,14 @@ impl OdeSystem for Smooth {
         3
     }
     fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
-        d[0] = -y[0] + t.sin();
+        d[0] = -y[0] + t.sin_();
         d[1] = -y[2];
         d[2] = y[1];
     }
 }
 fn smooth_exact(t: f64) -> [f64; 3] {
     // y(0) = (1, 1, 0)
-    [1.5 * (-t).exp() + 0.5 * (t.sin() - t.cos()), t.cos(), t.sin()]
+    [1.5 * (-t).exp_() + 0.5 * (t.sin_() - t.cos_()), t.cos_(), t.sin_()]
 }
 
 /// Stiff linear system with eigenvalues -1 and -1e6 and a non-normal coupling:
@@ -40,8 +41,8 @@ impl OdeSystem for StiffLin {
     }
 }
 fn stiff_lin_exact(t: f64) -> [f64; 2] {
-    let f = (-1e6 * t).exp();
-    [(-t).exp() + f, f]
+    let f = (-1e6 * t).exp_();
+    [(-t).exp_() + f, f]
 }
 
 /// Robertson's chemical kinetics.
@@ -269,7 +270,7 @@ fn observed_orders(method: Method) -> Vec<f64> {
             (0..3).map(|i| (y[i] - ex[i]).abs()).fold(0.0, f64::max)
         })
         .collect();
-    errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
+    errs.windows(2).map(|w| (w[0] / w[1]).log2_()).collect()
 }
 
 #[test]
@@ -474,10 +475,10 @@ fn discontinuity_in_held_input() {
             it.advance(&sys, t0, t0 + dt, &mut y, &tol).unwrap();
             let t1 = t0 + dt;
             let ex = if t1 <= 0.5 + 1e-12 {
-                (-50.0 * t1).exp()
+                (-50.0 * t1).exp_()
             } else {
-                let y_half = (-25.0f64).exp();
-                1.0 + (y_half - 1.0) * (-50.0 * (t1 - 0.5)).exp()
+                let y_half = (-25.0f64).exp_();
+                1.0 + (y_half - 1.0) * (-50.0 * (t1 - 0.5)).exp_()
             };
             assert!((y[0] - ex).abs() < 1e-6, "reset {reset} t={t1}: {} vs {ex}", y[0]);
         }
@@ -763,8 +764,8 @@ fn quadratures_integrate_the_states_without_changing_them() {
     assert_eq!(plain.stats(), with_q.stats());
     // Exact integrals of smooth_exact over [0, 10].
     let t: f64 = 10.0;
-    let q0 = 1.5 * (1.0 - (-t).exp()) + 0.5 * (1.0 - t.cos() - t.sin());
-    let q1 = t / 2.0 + (2.0 * t).sin() / 4.0;
+    let q0 = 1.5 * (1.0 - (-t).exp_()) + 0.5 * (1.0 - t.cos_() - t.sin_());
+    let q1 = t / 2.0 + (2.0 * t).sin_() / 4.0;
     // A linear integrand is carried to the stage values exactly: as accurate as the states
     // (measured 7e-12 absolute; the states' errors are 2e-10).
     assert!((q[0] - q0).abs() < 1e-10 * q0.abs(), "{} vs {q0}", q[0]);
@@ -803,7 +804,7 @@ fn quadrature_of_a_stiff_transient() {
         let (t0, t1) = (i as f64 * 1e-3, (i + 1) as f64 * 1e-3);
         it.advance_with_quadratures(&StiffLinWithIntegrals, t0, t1, &mut y, &mut q, &tol).unwrap();
     }
-    let exact = [1.0 - (-1.0f64).exp() + 1e-6, 1e-6];
+    let exact = [1.0 - (-1.0f64).exp_() + 1e-6, 1e-6];
     assert!((q[0] - exact[0]).abs() < 1e-6 * exact[0], "{q:?}");
     assert!((q[1] - exact[1]).abs() < 1e-2 * exact[1], "{q:?}");
 }

@@ -97,7 +97,7 @@ static size_t parse_vrs(const char *text, fmi2ValueReference *vrs, size_t max) {
     return n;
 }
 
-#define MAX_VARS 64
+#define MAX_VARS 1024
 #define LINE 4096
 
 int main(int argc, char **argv) {

@@ -19,10 +19,10 @@ from fmpy.validation import validate_fmu
 
 import helpers
 
-PRESETS = ["eha_vane", "ddh", "hst", "eha_crane_net", "eha_crane_boom", "loader_lift"]
+PRESETS = ["eha_vane", "ddh", "hst", "eha_crane_boom", "loader_lift"]
 PRESET_DIR = helpers.ROOT / "presets"
 EHA = helpers.ROOT / "target" / "release" / "eha"
-FILE_OF = {"eha_crane_net": "eha_crane"}
+FILE_OF: dict = {}
 
 
 def preset_fmu(name: str) -> Path:
@@ -236,14 +236,17 @@ def test_hst_against_the_thesis_steady_points():
     assert res.returncode == 0, res.stderr
     first = json.loads(res.stdout)
     level = {"boost_relief.p_set", "makeup_2.p_crack", "tank.p"}
-    assert first["candidates"][0]["name"] in level, [c["name"] for c in first["candidates"][:3]]
+    plant = [c for c in first["candidates"] if c["kind"] != "sensor"]
+    assert plant[0]["name"] in level, [c["name"] for c in plant[:3]]
     assert first["verdict"] == "none", first["verdict"]
     est = [c for c in first["candidates"] if c["name"] == "boost_relief.p_set"][0]
     p_set = list(est["estimate"].values())[0]
     res = eha("diagnose", "--fmu", preset_fmu("hst"), "--data", STEADY_HST, "--json", "--set", f"boost_relief.p_set={p_set}")
     assert res.returncode == 0, res.stderr
     second = json.loads(res.stdout)
-    names = [c["name"] for c in second["candidates"]]
+    # The plant's candidates; the speed transmitter's offset and gain (issue 15) explain three
+    # points as well as a displacement does, and three points cannot tell them apart.
+    names = [c["name"] for c in second["candidates"] if c["kind"] != "sensor"]
     assert names[0] in {"pump.D", "motor.D"}, names[:3]
     speed_losses = {"motor.torque_hydrodynamic", "motor.torque_viscous_mu"}
     assert min(names.index(n) for n in speed_losses) < names.index("pump_drain.K"), names
@@ -251,11 +254,11 @@ def test_hst_against_the_thesis_steady_points():
 
 
 def test_cavitation_in_a_network_is_a_warning(tmp_path):
-    """The reference plant as a network with its check valves held shut (20 bar): the pumps at
+    """A described plant (the crane boom EHA) with its check valves held shut (20 bar): the pumps at
     -200 rad/s empty node A below 0.1 bar absolute within milliseconds. The step returns
-    fmi2Warning and names the node, once per run (as the built-in FMU does)."""
+    fmi2Warning and names the pressure as the FMU publishes it (A.p), once per run."""
     d = tmp_path / "net"
-    fmpy.extract(str(preset_fmu("eha_crane_net")), unzipdir=str(d))
+    fmpy.extract(str(preset_fmu("eha_crane_boom")), unzipdir=str(d))
     md = fmpy.read_model_description(str(d))
     s = helpers.Slave(d, md, instance_name="net-cavitation", logging_on=True)
     s.initialize(start_values={"check_A.p_crack": 2e6, "check_B.p_crack": 2e6})
@@ -268,7 +271,7 @@ def test_cavitation_in_a_network_is_a_warning(tmp_path):
     warnings = [m for _, cat, m in log if cat == "logStatusWarning"]
     calls = [m for _, cat, m in log if cat == "logCalls" and m.startswith("fmi2DoStep(")]
     assert min(p_a) < 1e4 and len(warnings) >= 1, (min(p_a), warnings)
-    assert "A: pressure" in warnings[0] and "cavitate" in warnings[0], warnings
+    assert "A.p: pressure" in warnings[0] and "cavitate" in warnings[0], warnings
     names = [w.split(": ", 2)[1] for w in warnings]
     assert len(names) == len(set(names)) == sum(c.endswith("-> Warning") for c in calls), (names, warnings)
     s.free()

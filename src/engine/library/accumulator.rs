@@ -6,6 +6,7 @@
 //! (the gas margin left) the oil volume follows the polytropic law; outside it stays at the stop.
 
 use super::*;
+use crate::meta::math::Portable;
 use crate::physics::accumulator::GasAccumulator;
 
 fn gas(p: &[f64]) -> GasAccumulator {
@@ -14,7 +15,7 @@ fn gas(p: &[f64]) -> GasAccumulator {
 
 /// Smooth step from 0 to 1 around `x = 0` over `width`, so the compliance has no jump at a stop.
 fn step(x: f64, width: f64) -> f64 {
-    0.5 * (1.0 + (x / width).tanh())
+    0.5 * (1.0 + (x / width).tanh_())
 }
 
 fn eval(c: &Ctx, o: &mut Out) {
