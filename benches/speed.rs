@@ -344,7 +344,9 @@ fn effects_off(dir: &Path) {
     };
     let count = |c: &Cycle| c.config.0.network.components.iter().map(|k| k.terms.len()).sum::<usize>();
     let (mut a, mut d) = (Vec::new(), Vec::new());
-    for _ in 0..REPEATS {
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    // A 3 % difference needs a tighter median than the speed figures.
+    for _ in 0..3 * REPEATS {
         for (c, v) in [(&all, &mut a), (&declared, &mut d)] {
             std::fs::write(dir.join("resources").join(eha::fmu::PLANT_FILE), c.resource.as_ref().unwrap())
                 .unwrap();
