@@ -1,12 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{2db5ae88-b310-1ec5-8003-4561518ce40a}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{cd995b59-c780-2ce8-6ead-934689855b4c}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="ddh" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
     <Unit name="1/K">
       <BaseUnit K="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -19,6 +23,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -44,6 +51,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -61,6 +71,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -1011,6 +1024,57 @@
     <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="273" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="274" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.state.z" valueReference="275" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.state.opening_state" valueReference="276" description="opening of acc_valve (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="277" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="278" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(acc.p)" valueReference="279" description="rate of change of acc.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="280" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="274"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="281" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="275"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(friction.state.z)" valueReference="282" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="276"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="283" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="277"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="284" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="271"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="285" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="67"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="286" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="68"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="287" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="288" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="289" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="71"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1123,6 +1187,21 @@
       <Unknown index="271"/>
       <Unknown index="272"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -1232,6 +1311,23 @@
       <Unknown index="213"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{ce774457-c084-3fcc-6802-0c855259b81f}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{9a793bff-9772-bea3-f0d5-ab756a8c0f6a}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+  <ModelExchange modelIdentifier="eha_crane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -16,6 +17,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -38,6 +42,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -49,6 +56,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -487,6 +497,39 @@
     <ScalarVariable name="solver.rtol" valueReference="120" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(p_A)" valueReference="121" description="rate of change of p_A" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_B)" valueReference="122" description="rate of change of p_B" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_rod)" valueReference="123" description="rate of change of x_rod" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_rod)" valueReference="124" description="rate of change of v_rod" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(accumulator.V_oil)" valueReference="125" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
+      <Real unit="m3/s" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="126" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="127" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="41"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="128" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="42"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="129" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="130" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="44"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="131" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="45"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -551,6 +594,19 @@
       <Unknown index="119"/>
       <Unknown index="120"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -612,6 +668,17 @@
       <Unknown index="118"/>
       <Unknown index="119"/>
       <Unknown index="120"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

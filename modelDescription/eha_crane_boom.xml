@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{32913917-47f0-a0d6-2517-7a3399cfb32e}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{883833d8-ec58-476e-6bf6-b934d47b6fb7}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="eha_crane_boom" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -19,6 +20,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -44,6 +48,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -61,6 +68,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -964,6 +974,51 @@
     <ScalarVariable name="solver.rtol" valueReference="259" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="260" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="261" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.state.z" valueReference="262" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="263" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="264" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(R.p)" valueReference="265" description="rate of change of R.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="266" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="261"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="267" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="262"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(friction.state.z)" valueReference="268" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="263"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="269" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="258"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="270" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="271" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="272" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="61"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="273" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="62"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="274" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="63"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1069,6 +1124,20 @@
       <Unknown index="258"/>
       <Unknown index="259"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -1171,6 +1240,21 @@
       <Unknown index="204"/>
       <Unknown index="258"/>
       <Unknown index="259"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{0da15ef6-e3da-cf9a-0fb3-d394d8b63223}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="eha_crane_torque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{d25e519e-173d-1d26-a698-dfa0162dc0d4}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+  <ModelExchange modelIdentifier="eha_crane_torque" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="eha_crane_torque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -16,6 +17,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -38,6 +42,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -52,6 +59,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -75,6 +85,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -494,6 +507,42 @@
     <ScalarVariable name="solver.rtol" valueReference="121" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(p_A)" valueReference="122" description="rate of change of p_A" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_B)" valueReference="123" description="rate of change of p_B" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(motor_speed)" valueReference="124" description="rate of change of motor_speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_rod)" valueReference="125" description="rate of change of x_rod" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_rod)" valueReference="126" description="rate of change of v_rod" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(accumulator.V_oil)" valueReference="127" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
+      <Real unit="m3/s" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="128" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="129" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="41"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="130" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="42"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="131" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="132" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="44"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="133" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="45"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -558,6 +607,20 @@
       <Unknown index="120"/>
       <Unknown index="121"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -619,6 +682,18 @@
       <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

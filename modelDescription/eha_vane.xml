@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{98d08808-9dc3-4ccb-9854-78c3da38297a}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{5fd9ac3e-c23a-18e2-46f7-3bf1bb713f28}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="eha_vane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -19,6 +20,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -47,8 +51,14 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
     <Unit name="Pa/m">
       <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -67,6 +77,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -91,6 +104,9 @@
     <Unit name="m3/s">
       <BaseUnit m="3" s="-1"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
     <Unit name="rad/(s.Pa)">
       <BaseUnit kg="-1" m="1" s="1" rad="1"/>
     </Unit>
@@ -99,6 +115,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -697,6 +716,60 @@
     <ScalarVariable name="solver.rtol" valueReference="177" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="shaft.w" valueReference="178" description="speed of shaft (a state)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="179" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="180" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo.state.int_pressure" valueReference="181" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
+      <Real unit="Pa.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo.state.int_speed" valueReference="182" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="183" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="184" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(shaft.w)" valueReference="185" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="179"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="186" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="180"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="187" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="181"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="188" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
+      <Real unit="Pa" derivative="182"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(servo.state.int_speed)" valueReference="189" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="183"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="190" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="176"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="191" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="47"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="192" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="48"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="193" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="194" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="195" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="51"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -775,6 +848,21 @@
       <Unknown index="176"/>
       <Unknown index="177"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -850,6 +938,24 @@
       <Unknown index="147"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{07da2998-f8cf-89de-1647-dc5d8f119a0a}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{0d84ab08-8a46-9884-01e4-f694e3645a4e}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="hst" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -20,6 +21,9 @@
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
     </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
@@ -31,6 +35,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -66,6 +73,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -963,6 +973,42 @@
     <ScalarVariable name="solver.rtol" valueReference="272" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="motor_shaft.w" valueReference="273" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(P1.p)" valueReference="274" description="rate of change of P1.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(P2.p)" valueReference="275" description="rate of change of P2.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(charge.p)" valueReference="276" description="rate of change of charge.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(relief_line.p)" valueReference="277" description="rate of change of relief_line.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(motor_shaft.w)" valueReference="278" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="274"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="279" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="271"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="280" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="281" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="282" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="283" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="284" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="73"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1083,6 +1129,19 @@
       <Unknown index="271"/>
       <Unknown index="272"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -1200,6 +1259,18 @@
       <Unknown index="236"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

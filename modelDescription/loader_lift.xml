@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{083a8b21-0e32-929d-fc1a-5d35735dc40c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{450216a5-3eb2-134a-9d93-e0fc45c3c0c5}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+  <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -14,11 +15,17 @@
     <Unit name="A">
       <BaseUnit A="1"/>
     </Unit>
+    <Unit name="A.s">
+      <BaseUnit s="1" A="1"/>
+    </Unit>
     <Unit name="A.s/rad">
       <BaseUnit s="1" A="1" rad="-1"/>
     </Unit>
     <Unit name="A/rad">
       <BaseUnit A="1" rad="-1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="H">
       <BaseUnit kg="1" m="2" s="-2" A="-2"/>
@@ -34,6 +41,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -61,6 +71,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
@@ -95,6 +108,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
     </Unit>
@@ -121,8 +137,14 @@
     <Unit name="m3/s">
       <BaseUnit m="3" s="-1"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -898,6 +920,117 @@
     <ScalarVariable name="solver.rtol" valueReference="230" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="shaft.w" valueReference="231" description="speed of shaft (a state)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="232" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="233" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.i_d" valueReference="234" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.i_q" valueReference="235" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_d" valueReference="236" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_q" valueReference="237" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_w" valueReference="238" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.p_f" valueReference="239" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.state.opening" valueReference="240" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.state.opening" valueReference="241" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.state.opening" valueReference="242" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.state.opening" valueReference="243" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="244" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="245" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(PA.p)" valueReference="246" description="rate of change of PA.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(PB.p)" valueReference="247" description="rate of change of PB.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ACC.p)" valueReference="248" description="rate of change of ACC.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(shaft.w)" valueReference="249" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="232"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="250" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="233"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="251" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="234"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="252" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="235"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="253" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="236"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="254" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="237"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="255" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="238"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="256" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="239"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="257" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="240"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="258" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="241"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="259" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="242"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="260" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="243"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="261" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="244"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(thermal.T)" valueReference="262" description="rate of change of thermal.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="229"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="263" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="264" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="74"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="265" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="266" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="267" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="77"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -996,6 +1129,32 @@
       <Unknown index="229"/>
       <Unknown index="230"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
       <Unknown index="10"/>
@@ -1091,6 +1250,43 @@
       <Unknown index="188"/>
       <Unknown index="229"/>
       <Unknown index="230"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -39,6 +39,13 @@ pub enum Quantity {
     Temperature,
     HeatRejected,
     Rtol,
+    /// The states of the bodies and components (a node's pressure state is its `Pressure`, the
+    /// oil's temperature `Temperature`): what Model Exchange publishes as continuous states. They
+    /// are not in a generated interface (a described one may name them: `<body>.x`, `<body>.v` or
+    /// `<body>.w`, `<component>.state.<state>`).
+    BodyPosition(usize),
+    BodySpeed(usize),
+    ComponentState(usize, usize),
 }
 
 /// How a quantity can be used.
@@ -147,6 +154,22 @@ pub fn quantities(net: &Network) -> Vec<Quantity> {
     }
     q.extend([Temperature, HeatRejected]);
     q.push(Rtol);
+    q
+}
+
+/// The state quantities of `net` (bodies' positions and speeds, components' states), in no
+/// particular order: the names a described interface may use beside `quantities`.
+pub fn state_quantities(net: &Network) -> Vec<Quantity> {
+    use Quantity::*;
+    let l = net.layout();
+    let mut q = Vec::new();
+    for b in 0..net.bodies.len() {
+        q.extend(l.body_position[b].map(|_| BodyPosition(b)));
+        q.extend(l.body_speed[b].map(|_| BodySpeed(b)));
+    }
+    for (ci, c) in net.components.iter().enumerate() {
+        q.extend((0..TYPES[c.ty].states.len()).map(|j| ComponentState(ci, j)));
+    }
     q
 }
 
@@ -331,6 +354,27 @@ pub fn describe(net: &Network, q: Quantity) -> Info {
             "heat shed to the ambient by convection and radiation".into(),
         ),
         Rtol => param_info("solver.rtol".into(), false, &RTOL, net.experiment.tolerance),
+        BodyPosition(b) => {
+            let body = &net.bodies[b];
+            output(format!("{}.x", body.name), "m", format!("position of {} (a state)", body.name))
+        }
+        BodySpeed(b) => {
+            let body = &net.bodies[b];
+            let (name, unit) = match body.domain {
+                super::library::Domain::Translational => ("v", "m/s"),
+                _ => ("w", "rad/s"),
+            };
+            output(format!("{}.{name}", body.name), unit, format!("speed of {} (a state)", body.name))
+        }
+        ComponentState(ci, j) => {
+            let (c, ty) = comp(ci);
+            let s = &ty.states[j].0;
+            output(
+                format!("{}.state.{}", c.name, s.name),
+                s.unit,
+                format!("{} of {} (a state)", s.description, c.name),
+            )
+        }
     }
 }
 
@@ -458,7 +502,8 @@ pub fn declared(
     description: String,
     declared: &[Declared],
 ) -> Result<Interface, (usize, String)> {
-    let all = quantities(net);
+    let mut all = quantities(net);
+    all.extend(state_quantities(net));
     let infos: Vec<Info> = all.iter().map(|q| describe(net, *q)).collect();
     let lookup = |name: &str| infos.iter().position(|i| i.name == name);
     let mut variables: Vec<Published> = Vec::new();

@@ -8,8 +8,8 @@ use serde::{Deserialize, Serialize};
 use super::energy::{self, EnergyOutput, ENERGIES};
 use super::fluid::{FLUID, FLUID_EFFECTS, HEATING, T0};
 use super::interface::{Quantity, RTOL};
-use super::library::{Role, TYPES};
-use super::network::{Evaluation, Holder, Layout, Network, Scratch, THERMAL};
+use super::library::{Ctx, PortIn, Role, TYPES};
+use super::network::{Evaluation, Holder, Layout, Link, Network, Scratch, THERMAL};
 use crate::meta::params::ParamSpec;
 use crate::solver::{Integrator, OdeSystem, SolverError, Stats, Tolerance};
 
@@ -266,7 +266,92 @@ impl Simulation {
                 None => net.fluid.effects[HEATING].values[T0],
             },
             Rtol => self.rtol,
+            BodyPosition(b) => self.layout.body_position[b].map_or(f64::NAN, |k| self.state[k]),
+            BodySpeed(b) => self.layout.body_speed[b].map_or(f64::NAN, |k| self.state[k]),
+            ComponentState(c, j) => self.state[self.layout.component_state[c] + j],
             _ => f64::NAN,
+        }
+    }
+
+    /// The quantity each state is, in the order of the state vector (Model Exchange publishes
+    /// them): a node's pressure, or the oil volume of the reservoir that holds it; a body's
+    /// speed and position; a component's states; the temperature.
+    pub fn state_quantities(&self) -> Vec<Quantity> {
+        use Quantity::*;
+        let (net, l) = (&self.network, &self.layout);
+        let mut q = vec![Rtol; l.n_states];
+        for (i, k) in l.node_state.iter().enumerate() {
+            if let Some(k) = k {
+                q[*k] = Pressure(i);
+            }
+        }
+        for b in 0..net.bodies.len() {
+            if let Some(k) = l.body_speed[b] {
+                q[k] = BodySpeed(b);
+            }
+            if let Some(k) = l.body_position[b] {
+                q[k] = BodyPosition(b);
+            }
+        }
+        for (c, comp) in net.components.iter().enumerate() {
+            for j in 0..TYPES[comp.ty].states.len() {
+                q[l.component_state[c] + j] = ComponentState(c, j);
+            }
+        }
+        if let Some(k) = l.temperature {
+            q[k] = Temperature;
+        }
+        q
+    }
+
+    /// The number of states besides the oil's temperature (the temperature, when it is one, is
+    /// the last).
+    pub fn states_without_temperature(&self) -> usize {
+        self.layout.n_states - usize::from(self.layout.temperature.is_some())
+    }
+
+    /// The nominal magnitude of each state (for error tolerances).
+    pub fn nominals(&self) -> Vec<f64> {
+        self.network.nominal(&self.layout)
+    }
+
+    /// The number of event indicators of the network's components (fixed by its structure).
+    pub fn event_indicator_count(network: &Network) -> usize {
+        network.components.iter().map(|c| TYPES[c.ty].indicators).sum()
+    }
+
+    /// The components' event indicators at the current state, `e` being the evaluation there, in
+    /// the order of the components.
+    pub fn event_indicators(&self, e: &Evaluation, out: &mut [f64]) {
+        let (net, l) = (&self.network, &self.layout);
+        let fluid = e.fluid.unwrap_or_else(|| {
+            net.fluid_state(net.temperature(l, &self.state)).expect("the fluid was checked at initialization")
+        });
+        let mut at = 0;
+        let mut ports = Vec::new();
+        for (i, c) in net.components.iter().enumerate() {
+            let ty = TYPES[c.ty];
+            if ty.indicators == 0 {
+                continue;
+            }
+            ports.clear();
+            ports.extend(c.links.iter().map(|link| match *link {
+                Link::Node(n) => PortIn { p: e.p[n], ..PortIn::default() },
+                Link::Body(b, f) => PortIn { p: 0.0, w: f * e.w[b], x: f * e.x[b] },
+            }));
+            let k = l.component_state[i];
+            let ctx = Ctx {
+                p: &c.params,
+                options: &c.options,
+                u: &c.inputs,
+                s: &self.state[k..k + ty.states.len()],
+                ports: &ports,
+                fluid: &fluid,
+                terms: &c.terms,
+                active: &c.active,
+            };
+            (ty.indicator)(&ctx, &mut out[at..at + ty.indicators]);
+            at += ty.indicators;
         }
     }
 

@@ -1,4 +1,4 @@
-//! The C entry points of fmi2Functions.h (common and Co-Simulation), generated for one model type
+//! The C entry points of fmi2Functions.h (common, Model Exchange and Co-Simulation), generated for one model type
 //! by `export_fmi2!`. Each one checks its pointers, runs inside `catch_unwind` so that a Rust panic
 //! becomes fmi2Fatal rather than an abort, and hands over to `Instance`.
 
@@ -146,6 +146,7 @@ macro_rules! export_fmi2 {
             use std::os::raw::c_char;
             use $crate::fmi::exports::{panic_text, slice, slice_mut, with_instance};
             use $crate::fmi::instance::{c_str, log_raw, Instance, Snapshot, Status};
+            use $crate::fmi::model::Kind;
 
             type M = $model;
             type Inst = Instance<M>;
@@ -183,18 +184,22 @@ macro_rules! export_fmi2 {
                     if name.is_empty() {
                         return Err("fmi2Instantiate: instanceName is empty".to_string());
                     }
-                    if fmu_type != sys::fmi2Type_fmi2CoSimulation {
+                    let kind = if fmu_type == sys::fmi2Type_fmi2CoSimulation {
+                        Kind::CoSimulation
+                    } else if fmu_type == sys::fmi2Type_fmi2ModelExchange {
+                        Kind::ModelExchange
+                    } else {
                         return Err(format!(
-                            "fmi2Instantiate: fmuType {fmu_type} requested, but this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
+                            "fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
                         ));
-                    }
+                    };
                     let guid = c_str(guid, "fmi2Instantiate: fmuGUID")?;
                     let resources = if resource_location.is_null() {
                         None
                     } else {
                         Some(c_str(resource_location, "fmi2Instantiate: fmuResourceLocation")?)
                     };
-                    Inst::new(name, guid, resources, callbacks, logging_on != 0).map_err(|e| e.0)
+                    Inst::new(name, kind, guid, resources, callbacks, logging_on != 0).map_err(|e| e.0)
                 });
                 let name = if instance_name.is_null() { c"?" } else { CStr::from_ptr(instance_name) };
                 match result {
@@ -508,15 +513,117 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: sys::fmi2Component,
-                _unknown: *const sys::fmi2ValueReference,
-                _n_unknown: usize,
-                _known: *const sys::fmi2ValueReference,
-                _n_known: usize,
-                _dv_known: *const sys::fmi2Real,
-                _dv_unknown: *mut sys::fmi2Real,
+                unknown: *const sys::fmi2ValueReference,
+                n_unknown: usize,
+                known: *const sys::fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const sys::fmi2Real,
+                dv_unknown: *mut sys::fmi2Real,
             ) -> sys::fmi2Status {
-                with_instance::<M>(c, "fmi2GetDirectionalDerivative", String::new, |i| {
-                    i.error("fmi2GetDirectionalDerivative: not provided by this FMU (providesDirectionalDerivative = false)")
+                with_instance::<M>(c, "fmi2GetDirectionalDerivative", || format!("vUnknown = {:?}, vKnown = {:?}", slice(unknown, n_unknown).unwrap_or(&[]), slice(known, n_known).unwrap_or(&[])), |i| {
+                    match (slice(unknown, n_unknown), slice(known, n_known), slice(dv_known, n_known), slice_mut(dv_unknown, n_unknown)) {
+                        (Some(u), Some(k), Some(dv), Some(out)) => i.get_directional_derivative(u, k, dv, out),
+                        _ => bad_arrays(i, "fmi2GetDirectionalDerivative"),
+                    }
+                })
+            }
+
+            // Model Exchange.
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: sys::fmi2Component) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2EnterEventMode", String::new, |i| i.enter_event_mode())
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: sys::fmi2Component, info: *mut sys::fmi2EventInfo) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2NewDiscreteStates", String::new, |i| {
+                    if info.is_null() {
+                        return i.error("fmi2NewDiscreteStates: fmi2EventInfo pointer is NULL");
+                    }
+                    match i.new_discrete_states() {
+                        Ok(e) => {
+                            let info = &mut *info;
+                            info.newDiscreteStatesNeeded = e.new_discrete_states_needed as sys::fmi2Boolean;
+                            info.terminateSimulation = e.terminate_simulation as sys::fmi2Boolean;
+                            info.nominalsOfContinuousStatesChanged = e.nominals_changed as sys::fmi2Boolean;
+                            info.valuesOfContinuousStatesChanged = e.values_changed as sys::fmi2Boolean;
+                            info.nextEventTimeDefined = 0;
+                            info.nextEventTime = 0.0;
+                            Status::Ok
+                        }
+                        Err(s) => s,
+                    }
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: sys::fmi2Component) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2EnterContinuousTimeMode", String::new, |i| i.enter_continuous_time_mode())
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: sys::fmi2Component,
+                _no_set_fmu_state_prior: sys::fmi2Boolean,
+                enter_event_mode: *mut sys::fmi2Boolean,
+                terminate_simulation: *mut sys::fmi2Boolean,
+            ) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2CompletedIntegratorStep", String::new, |i| {
+                    if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                        return i.error("fmi2CompletedIntegratorStep: NULL argument");
+                    }
+                    let s = i.completed_integrator_step();
+                    if matches!(s, Status::Ok | Status::Warning) {
+                        *enter_event_mode = 0;
+                        *terminate_simulation = 0;
+                    }
+                    s
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: sys::fmi2Component, time: sys::fmi2Real) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2SetTime", || format!("time = {time}"), |i| i.set_time(time))
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: sys::fmi2Component, x: *const sys::fmi2Real, nx: usize) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2SetContinuousStates", || format!("nx = {nx}"), |i| match slice(x, nx) {
+                    Some(x) => i.set_continuous_states(x),
+                    None => bad_arrays(i, "fmi2SetContinuousStates"),
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: sys::fmi2Component, dx: *mut sys::fmi2Real, nx: usize) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2GetDerivatives", || format!("nx = {nx}"), |i| match slice_mut(dx, nx) {
+                    Some(dx) => i.get_derivatives(dx),
+                    None => bad_arrays(i, "fmi2GetDerivatives"),
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: sys::fmi2Component, z: *mut sys::fmi2Real, ni: usize) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2GetEventIndicators", || format!("ni = {ni}"), |i| match slice_mut(z, ni) {
+                    Some(z) => i.get_event_indicators(z),
+                    None => bad_arrays(i, "fmi2GetEventIndicators"),
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: sys::fmi2Component, x: *mut sys::fmi2Real, nx: usize) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2GetContinuousStates", || format!("nx = {nx}"), |i| match slice_mut(x, nx) {
+                    Some(x) => i.get_continuous_states(x),
+                    None => bad_arrays(i, "fmi2GetContinuousStates"),
+                })
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: sys::fmi2Component, x: *mut sys::fmi2Real, nx: usize) -> sys::fmi2Status {
+                with_instance::<M>(c, "fmi2GetNominalsOfContinuousStates", || format!("nx = {nx}"), |i| match slice_mut(x, nx) {
+                    Some(x) => i.get_nominals(x),
+                    None => bad_arrays(i, "fmi2GetNominalsOfContinuousStates"),
                 })
             }
 
@@ -529,6 +636,9 @@ macro_rules! export_fmi2 {
                 _value: *const sys::fmi2Real,
             ) -> sys::fmi2Status {
                 with_instance::<M>(c, "fmi2SetRealInputDerivatives", String::new, |i| {
+                    if let Err(s) = i.require_kind("fmi2SetRealInputDerivatives", Kind::CoSimulation) {
+                        return s;
+                    }
                     i.error("fmi2SetRealInputDerivatives: this FMU holds its inputs constant over a step (canInterpolateInputs = false)")
                 })
             }
@@ -542,6 +652,9 @@ macro_rules! export_fmi2 {
                 _value: *mut sys::fmi2Real,
             ) -> sys::fmi2Status {
                 with_instance::<M>(c, "fmi2GetRealOutputDerivatives", String::new, |i| {
+                    if let Err(s) = i.require_kind("fmi2GetRealOutputDerivatives", Kind::CoSimulation) {
+                        return s;
+                    }
                     i.error("fmi2GetRealOutputDerivatives: not provided by this FMU (maxOutputDerivativeOrder = 0)")
                 })
             }
@@ -559,6 +672,9 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: sys::fmi2Component) -> sys::fmi2Status {
                 with_instance::<M>(c, "fmi2CancelStep", String::new, |i| {
+                    if let Err(s) = i.require_kind("fmi2CancelStep", Kind::CoSimulation) {
+                        return s;
+                    }
                     i.error("fmi2CancelStep: steps are computed synchronously; there is none to cancel")
                 })
             }
@@ -647,8 +763,8 @@ mod tests {
     //! The FMI layer against a toy model: call sequence, failures and panics, and the choice of
     //! the model by GUID among the built-in one and the one the resources describe.
     use super::*;
-    use crate::fmi::instance::{InstantiateError, Mode};
-    use crate::fmi::model::{Causality, VarType, Variability, Variable, Variant};
+    use crate::fmi::instance::{EventInfo, InstantiateError, Mode};
+    use crate::fmi::model::{Causality, Kind, VarType, Variability, Variable, Variant};
     use crate::fmi::model_description::guid;
     use serde::{Deserialize, Serialize};
     use std::path::{Path, PathBuf};
@@ -709,6 +825,7 @@ mod tests {
                     start: None,
                     min: None,
                     max: None,
+                    derivative: None,
                 })
                 .collect()
         }
@@ -795,7 +912,11 @@ mod tests {
 
     fn instance() -> Box<Instance<Toy>> {
         let guid = guid::<Toy>(&Toy::builtin()[0]);
-        Box::new(Instance::<Toy>::new("toy".into(), guid, None, logging_callbacks(), false).ok().unwrap())
+        Box::new(
+            Instance::<Toy>::new("toy".into(), Kind::CoSimulation, guid, None, logging_callbacks(), false)
+                .ok()
+                .unwrap(),
+        )
     }
 
     fn call(i: &mut Instance<Toy>, f: impl FnOnce(&mut Instance<Toy>) -> Status) -> sys::fmi2Status {
@@ -859,7 +980,7 @@ mod tests {
             componentEnvironment: std::ptr::null_mut(),
         };
         let uri = dir.map(|d| format!("file://{}", d.display()));
-        Instance::<Toy>::new("toy".into(), guid.into(), uri, callbacks, false)
+        Instance::<Toy>::new("toy".into(), Kind::CoSimulation, guid.into(), uri, callbacks, false)
     }
 
     #[test]
@@ -1054,6 +1175,7 @@ mod tests {
         let mut i = Box::new(
             Instance::<Toy>::new(
                 "calls".into(),
+                Kind::CoSimulation,
                 guid::<Toy>(&Toy::builtin()[0]),
                 None,
                 logging_callbacks(),
@@ -1071,6 +1193,65 @@ mod tests {
         let s = unsafe { with_instance::<Toy>(c, "fmi2Reset", || "right".into(), |i| i.reset()) };
         assert_eq!(s, 0);
         assert_eq!(logged("fmi2Reset(right) -> Ok")[0].0, sys::fmi2Status_fmi2OK);
+    }
+
+    fn model_exchange_instance() -> Box<Instance<Toy>> {
+        let guid = guid::<Toy>(&Toy::builtin()[0]);
+        Box::new(
+            Instance::<Toy>::new("me".into(), Kind::ModelExchange, guid, None, logging_callbacks(), false)
+                .ok()
+                .unwrap(),
+        )
+    }
+
+    #[test]
+    #[cfg(all(target_arch = "x86_64", unix))]
+    fn the_model_exchange_call_sequence() {
+        let err = sys::fmi2Status_fmi2Error;
+        let mut i = model_exchange_instance();
+        // Before initialization: only the nominals of the states (the toy has none).
+        assert_eq!(i.get_nominals(&mut []), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.set_time(0.0)), err);
+        assert_eq!(call(&mut i, |i| i.get_derivatives(&mut [])), err);
+        running(&mut i);
+        assert_eq!(i.mode(), Mode::EventMode, "initialization ends in event mode");
+        // Co-Simulation's functions are refused, naming the interface.
+        assert_eq!(call(&mut i, |i| i.do_step(0.0, 0.1)), err);
+        assert!(!logged(
+            "fmi2DoStep: a function of CoSimulation, but this instance was instantiated for ModelExchange"
+        )
+        .is_empty());
+        assert_eq!(i.require_status_query("fmi2GetRealStatus"), Err(Status::Error));
+        // States are set in continuous-time mode only; the array sizes must be the model's.
+        assert_eq!(call(&mut i, |i| i.set_continuous_states(&[])), err);
+        assert_eq!(i.new_discrete_states().ok().unwrap(), EventInfo::default());
+        assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.new_discrete_states().err().unwrap()), err);
+        assert_eq!(i.set_continuous_states(&[]), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.set_continuous_states(&[1.0])), err);
+        assert!(!logged("fmi2SetContinuousStates: nx = 1, but the model has 0").is_empty());
+        assert_eq!(call(&mut i, |i| i.get_event_indicators(&mut [0.0])), err);
+        assert_eq!(i.set_time(0.5), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.set_time(f64::NAN)), err);
+        assert_eq!(i.completed_integrator_step(), Status::Ok);
+        assert_eq!(i.enter_event_mode(), Status::Ok);
+        assert_eq!(i.set_debug_logging(false, &[]), Status::Ok);
+        let state = i.get_state().ok().unwrap();
+        assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
+        // An FMU state of event mode is not one a Co-Simulation instance can be in...
+        let mut cs = instance();
+        assert_eq!(call(&mut cs, |i| i.set_state(&state)), err);
+        assert!(!logged("was taken in EventMode, a state of the other interface").is_empty());
+        let bytes = i.serialize(&state).unwrap();
+        assert_eq!(call(&mut cs, |i| i.deserialize(&bytes).err().unwrap()), err);
+        // ...nor is stepComplete one of Model Exchange; the ME instance takes its own back.
+        running(&mut cs);
+        let cs_state = cs.get_state().ok().unwrap();
+        assert_eq!(call(&mut i, |i| i.set_state(&cs_state)), err);
+        assert_eq!(i.set_state(&i.deserialize(&bytes).ok().unwrap()), Status::Ok);
+        assert_eq!(i.mode(), Mode::EventMode);
+        assert_eq!(i.terminate(), Status::Ok);
+        assert_eq!(call(&mut i, |i| i.enter_event_mode()), err);
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! One FMU instance: the call-sequence state machine of FMI 2.0 Co-Simulation around a model,
-//! and logging through the importer's callback. Everything an instance uses lives in it: there is
+//! One FMU instance: the call-sequence state machine of FMI 2.0 Co-Simulation or Model Exchange
+//! (the importer chooses in fmi2Instantiate) around a model, and logging through the importer's
+//! callback. Everything an instance uses lives in it: there is
 //! no global mutable state, so instances in several threads do not interfere.
 
 use std::ffi::{CStr, CString};
@@ -8,7 +9,7 @@ use std::sync::Arc;
 use fmi_sys::fmi2 as sys;
 use serde::{Deserialize, Serialize};
 
-use super::model::{FmuModel, Phase, VarType, Variable};
+use super::model::{FmuModel, Kind, Phase, State, VarType, Variable};
 use super::model_description::{self, LOG_CATEGORIES};
 use super::serialize;
 
@@ -34,14 +35,18 @@ impl Status {
     }
 }
 
-/// The states of the FMI 2.0 Co-Simulation call sequence (asynchronous steps are not offered, and
-/// a step never ends in fmi2Discard, so stepInProgress, stepCanceled and stepFailed do not occur).
-/// docs/fmi.md has the table of which function is allowed in which state.
+/// The states of the FMI 2.0 call sequences: Co-Simulation's (asynchronous steps are not offered,
+/// and a step never ends in fmi2Discard, so stepInProgress, stepCanceled and stepFailed do not
+/// occur) and Model Exchange's (event mode and continuous-time mode instead of stepComplete).
+/// docs/fmi.md has the tables of which function is allowed in which state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
     Instantiated,
     InitializationMode,
     StepComplete,
+    /// Model Exchange only.
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     /// An fmi2Error from a step: only the getters, the FMU-state functions, reset, debug logging
     /// and free remain (FMI 2.0, 4.2.4).
@@ -51,11 +56,29 @@ pub enum Mode {
 
 use Mode::*;
 
-const ANY_BUT_FATAL: &[Mode] = &[Instantiated, InitializationMode, StepComplete, Terminated, Error];
-const READABLE: &[Mode] = &[InitializationMode, StepComplete, Terminated, Error];
-const SETTABLE: &[Mode] = &[Instantiated, InitializationMode, StepComplete];
+// A Co-Simulation instance is never in event or continuous-time mode, a Model Exchange one never
+// in stepComplete: one list serves both interfaces.
+const ANY_BUT_FATAL: &[Mode] =
+    &[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Error];
+const READABLE: &[Mode] =
+    &[InitializationMode, StepComplete, EventMode, ContinuousTimeMode, Terminated, Error];
+const SETTABLE: &[Mode] = &[Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode];
 /// fmi2Get*Status (the standard also has stepInProgress and stepFailed, which do not occur here).
 const STATUS_READABLE: &[Mode] = &[StepComplete, Terminated];
+const RUNNING: &[Mode] = &[StepComplete, EventMode, ContinuousTimeMode];
+/// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators.
+const ME_READABLE: &[Mode] = &[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error];
+const NOMINALS_READABLE: &[Mode] =
+    &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error];
+
+/// What fmi2NewDiscreteStates reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+}
 
 /// The model an instance runs, as far as its FMU states must match: a state of another model
 /// (another variant, another described plant) would be misread.
@@ -63,11 +86,25 @@ const STATUS_READABLE: &[Mode] = &[StepComplete, Terminated];
 pub struct Identity {
     guid: String,
     model_identifier: String,
+    /// A state of the other interface has modes this one does not know.
+    kind: Option<Kind>,
 }
 
 impl std::fmt::Display for Identity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} (GUID {})", self.model_identifier, self.guid)
+        write!(f, "{} (GUID {}", self.model_identifier, self.guid)?;
+        match self.kind {
+            Some(k) => write!(f, ", {k:?})"),
+            None => write!(f, ")"),
+        }
+    }
+}
+
+/// Whether an instance of interface `kind` can be in `mode`.
+fn mode_of(kind: Kind, mode: Mode) -> bool {
+    match kind {
+        Kind::CoSimulation => !matches!(mode, EventMode | ContinuousTimeMode),
+        Kind::ModelExchange => mode != StepComplete,
     }
 }
 
@@ -97,6 +134,13 @@ pub struct Instance<M: FmuModel> {
     logging_on: bool,
     categories: [bool; LOG_CATEGORIES.len()],
     vars: Vec<Variable>,
+    kind: Kind,
+    /// Model Exchange: the continuous states and the number of event indicators.
+    states: Vec<State>,
+    n_indicators: usize,
+    /// Model Exchange: a value was set in event mode since the last fmi2NewDiscreteStates (the
+    /// states may have changed with it: a switch can add or remove one).
+    set_in_event_mode: bool,
     /// Start values a tool wrote into the FMU's resources; they replace the built-in defaults.
     start_values: Vec<(usize, f64)>,
     s: Snapshot<M>,
@@ -213,6 +257,7 @@ pub fn log_raw(
 impl<M: FmuModel> Instance<M> {
     pub fn new(
         name: String,
+        kind: Kind,
         guid: String,
         resource_location: Option<String>,
         callbacks: sys::fmi2CallbackFunctions,
@@ -227,7 +272,12 @@ impl<M: FmuModel> Instance<M> {
                 .map_err(|e| InstantiateError(format!("fmi2Instantiate: {e}")))?,
             None => Vec::new(),
         };
-        let identity = Arc::new(Identity { model_identifier: M::variant(&config).model_identifier, guid });
+        let identity = Arc::new(Identity {
+            model_identifier: M::variant(&config).model_identifier,
+            guid,
+            kind: Some(kind),
+        });
+        let (states, n_indicators) = (M::states(&config), M::event_indicators(&config));
         let s = Self::fresh(&identity, &config, &vars, &start_values)
             .map_err(|e| InstantiateError(format!("fmi2Instantiate: {e}")))?;
         Ok(Self {
@@ -239,6 +289,10 @@ impl<M: FmuModel> Instance<M> {
             logging_on,
             categories: [true; LOG_CATEGORIES.len()],
             vars,
+            kind,
+            states,
+            n_indicators,
+            set_in_event_mode: false,
             start_values,
             s,
         })
@@ -328,6 +382,22 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn mode(&self) -> Mode {
         self.s.mode
+    }
+
+    pub fn kind(&self) -> Kind {
+        self.kind
+    }
+
+    /// Refuses a function of the other interface.
+    pub fn require_kind(&self, function: &str, kind: Kind) -> Result<(), Status> {
+        if self.kind == kind {
+            Ok(())
+        } else {
+            Err(self.error(&format!(
+                "{function}: a function of {kind:?}, but this instance was instantiated for {:?}",
+                self.kind
+            )))
+        }
     }
 
     /// Errors and fatal errors are always reported; other messages follow fmi2SetDebugLogging.
@@ -457,7 +527,10 @@ impl<M: FmuModel> Instance<M> {
                 "fmi2ExitInitializationMode: {e}; the instance stays in initialization mode"
             ));
         }
-        self.s.mode = StepComplete;
+        self.s.mode = match self.kind {
+            Kind::CoSimulation => StepComplete,
+            Kind::ModelExchange => EventMode,
+        };
         Status::Ok
     }
 
@@ -477,7 +550,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.require("fmi2Terminate", &[StepComplete]) {
+        if let Err(s) = self.require("fmi2Terminate", RUNNING) {
             return s;
         }
         self.s.mode = Terminated;
@@ -491,6 +564,7 @@ impl<M: FmuModel> Instance<M> {
         match Self::fresh(&self.identity, &self.config, &self.vars, &self.start_values) {
             Ok(s) => {
                 self.s = s;
+                self.set_in_event_mode = false;
                 Status::Ok
             }
             Err(e) => self.error(&format!("fmi2Reset: {e}")),
@@ -552,6 +626,7 @@ impl<M: FmuModel> Instance<M> {
         match self.s.mode {
             Instantiated => Phase::Instantiated,
             InitializationMode => Phase::Initialization,
+            ContinuousTimeMode => Phase::ContinuousTime,
             _ => Phase::Stepping,
         }
     }
@@ -596,6 +671,9 @@ impl<M: FmuModel> Instance<M> {
         if self.s.mode == InitializationMode {
             let _ = self.s.model.initialize(self.s.start_time, self.s.tolerance);
         }
+        if self.s.mode == EventMode {
+            self.set_in_event_mode = true;
+        }
         Status::Ok
     }
 
@@ -630,10 +708,14 @@ impl<M: FmuModel> Instance<M> {
 
     /// The fmi2Get*Status functions are allowed after a step and after fmi2Terminate only.
     pub fn require_status_query(&self, function: &str) -> Result<(), Status> {
+        self.require_kind(function, Kind::CoSimulation)?;
         self.require(function, STATUS_READABLE)
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if let Err(s) = self.require_kind("fmi2DoStep", Kind::CoSimulation) {
+            return s;
+        }
         if let Err(s) = self.require("fmi2DoStep", &[StepComplete]) {
             return s;
         }
@@ -699,19 +781,33 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.require("fmi2SetFMUstate", ANY_BUT_FATAL) {
             return s;
         }
-        if !Arc::ptr_eq(&from.identity, &self.identity) && *from.identity != *self.identity {
+        if !Arc::ptr_eq(&from.identity, &self.identity)
+            && *from.identity != *self.identity
+            && !self.same_model(&from.identity)
+        {
             return self.error(&format!(
                 "fmi2SetFMUstate: the FMU state belongs to the model {}, not to this instance's model {}; the instance is unchanged",
                 from.identity, self.identity
+            ));
+        }
+        if !mode_of(self.kind, from.mode) {
+            return self.error(&format!(
+                "fmi2SetFMUstate: the FMU state was taken in {:?}, a state of the other interface than this instance's {:?}; the instance is unchanged",
+                from.mode, self.kind
             ));
         }
         self.s.clone_from(from);
         Status::Ok
     }
 
+    /// Whether `other` is this instance's model (whatever the interface it was taken in).
+    fn same_model(&self, other: &Identity) -> bool {
+        other.guid == self.identity.guid && other.model_identifier == self.identity.model_identifier
+    }
+
     /// Whether a state is this model's (for states that are overwritten in place).
     pub fn owns(&self, state: &Snapshot<M>) -> bool {
-        *state.identity == *self.identity
+        self.same_model(&state.identity)
     }
 
     pub fn serialize(&self, state: &Snapshot<M>) -> Result<Vec<u8>, Status> {
@@ -737,12 +833,221 @@ impl<M: FmuModel> Instance<M> {
                 "fmi2DeSerializeFMUstate: the serialized FMU state holds a non-finite number ({path} = {x}): it is no state this FMU can have written"
             )));
         }
+        if !mode_of(self.kind, state.mode) {
+            return Err(self.error(&format!(
+                "fmi2DeSerializeFMUstate: the FMU state was taken in {:?}, which this {:?} instance cannot be in",
+                state.mode, self.kind
+            )));
+        }
         state.identity = self.identity.clone();
         Ok(state)
     }
 
     pub fn warn(&self, message: &str) {
         self.log(Status::Warning, CAT_WARNING, message);
+    }
+
+    // Model Exchange (FMI 2.0, 3.2.3). Every function checks the interface and the mode, then
+    // the sizes of the arrays; a refused call changes nothing.
+
+    fn require_me(&self, function: &str, allowed: &[Mode]) -> Result<(), Status> {
+        self.require_kind(function, Kind::ModelExchange)?;
+        self.require(function, allowed)
+    }
+
+    fn require_len(&self, function: &str, what: &str, n: usize, expected: usize) -> Result<(), Status> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.error(&format!("{function}: {what} = {n}, but the model has {expected}")))
+        }
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.states.len()
+    }
+
+    pub fn n_event_indicators(&self) -> usize {
+        self.n_indicators
+    }
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        if let Err(s) = self.require_me("fmi2EnterEventMode", &[EventMode, ContinuousTimeMode]) {
+            return s;
+        }
+        self.s.mode = EventMode;
+        Status::Ok
+    }
+
+    /// Nothing in these models changes discretely by itself: the event iteration ends at once.
+    /// A value set in event mode may have changed the states (a switch adds or removes one), so
+    /// then the importer is told to read them and their nominals again.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
+        self.require_me("fmi2NewDiscreteStates", &[EventMode])?;
+        let changed = std::mem::take(&mut self.set_in_event_mode);
+        Ok(EventInfo {
+            new_discrete_states_needed: false,
+            terminate_simulation: false,
+            nominals_changed: changed,
+            values_changed: changed,
+        })
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        if let Err(s) = self.require_me("fmi2EnterContinuousTimeMode", &[EventMode]) {
+            return s;
+        }
+        self.s.mode = ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// Returns the status (a warning when the model found something at this point); the model
+    /// never asks for an event or the end of the simulation here.
+    pub fn completed_integrator_step(&mut self) -> Status {
+        if let Err(s) = self.require_me("fmi2CompletedIntegratorStep", &[ContinuousTimeMode]) {
+            return s;
+        }
+        self.s.model.completed_integrator_step();
+        let warnings = self.s.model.take_warnings();
+        let t = self.s.model.time();
+        for w in &warnings {
+            self.warn(&format!("fmi2CompletedIntegratorStep at t = {t}: {w}"));
+        }
+        if warnings.is_empty() {
+            Status::Ok
+        } else {
+            Status::Warning
+        }
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if let Err(s) = self.require_me("fmi2SetTime", &[EventMode, ContinuousTimeMode]) {
+            return s;
+        }
+        // Not bounded by a defined stop time: an importer's integrator evaluates the derivatives
+        // beyond its output points (CVODE steps past them and interpolates back).
+        if !t.is_finite() {
+            return self.error(&format!("fmi2SetTime: time = {t} is not finite"));
+        }
+        self.s.model.set_time(t);
+        Status::Ok
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        if let Err(s) = self.require_me("fmi2SetContinuousStates", &[ContinuousTimeMode]) {
+            return s;
+        }
+        if let Err(s) = self.require_len("fmi2SetContinuousStates", "nx", x.len(), self.states.len()) {
+            return s;
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return self.error(&format!(
+                "fmi2SetContinuousStates: x[{k}] ({}) = {} is not finite",
+                self.vars[self.states[k].variable].name, x[k]
+            ));
+        }
+        match self.s.model.set_states(x) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.error(&format!("fmi2SetContinuousStates: {e}")),
+        }
+    }
+
+    /// Checks that every value is finite (naming the variable) after `fill` wrote them.
+    fn finite_or_error(&self, function: &str, values: &[f64], name: impl Fn(usize) -> String) -> Status {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Status::Ok,
+            Some(k) => self.error(&format!(
+                "{function}: {} = {} is not finite at t = {} s: the model overflowed (a parameter or input too large for its physics?)",
+                name(k),
+                values[k],
+                self.s.model.time()
+            )),
+        }
+    }
+
+    pub fn get_continuous_states(&self, x: &mut [f64]) -> Status {
+        if let Err(s) = self.require_me("fmi2GetContinuousStates", ME_READABLE) {
+            return s;
+        }
+        if let Err(s) = self.require_len("fmi2GetContinuousStates", "nx", x.len(), self.states.len()) {
+            return s;
+        }
+        self.s.model.get_states(x);
+        self.finite_or_error("fmi2GetContinuousStates", x, |k| {
+            self.vars[self.states[k].variable].name.clone()
+        })
+    }
+
+    pub fn get_derivatives(&self, dx: &mut [f64]) -> Status {
+        if let Err(s) = self.require_me("fmi2GetDerivatives", ME_READABLE) {
+            return s;
+        }
+        if let Err(s) = self.require_len("fmi2GetDerivatives", "nx", dx.len(), self.states.len()) {
+            return s;
+        }
+        for (d, st) in dx.iter_mut().zip(&self.states) {
+            *d = self.s.model.get_real(st.derivative);
+        }
+        self.finite_or_error("fmi2GetDerivatives", dx, |k| self.vars[self.states[k].derivative].name.clone())
+    }
+
+    pub fn get_event_indicators(&self, z: &mut [f64]) -> Status {
+        if let Err(s) = self.require_me("fmi2GetEventIndicators", ME_READABLE) {
+            return s;
+        }
+        if let Err(s) = self.require_len("fmi2GetEventIndicators", "ni", z.len(), self.n_indicators) {
+            return s;
+        }
+        self.s.model.get_event_indicators(z);
+        self.finite_or_error("fmi2GetEventIndicators", z, |k| format!("event indicator {k}"))
+    }
+
+    pub fn get_nominals(&self, out: &mut [f64]) -> Status {
+        if let Err(s) = self.require_me("fmi2GetNominalsOfContinuousStates", NOMINALS_READABLE) {
+            return s;
+        }
+        if let Err(s) =
+            self.require_len("fmi2GetNominalsOfContinuousStates", "nx", out.len(), self.states.len())
+        {
+            return s;
+        }
+        self.s.model.nominals(out);
+        Status::Ok
+    }
+
+    /// Both interfaces: from the model's Jacobian at the current state and inputs.
+    pub fn get_directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.require(F, READABLE) {
+            return s;
+        }
+        let mut u = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
+            match self.variable(F, *vr, VarType::Real) {
+                Ok(i) => u.push(i),
+                Err(s) => return s,
+            }
+        }
+        let mut k = Vec::with_capacity(knowns.len());
+        for vr in knowns {
+            match self.variable(F, *vr, VarType::Real) {
+                Ok(i) => k.push(i),
+                Err(s) => return s,
+            }
+        }
+        if let Some(j) = seed.iter().position(|v| !v.is_finite()) {
+            return self.error(&format!("{F}: dvKnown[{j}] = {} is not finite", seed[j]));
+        }
+        if let Err(e) = self.s.model.directional_derivative(&u, &k, seed, out) {
+            return self.error(&format!("{F}: {e}"));
+        }
+        self.finite_or_error(F, out, |j| format!("the derivative of {}", self.vars[u[j]].name))
     }
 }
 

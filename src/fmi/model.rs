@@ -1,6 +1,7 @@
 //! What the FMI layer needs from a model: the models it can be (built in, or described by the
-//! FMU's resources), their variables (the index of a variable is its value reference) and the
-//! operations of a co-simulation slave.
+//! FMU's resources), their variables (the index of a variable is its value reference), the
+//! operations of a co-simulation slave and those of a model-exchange model (its continuous states,
+//! their derivatives, its event indicators and its directional derivatives).
 
 use serde::{de::DeserializeOwned, Serialize};
 
@@ -52,6 +53,8 @@ pub struct Variable {
     /// Admissible range, where the model declares one.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// For the derivative of a continuous state: the value reference of the state's variable.
+    pub derivative: Option<usize>,
 }
 
 /// An element of the model's vendor annotation (`<VendorAnnotations><Tool name="...">`), for
@@ -68,8 +71,13 @@ impl Variable {
         matches!(
             (self.causality, self.variability, phase),
             (Causality::Parameter, Variability::Fixed, Phase::Instantiated | Phase::Initialization)
-                | (Causality::Parameter, Variability::Tunable, _)
-                | (Causality::Input, _, _)
+                | (
+                    Causality::Parameter,
+                    Variability::Tunable,
+                    Phase::Instantiated | Phase::Initialization | Phase::Stepping
+                )
+                | (Causality::Input, _, Phase::Instantiated | Phase::Initialization | Phase::Stepping)
+                | (Causality::Input, Variability::Continuous, Phase::ContinuousTime)
         )
     }
 }
@@ -79,7 +87,10 @@ impl Variable {
 pub enum Phase {
     Instantiated,
     Initialization,
+    /// Between steps (Co-Simulation) and in event mode (Model Exchange).
     Stepping,
+    /// Model Exchange's continuous-time mode: only continuous inputs may change.
+    ContinuousTime,
 }
 
 /// The names of a model this binary can instantiate (it is selected by the GUID the importer passes).
@@ -90,7 +101,22 @@ pub struct Variant {
     pub description: String,
 }
 
-/// A co-simulation slave. Errors are messages that name what was wrong (they go to the logger).
+/// The interface an instance serves (the importer chooses it in fmi2Instantiate).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Kind {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// A continuous state as Model Exchange sees it: the value references of its variable and of its
+/// derivative's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct State {
+    pub variable: usize,
+    pub derivative: usize,
+}
+
+/// A co-simulation slave and a model-exchange model. Errors are messages that name what was wrong (they go to the logger).
 pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// One model this binary can instantiate: a built-in variant, or one that a file in the FMU's
     /// resources describes.
@@ -140,6 +166,58 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn time(&self) -> f64;
     /// A one-line summary of solver work so far, for the solver log category.
     fn solver_summary(&self) -> String;
+
+    // Model Exchange. The number of states and of event indicators is fixed per model (the
+    // description declares it); a model without states has none of either by default.
+
+    /// The continuous states, in the order of fmi2GetContinuousStates.
+    fn states(_config: &Self::Config) -> Vec<State> {
+        Vec::new()
+    }
+    /// Whether `directional_derivative` is implemented (the capability flag of both interfaces).
+    fn provides_directional_derivative() -> bool {
+        false
+    }
+    /// The number of event indicators.
+    fn event_indicators(_config: &Self::Config) -> usize {
+        0
+    }
+    /// For ModelStructure: the value references of the states and inputs that the derivative or
+    /// output `index` depends on (None: on all of them, the standard's default).
+    fn dependencies(_config: &Self::Config, _index: usize) -> Option<Vec<usize>> {
+        None
+    }
+    /// Continuous-time mode: sets the time (the model holds its inputs).
+    fn set_time(&mut self, _t: f64) {}
+    fn get_states(&self, _x: &mut [f64]) {}
+    /// Sets the continuous states (all finite, checked by the caller); refuses what the model
+    /// cannot take, changing nothing.
+    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.is_empty() {
+            Ok(())
+        } else {
+            Err("the model has no continuous states".into())
+        }
+    }
+    /// The nominal magnitude of each state.
+    fn nominals(&self, out: &mut [f64]) {
+        out.iter_mut().for_each(|x| *x = 1.0);
+    }
+    fn get_event_indicators(&self, _z: &mut [f64]) {}
+    /// The directional derivative sum_j (d unknown_i / d known_j) seed_j of Real variables
+    /// (knowns: states and inputs) at the current state, from the model's own Jacobian.
+    fn directional_derivative(
+        &self,
+        _unknowns: &[usize],
+        _knowns: &[usize],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model provides no directional derivatives".into())
+    }
+    /// Model Exchange: an integrator step was completed at the current time and state (the
+    /// model may check what it watches; warnings go to `take_warnings`).
+    fn completed_integrator_step(&mut self) {}
 }
 
 #[cfg(test)]
@@ -182,6 +260,7 @@ pub(crate) mod tests {
                 start,
                 min,
                 max,
+                derivative: None,
             };
             vec![
                 v("x", Causality::Output, Variability::Continuous, None, None, None),

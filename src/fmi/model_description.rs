@@ -6,7 +6,7 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use super::model::{
-    Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant,
+    Annotation, Causality, DefaultExperiment, FmuModel, State, VarType, Variability, Variable, Variant,
 };
 use crate::meta::units;
 
@@ -47,6 +47,11 @@ struct Interface {
     variant: Variant,
     annotations: (&'static str, Vec<Annotation>),
     experiment: DefaultExperiment,
+    states: Vec<State>,
+    event_indicators: usize,
+    directional: bool,
+    /// Per variable: the states and inputs it depends on, where the model says.
+    dependencies: Vec<Option<Vec<usize>>>,
 }
 
 impl Interface {
@@ -56,6 +61,10 @@ impl Interface {
             variant: M::variant(config),
             annotations: M::annotations(config),
             experiment: M::default_experiment(config),
+            states: M::states(config),
+            event_indicators: M::event_indicators(config),
+            directional: M::provides_directional_derivative(),
+            dependencies: (0..M::variables(config).len()).map(|i| M::dependencies(config, i)).collect(),
         }
     }
 
@@ -69,7 +78,18 @@ impl Interface {
 /// form defines the interface, whose hash is the GUID (start values may be changed by tools
 /// without changing the interface).
 fn render(guid: &str, interface: &Interface, starts: bool) -> String {
-    let Interface { vars, variant: v, annotations, experiment } = interface;
+    let Interface {
+        vars,
+        variant: v,
+        annotations,
+        experiment,
+        states,
+        event_indicators,
+        directional,
+        dependencies,
+    } = interface;
+    let directional = if *directional { "true" } else { "false" };
+    let n_indicators = event_indicators.to_string();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let out = (|| -> std::io::Result<()> {
         w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
@@ -82,9 +102,23 @@ fn render(guid: &str, interface: &Interface, starts: bool) -> String {
             ("description", v.description.as_str()),
             ("generationTool", version),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", n_indicators.as_str()),
         ]);
         w.write_event(Event::Start(root))?;
+
+        // One binary, both interfaces, the same identifier.
+        let mut me = BytesStart::new("ModelExchange");
+        me.extend_attributes([
+            ("modelIdentifier", v.model_identifier.as_str()),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", directional),
+        ]);
+        w.write_event(Event::Empty(me))?;
 
         let mut cs = BytesStart::new("CoSimulation");
         cs.extend_attributes([
@@ -98,7 +132,7 @@ fn render(guid: &str, interface: &Interface, starts: bool) -> String {
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
+            ("providesDirectionalDerivative", directional),
         ]);
         w.write_event(Event::Empty(cs))?;
 
@@ -180,6 +214,9 @@ fn render(guid: &str, interface: &Interface, starts: bool) -> String {
             if let Some(unit) = var.unit {
                 t.push_attribute(("unit", unit));
             }
+            if let Some(state) = var.derivative {
+                t.push_attribute(("derivative", (state + 1).to_string().as_str()));
+            }
             if let Some(start) = start.as_ref().filter(|_| starts) {
                 t.push_attribute(("start", start.as_str()));
             }
@@ -193,15 +230,34 @@ fn render(guid: &str, interface: &Interface, starts: bool) -> String {
         }
         w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
+        // Outputs in value-reference order; Derivatives in the order of the state vector (which
+        // they define); InitialUnknowns: the outputs, the states and the derivatives (all
+        // calculated), in ascending order as FMI 2.0 requires.
+        let outputs: Vec<usize> =
+            (0..vars.len()).filter(|&i| vars[i].causality == Causality::Output).collect();
+        let derivatives: Vec<usize> = states.iter().map(|s| s.derivative).collect();
+        let mut initial: Vec<usize> =
+            outputs.iter().copied().chain(states.iter().flat_map(|s| [s.variable, s.derivative])).collect();
+        initial.sort_unstable();
+        initial.dedup();
         w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-        for section in ["Outputs", "InitialUnknowns"] {
+        for (section, list, deps) in [
+            ("Outputs", &outputs, true),
+            ("Derivatives", &derivatives, true),
+            ("InitialUnknowns", &initial, false),
+        ] {
+            if list.is_empty() {
+                continue;
+            }
             w.write_event(Event::Start(BytesStart::new(section)))?;
-            for (vr, var) in vars.iter().enumerate() {
-                if var.causality == Causality::Output {
-                    let mut u = BytesStart::new("Unknown");
-                    u.push_attribute(("index", (vr + 1).to_string().as_str()));
-                    w.write_event(Event::Empty(u))?;
+            for &vr in list {
+                let mut u = BytesStart::new("Unknown");
+                u.push_attribute(("index", (vr + 1).to_string().as_str()));
+                if let Some(d) = dependencies[vr].as_ref().filter(|_| deps) {
+                    let list: Vec<String> = d.iter().map(|k| (k + 1).to_string()).collect();
+                    u.push_attribute(("dependencies", list.join(" ").as_str()));
                 }
+                w.write_event(Event::Empty(u))?;
             }
             w.write_event(Event::End(BytesEnd::new(section)))?;
         }

@@ -5,6 +5,15 @@
 //! generated from a description needs no compilation.
 //!
 //! It knows the engine's quantities, not what they mean: the FMI layer below it knows neither.
+//!
+//! Model Exchange sees a fixed state vector (the description declares it): the network's states
+//! without the oil's temperature, in the network's order, then the temperature (while no model of
+//! it is on, it holds its initial value with a zero derivative: the heating effect is a tunable
+//! switch, which in co-simulation adds or removes the state), then the five energy integrals
+//! (zero, with zero derivatives, unless `energy.enabled`). A state's variable is the published
+//! output that stands for exactly that state's quantity (factor 1); a state that no output
+//! publishes gets a local variable under the quantity's name, appended after the interface's
+//! variables; then come the derivatives `der(<state's variable>)`, in the order of the states.
 
 use std::cell::{Cell, RefCell};
 use std::sync::Arc;
@@ -12,10 +21,12 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::engine::cavitation::CavitationWatch;
-use crate::engine::interface::{Access, Interface, Quantity};
+use crate::engine::energy::{self, EnergyOutput, ENERGIES};
+use crate::engine::interface::{self as published, Access, Interface, Quantity};
 use crate::engine::network::Scratch;
 use crate::engine::simulation::Simulation;
 use crate::engine::Description;
+use crate::fmi::model::State;
 use crate::fmi::{
     Annotation, Causality, DefaultExperiment, FmuModel, VarType, Variability, Variable, Variant,
 };
@@ -55,6 +66,78 @@ struct Binding {
     name: String,
     access: Access,
     targets: Vec<(f64, Quantity)>,
+    /// The derivative of Model Exchange's state of this index (then `targets` is empty).
+    derivative: Option<usize>,
+}
+
+/// The nominal magnitude of an energy integral, J.
+const ENERGY_NOMINAL: f64 = 1e3;
+
+/// What Model Exchange adds to a plant's interface: its states' quantities, the variables it
+/// appends (states no output publishes, then the derivatives) and each state's pair of value
+/// references.
+struct Exchange {
+    quantities: Vec<Quantity>,
+    appended: Vec<(Variable, Binding)>,
+    states: Vec<State>,
+}
+
+impl Exchange {
+    fn of(config: &Config) -> Exchange {
+        let net = &config.0.network;
+        let i = config.interface();
+        let sim = Simulation::new(net.clone());
+        let mut quantities: Vec<Quantity> =
+            sim.state_quantities().into_iter().filter(|q| *q != Quantity::Temperature).collect();
+        quantities.push(Quantity::Temperature);
+        quantities.extend((0..ENERGIES.len()).map(|k| Quantity::Energy(EnergyOutput::Integral(k))));
+        let mut appended: Vec<(Variable, Binding)> = Vec::new();
+        let mut vrs = Vec::with_capacity(quantities.len());
+        let n = i.variables.len();
+        for q in &quantities {
+            let found = i.variables.iter().position(|v| {
+                v.info.access == Access::Output && v.targets.len() == 1 && v.targets[0] == (1.0, *q)
+            });
+            vrs.push(found.unwrap_or_else(|| {
+                let info = published::describe(net, *q);
+                let b = published::Published { info, targets: vec![(1.0, *q)] };
+                let mut var = variable(&b);
+                var.causality = Causality::Local;
+                appended.push((var, binding(&b)));
+                n + appended.len() - 1
+            }));
+        }
+        let mut states = Vec::with_capacity(vrs.len());
+        for (k, &vr) in vrs.iter().enumerate() {
+            let state = if vr < n { variable(&i.variables[vr]) } else { appended[vr - n].0.clone() };
+            let unit = state.unit.and_then(crate::meta::units::per_second);
+            let var = Variable {
+                name: format!("der({})", state.name),
+                var_type: VarType::Real,
+                causality: Causality::Local,
+                variability: Variability::Continuous,
+                unit,
+                description: format!("rate of change of {}", state.name),
+                start: None,
+                min: None,
+                max: None,
+                derivative: Some(vr),
+            };
+            let b = Binding {
+                name: var.name.clone(),
+                access: Access::Output,
+                targets: Vec::new(),
+                derivative: Some(k),
+            };
+            appended.push((var, b));
+            states.push(State { variable: vr, derivative: n + appended.len() - 1 });
+        }
+        Exchange { quantities, appended, states }
+    }
+}
+
+fn binding(v: &published::Published) -> Binding {
+    Binding { name: v.info.name.clone(), access: v.info.access, targets: v.targets.clone(), derivative: None }
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -73,6 +156,10 @@ pub struct Model {
     cavitation: CavitationWatch,
     #[serde(skip)]
     warnings: Vec<String>,
+    /// Model Exchange's state quantities (see the module's documentation) and the value
+    /// references of their variables.
+    exchange: Vec<Quantity>,
+    state_vrs: Vec<usize>,
 }
 
 fn variable(b: &crate::engine::interface::Published) -> Variable {
@@ -102,6 +189,7 @@ fn variable(b: &crate::engine::interface::Published) -> Variable {
         start: info.start,
         min,
         max,
+        derivative: None,
     }
 }
 
@@ -116,9 +204,8 @@ impl Model {
         match q {
             Rtol => Some(self.rtol),
             Input(..) | Param(..) | TermEnabled(..) | TermParam(..) | InitialPressure(_) | EnergyEnabled
-            | Fluid(_) | FluidEnabled(_) | FluidParam(..) | Thermal(_) | Temperature => {
-                Some(self.sim.value_without_evaluation(q))
-            }
+            | Fluid(_) | FluidEnabled(_) | FluidParam(..) | Thermal(_) | Temperature | BodyPosition(_)
+            | BodySpeed(_) | ComponentState(..) => Some(self.sim.value_without_evaluation(q)),
             _ => None,
         }
     }
@@ -148,6 +235,84 @@ impl Model {
         self.changed();
         &mut self.sim
     }
+
+    /// Model Exchange's derivative of state `k` at the current state and inputs.
+    fn derivative(&self, k: usize) -> f64 {
+        let n0 = self.sim.states_without_temperature();
+        let temperature = self.sim.layout().temperature;
+        if k > n0 && !self.sim.network.energy {
+            return 0.0;
+        }
+        if k == n0 && temperature.is_none() {
+            return 0.0;
+        }
+        let mut scratch = self.scratch.borrow_mut();
+        if !self.evaluated.get() {
+            self.sim.evaluate(&mut scratch);
+            self.evaluated.set(true);
+        }
+        let e = &scratch.evaluation;
+        match k {
+            k if k < n0 => e.derivative[k],
+            k if k == n0 => e.derivative[temperature.expect("checked above")],
+            k => energy::rates(e.totals())[k - n0 - 1],
+        }
+    }
+
+    /// How far state or input `index` (a known of a directional derivative) is moved to
+    /// difference the plant: the cube root of the machine epsilon, the optimum of central
+    /// differences, times its magnitude or its nominal one.
+    fn perturbation(&self, known: Known) -> f64 {
+        let (value, scale) = match known {
+            Known::State(k) => {
+                let mut nominals = vec![0.0; self.exchange.len()];
+                self.nominals(&mut nominals);
+                let mut x = vec![0.0; self.exchange.len()];
+                self.get_states(&mut x);
+                (x[k], nominals[k])
+            }
+            Known::Input(i) => {
+                let q = self.bindings[i].targets[0].1;
+                let unit = match q {
+                    Quantity::Input(c, j) => {
+                        crate::engine::library::TYPES[self.sim.network.components[c].ty].inputs[j].unit
+                    }
+                    _ => "1",
+                };
+                let (_, hi) = crate::meta::params::range(crate::meta::params::Bound::Any, unit);
+                (self.read(q), if hi.is_finite() { 1e-4 * hi } else { 1.0 })
+            }
+        };
+        f64::EPSILON.cbrt() * value.abs().max(scale)
+    }
+
+    /// Sets a known to `base + delta`, the others as they were (the states `x`).
+    fn perturb(&mut self, known: Known, x: &[f64], base: f64, delta: f64) -> Result<(), String> {
+        match known {
+            Known::State(k) => {
+                let mut y = x.to_vec();
+                y[k] = base + delta;
+                self.set_states(&y)
+            }
+            Known::Input(i) => {
+                let value = base + delta;
+                for (_, q) in self.bindings[i].targets.clone() {
+                    self.sim
+                        .set(q, value)
+                        .map_err(|m| format!("{} = {value}: {m}", self.bindings[i].name))?;
+                }
+                self.changed();
+                Ok(())
+            }
+        }
+    }
+}
+
+/// A known of a directional derivative: a state (its index) or an input (its value reference).
+#[derive(Clone, Copy)]
+enum Known {
+    State(usize),
+    Input(usize),
 }
 
 impl FmuModel for Model {
@@ -186,16 +351,14 @@ impl FmuModel for Model {
 
     fn new(config: &Config) -> Self {
         let net = &config.0.network;
+        let exchange = Exchange::of(config);
         Model {
             bindings: config
                 .interface()
                 .variables
                 .iter()
-                .map(|v| Binding {
-                    name: v.info.name.clone(),
-                    access: v.info.access,
-                    targets: v.targets.clone(),
-                })
+                .map(binding)
+                .chain(exchange.appended.into_iter().map(|(_, b)| b))
                 .collect(),
             rtol: net.experiment.tolerance,
             sim: Simulation::new(net.clone()),
@@ -203,11 +366,131 @@ impl FmuModel for Model {
             evaluated: Cell::new(false),
             cavitation: CavitationWatch::default(),
             warnings: Vec::new(),
+            state_vrs: exchange.states.iter().map(|s| s.variable).collect(),
+            exchange: exchange.quantities,
         }
     }
 
     fn variables(config: &Config) -> Vec<Variable> {
-        config.interface().variables.iter().map(variable).collect()
+        let mut vars: Vec<Variable> = config.interface().variables.iter().map(variable).collect();
+        vars.extend(Exchange::of(config).appended.into_iter().map(|(v, _)| v));
+        vars
+    }
+
+    fn states(config: &Config) -> Vec<State> {
+        Exchange::of(config).states
+    }
+
+    fn provides_directional_derivative() -> bool {
+        true
+    }
+
+    fn event_indicators(config: &Config) -> usize {
+        Simulation::event_indicator_count(&config.0.network)
+    }
+
+    fn get_event_indicators(&self, z: &mut [f64]) {
+        let mut scratch = self.scratch.borrow_mut();
+        if !self.evaluated.get() {
+            self.sim.evaluate(&mut scratch);
+            self.evaluated.set(true);
+        }
+        self.sim.event_indicators(&scratch.evaluation, z);
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.sim.time = t;
+    }
+
+    fn get_states(&self, x: &mut [f64]) {
+        let n0 = self.sim.states_without_temperature();
+        x[..n0].copy_from_slice(&self.sim.state[..n0]);
+        x[n0] = self.sim.value_without_evaluation(Quantity::Temperature);
+        x[n0 + 1..].copy_from_slice(&self.sim.energy);
+    }
+
+    /// The temperature is taken only while it is a state, the energies only while they are
+    /// integrated: otherwise they keep their values (and their derivatives are 0).
+    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let n0 = self.sim.states_without_temperature();
+        if x.len() != self.exchange.len() {
+            return Err(format!("{} states given, the model has {}", x.len(), self.exchange.len()));
+        }
+        self.sim.state[..n0].copy_from_slice(&x[..n0]);
+        if let Some(t) = self.sim.layout().temperature {
+            self.sim.state[t] = x[n0];
+        }
+        if self.sim.network.energy {
+            self.sim.energy.copy_from_slice(&x[n0 + 1..]);
+        }
+        self.changed();
+        Ok(())
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        let n0 = self.sim.states_without_temperature();
+        let nominal = self.sim.nominals();
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = match k {
+                k if k < n0 => nominal[k],
+                k if k == n0 => 100.0,
+                _ => ENERGY_NOMINAL,
+            };
+        }
+    }
+
+    /// J v by central differences of the plant's equations, one known at a time (its column of
+    /// the Jacobian), on a copy of the model: the engine's own Jacobian, not the FMU's C API.
+    fn directional_derivative(
+        &self,
+        unknowns: &[usize],
+        knowns: &[usize],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let mut classified = Vec::with_capacity(knowns.len());
+        for &vr in knowns {
+            let known = if let Some(k) = self.state_vrs.iter().position(|&s| s == vr) {
+                Known::State(k)
+            } else if self.bindings[vr].access == Access::Input {
+                Known::Input(vr)
+            } else {
+                return Err(format!(
+                    "{} (value reference {vr}) is neither a continuous state nor an input: no known of a directional derivative",
+                    self.bindings[vr].name
+                ));
+            };
+            classified.push(known);
+        }
+        out.iter_mut().for_each(|o| *o = 0.0);
+        let mut m = self.clone();
+        let mut x = vec![0.0; self.exchange.len()];
+        self.get_states(&mut x);
+        let mut plus = vec![0.0; unknowns.len()];
+        for (&known, &s) in classified.iter().zip(seed) {
+            if s == 0.0 {
+                continue;
+            }
+            let h = self.perturbation(known);
+            let base = match known {
+                Known::State(k) => x[k],
+                Known::Input(i) => self.read(self.bindings[i].targets[0].1),
+            };
+            m.perturb(known, &x, base, h)?;
+            for (p, &u) in plus.iter_mut().zip(unknowns) {
+                *p = m.get_real(u);
+            }
+            m.perturb(known, &x, base, -h)?;
+            for ((o, p), &u) in out.iter_mut().zip(&plus).zip(unknowns) {
+                *o += s * (p - m.get_real(u)) / (2.0 * h);
+            }
+            m.perturb(known, &x, base, 0.0)?;
+        }
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self) {
+        self.warnings = self.cavitation.check(self.sim.time, self.sim.pressures());
     }
 
     /// For the diagnosis tools: which parameters form each effect (its switch, its magnitude, the
@@ -240,6 +523,9 @@ impl FmuModel for Model {
 
     fn get_real(&self, index: usize) -> f64 {
         let b = self.binding(index);
+        if let Some(k) = b.derivative {
+            return self.derivative(k);
+        }
         match b.access {
             Access::Output => b.targets.iter().map(|(f, q)| f * self.read(*q)).sum(),
             _ => self.read(b.targets[0].1),

@@ -58,6 +58,13 @@ pub const UNITS: &[UnitDef] = &[
     si("Wb", [1, 2, -2, -1, 0, 0, 0, 0]),
     si("V/A", [1, 2, -3, -2, 0, 0, 0, 0]),
     si("V/(A.s)", [1, 2, -4, -2, 0, 0, 0, 0]),
+    // Rates of states (the derivatives Model Exchange publishes).
+    si("Pa/s", [1, -1, -3, 0, 0, 0, 0, 0]),
+    si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    si("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1]),
+    si("K/s", [0, 0, -1, 0, 1, 0, 0, 0]),
+    si("A/s", [0, 0, -1, 1, 0, 0, 0, 0]),
+    si("A.s", [0, 0, 1, 1, 0, 0, 0, 0]),
     si("A.s/rad", [0, 0, 1, 1, 0, 0, 0, -1]),
     si("A/rad", [0, 0, 0, 1, 0, 0, 0, -1]),
     si("m/(s.Pa)", [-1, 2, 1, 0, 0, 0, 0, 0]),
@@ -131,6 +138,14 @@ pub fn limit(name: &str) -> f64 {
 
 pub fn lookup(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.name == name)
+}
+
+/// The unit of the rate of a quantity in `name` (per second): the first declared unit with those
+/// exponents and no factor ("J" gives "W", "m" gives "m/s").
+pub fn per_second(name: &str) -> Option<&'static str> {
+    let (mut e, f) = lookup(name)?.base?;
+    e[2] -= 1;
+    UNITS.iter().find(|u| u.base == Some((e, f))).map(|u| u.name)
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
-"""A seeded fuzz test of the FMI 2.0 Co-Simulation interface: random call sequences against
-eha_crane, eha_crane_torque, hst and loader_lift, each sequence in a child process so that a
-crash (a signal, an abort) or a hang (a timeout) fails the test instead of taking the suite down.
+"""A seeded fuzz test of the FMI 2.0 Co-Simulation and Model Exchange interfaces: random call
+sequences against eha_crane, eha_crane_torque, hst and loader_lift, each sequence in a child process
+so that a crash (a signal, an abort) or a hang (a timeout) fails the test instead of taking the
+suite down.
 
 The child drives the FMU through fmpy's low-level FMU2Slave and keeps its own model of the FMI
 2.0 CS state machine (FMI 2.0, 4.2.4; docs/fmi.md has the table). For every call it checks:
@@ -15,8 +16,13 @@ The child drives the FMU through fmpy's low-level FMU2Slave and keeps its own mo
 "Changes nothing" is checked by reading every Real variable before and after a refused call
 (where reading is allowed).
 
-Run as `python test_fuzz.py --child FMU OTHER_FMU SEED CALLS` for one sequence; it prints one JSON
-line: {"calls": n, "violations": [...]}.
+The Model Exchange sequences (`_child_me`, FMI 2.0, 3.2.3) check the same rules on their state
+machine (event mode, continuous-time mode): refusals change nothing, allowed calls with good
+arguments succeed, and no fmi2GetReal, fmi2GetContinuousStates, fmi2GetDerivatives,
+fmi2GetEventIndicators or fmi2GetDirectionalDerivative returns fmi2OK with a non-finite value.
+
+Run as `python test_fuzz.py --child FMU OTHER_FMU SEED CALLS` (or `--child-me`) for one sequence;
+it prints one JSON line: {"calls": n, "violations": [...]}.
 """
 
 from __future__ import annotations
@@ -332,11 +338,313 @@ def _child(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
     return {"calls": calls, "violations": violations, "seen": seen}
 
 
+# FMI 2.0 ME, the states that occur here (docs/fmi.md).
+EVENT, CT = "eventMode", "continuousTimeMode"
+ME_ANY = {INSTANTIATED, INIT, EVENT, CT, TERMINATED}
+ME_READ = {INIT, EVENT, CT, TERMINATED, ERROR_STATE}
+ME_ALLOWED = {
+    "setupExperiment": {INSTANTIATED},
+    "enterInitializationMode": {INSTANTIATED},
+    "exitInitializationMode": {INIT},
+    "newDiscreteStates": {EVENT},
+    "enterContinuousTimeMode": {EVENT},
+    "enterEventMode": {EVENT, CT},
+    "setTime": {EVENT, CT},
+    "setContinuousStates": {CT},
+    "getContinuousStates": ME_READ,
+    "getDerivatives": ME_READ,
+    "getEventIndicators": ME_READ,
+    "getNominals": ME_READ | {INSTANTIATED},
+    "completedIntegratorStep": {CT},
+    "getReal": ME_READ,
+    "setReal": {INSTANTIATED, INIT, EVENT, CT},
+    "getDirectionalDerivative": ME_READ,
+    "terminate": {EVENT, CT},
+    "reset": ME_ANY,
+    "getFMUstate": ME_ANY,
+    "setFMUstate": ME_ANY,
+    "serialize": ME_ANY,
+    "doStep": set(),  # a Co-Simulation function
+}
+
+
+def _child_me(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
+    import ctypes
+    import random
+    import tempfile
+
+    import fmpy
+    import numpy as np
+    from fmpy import read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Model
+
+    import helpers
+
+    rng = random.Random(seed)
+    tmp = Path(tempfile.mkdtemp(prefix="eha-fuzz-me-"))
+    violations: list[str] = []
+    calls = 0
+    seen: dict[str, int] = {}
+
+    def load(path, name):
+        md = read_model_description(path)
+        d = tmp / name
+        fmpy.extract(path, unzipdir=str(d))
+        f = FMU2Model(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.modelExchange.modelIdentifier,
+                      instanceName=name)
+        f.instantiate(callbacks=helpers.CALLBACKS, loggingOn=False)
+        return f, md
+
+    fmu, md = load(fmu_path, "target")
+    other, _ = load(other_path, "other")
+    nx, nz = md.numberOfContinuousStates, md.numberOfEventIndicators
+    reals = [v for v in md.modelVariables if v.type == "Real"]
+    real_vrs = [v.valueReference for v in reals]
+    state_vrs = [d.variable.derivative.valueReference for d in md.derivatives]
+    inputs = [v.valueReference for v in md.modelVariables if v.causality == "input"]
+    n_vars = len(md.modelVariables)
+    do_step = fmu.dll.fmi2DoStep
+    do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+    do_step.restype = ctypes.c_int
+
+    other.setupExperiment(startTime=0.0)
+    other.enterInitializationMode()
+    other.exitInitializationMode()
+    foreign_state = other.getFMUstate()
+
+    m = {"state": INSTANTIATED, "stop": None}
+    saved: list[tuple] = []
+    blobs: list[tuple] = []
+    x_last = [None]
+
+    def invoke(f):
+        nonlocal calls
+        calls += 1
+        try:
+            return OK, f()
+        except FMICallException as e:
+            return e.status, None
+
+    def array(n, fill=0.0):
+        return np.full(n, fill, dtype=np.float64)
+
+    def ptr(a):
+        return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+    def finite_or(where, values):
+        if any(not math.isfinite(v) for v in values):
+            violations.append(f"{where}: fmi2OK with a non-finite value {list(values)[:4]}")
+
+    def read_all(where):
+        if m["state"] not in ME_ALLOWED["getReal"]:
+            return None
+        status, values = invoke(lambda: fmu.getReal(real_vrs))
+        if status == OK:
+            finite_or(where, values)
+            return values
+        if status != ERROR:
+            violations.append(f"{where}: getReal of all variables returned {status}")
+        return None
+
+    def value():
+        return rng.choice([0.0, 1.0, -1.0, 100.0, 2e3, 1e-9, 1e308, float("nan"), float("inf"),
+                           rng.uniform(-1e3, 1e3), rng.uniform(0, 1e6)])
+
+    ops = list(ME_ALLOWED) + ["setContinuousStates", "getDerivatives", "setTime", "completedIntegratorStep"]
+    onward = {INSTANTIATED: ["setupExperiment", "enterInitializationMode", "setReal", "getNominals"],
+              INIT: ["exitInitializationMode", "setReal", "getContinuousStates"],
+              EVENT: ["newDiscreteStates", "enterContinuousTimeMode", "setReal", "setTime", "serialize"],
+              CT: ["setContinuousStates", "getDerivatives", "getEventIndicators", "setTime", "completedIntegratorStep",
+                   "getDirectionalDerivative", "enterEventMode", "setReal", "getFMUstate", "terminate"],
+              TERMINATED: ["reset", "getReal", "setFMUstate"]}
+
+    for k in range(n_calls):
+        state = m["state"]
+        op = rng.choice(onward[state]) if rng.random() < 0.6 else rng.choice(ops)
+        allowed = state in ME_ALLOWED[op]
+        before = read_all(f"call {k} ({op}), before") if rng.random() < 0.3 else None
+        good_args = True
+        if op == "setupExperiment":
+            stop = rng.choice([None, None, 0.05, 2.0])
+            status, _ = invoke(lambda: fmu.setupExperiment(tolerance=None, startTime=0.0, stopTime=stop))
+            if status == OK:
+                m["stop"] = stop
+        elif op == "enterInitializationMode":
+            status, _ = invoke(fmu.enterInitializationMode)
+            if status == OK:
+                m["state"] = INIT
+        elif op == "exitInitializationMode":
+            status, _ = invoke(fmu.exitInitializationMode)
+            good_args = False  # random parameters may be inconsistent
+            if status in (OK, WARNING):
+                m["state"] = EVENT
+                read_all(f"call {k}: after exitInitializationMode")
+        elif op == "newDiscreteStates":
+            status, info = invoke(fmu.newDiscreteStates)
+            if status == OK and (info[0] or info[1]):
+                violations.append(f"call {k}: newDiscreteStates asked for more iterations or the end: {info}")
+        elif op == "enterContinuousTimeMode":
+            status, _ = invoke(fmu.enterContinuousTimeMode)
+            if status == OK:
+                m["state"] = CT
+        elif op == "enterEventMode":
+            status, _ = invoke(fmu.enterEventMode)
+            if status == OK:
+                m["state"] = EVENT
+        elif op == "setTime":
+            t = rng.choice([0.0, 1e-3, 0.01, 1.0, 3.0, float("nan")])
+            good_args = math.isfinite(t)  # the stop time does not bound it (docs/fmi.md)
+            status, _ = invoke(lambda: fmu.setTime(t))
+        elif op == "setContinuousStates":
+            n = nx if rng.random() < 0.9 else nx + rng.choice([-1, 1])
+            base = x_last[0] if x_last[0] is not None and len(x_last[0]) == nx else array(nx, 1.0)
+            x = np.array(base[:n].tolist() + [0.0] * max(0, n - nx), dtype=np.float64)
+            kind = rng.random()
+            if kind < 0.5:
+                x = x * (1 + rng.uniform(-1e-3, 1e-3))  # near the current states: good
+            elif kind < 0.7:
+                x[rng.randrange(len(x))] = rng.choice([float("nan"), float("inf")])
+                good_args = False
+            else:
+                x[rng.randrange(len(x))] = value()
+                good_args = False  # a state the model may refuse or overflow on
+            good_args = good_args and n == nx
+            status, _ = invoke(lambda: fmu.setContinuousStates(ptr(x), n))
+        elif op in ("getContinuousStates", "getDerivatives", "getEventIndicators", "getNominals"):
+            n = {"getEventIndicators": nz}.get(op, nx)
+            if rng.random() < 0.1:
+                n += 1
+                good_args = False
+            a = array(n)
+            f = {"getContinuousStates": fmu.getContinuousStates, "getDerivatives": fmu.getDerivatives,
+                 "getEventIndicators": fmu.getEventIndicators,
+                 "getNominals": fmu.getNominalsOfContinuousStates}[op]
+            status, _ = invoke(lambda: f(ptr(a), n))
+            if status == OK:
+                finite_or(f"call {k}: {op}", a)
+                if op == "getContinuousStates":
+                    x_last[0] = a.copy()
+            elif status == ERROR and op != "getNominals":
+                good_args = False  # a non-finite value is an error, named in the log
+        elif op == "completedIntegratorStep":
+            status, _ = invoke(lambda: fmu.completedIntegratorStep())
+        elif op == "getReal":
+            vrs = [rng.choice(real_vrs + [n_vars + 5]) for _ in range(rng.randint(1, 4))]
+            good_args = all(vr in real_vrs for vr in vrs)
+            status, values = invoke(lambda: fmu.getReal(vrs))
+            if status == OK:
+                finite_or(f"call {k}: getReal({vrs})", values)
+            if status == ERROR:
+                good_args = False
+        elif op == "setReal":
+            var = rng.choice(reals + [None])
+            vr = var.valueReference if var is not None else n_vars + 5
+            good_args = False
+            status, _ = invoke(lambda: fmu.setReal([vr], [value()]))
+        elif op == "getDirectionalDerivative":
+            unknowns = rng.sample(real_vrs, min(3, len(real_vrs)))
+            knowns = rng.sample(state_vrs + inputs, min(2, len(state_vrs + inputs)))
+            if rng.random() < 0.1:
+                knowns[0] = rng.choice(real_vrs)  # maybe neither a state nor an input
+                good_args = False
+            status, dv = invoke(lambda: fmu.getDirectionalDerivative(unknowns, knowns, [1.0] * len(knowns)))
+            if status == OK:
+                finite_or(f"call {k}: getDirectionalDerivative", dv)
+            elif status == ERROR:
+                good_args = False  # an overflowed state gives a non-finite slope: an error
+        elif op == "terminate":
+            status, _ = invoke(fmu.terminate)
+            if status == OK:
+                m["state"] = TERMINATED
+        elif op == "reset":
+            status, _ = invoke(fmu.reset)
+            if status == OK:
+                m.update(state=INSTANTIATED, stop=None)
+        elif op == "getFMUstate":
+            status, st = invoke(fmu.getFMUstate)
+            if status == OK:
+                saved.append((st, dict(m)))
+        elif op == "setFMUstate":
+            choice = rng.random()
+            if saved and choice < 0.6:
+                st, sm = rng.choice(saved)
+                status, _ = invoke(lambda: fmu.setFMUstate(st))
+                if status == OK:
+                    m.update(sm)
+            elif blobs and choice < 0.8:
+                blob, sm = rng.choice(blobs)
+                status, st = invoke(lambda: fmu.deSerializeFMUstate(blob))
+                if status != OK:
+                    violations.append(f"call {k}: deserializing our own blob returned {status}")
+                else:
+                    status, _ = invoke(lambda: fmu.setFMUstate(st))
+                    if status == OK:
+                        m.update(sm)
+                    fmu.freeFMUstate(st)
+            else:
+                good_args = False
+                status, _ = invoke(lambda: fmu.setFMUstate(foreign_state))
+                if status != ERROR:
+                    violations.append(f"call {k}: setFMUstate with a state of another model returned {status}")
+        elif op == "serialize":
+            status, st = invoke(fmu.getFMUstate)
+            if status == OK:
+                status, blob = invoke(lambda: fmu.serializeFMUstate(st))
+                if status == OK:
+                    blobs.append((blob, dict(m)))
+                fmu.freeFMUstate(st)
+        elif op == "doStep":
+            calls += 1
+            status = do_step(fmu.component, 0.0, 1e-3, 1)
+        else:
+            raise AssertionError(op)
+
+        key = f"{op} in {state} -> {status}"
+        seen[key] = seen.get(key, 0) + 1
+        if not allowed:
+            if status != ERROR:
+                violations.append(f"call {k}: {op} in state {state} returned {status}, not fmi2Error")
+            if m["state"] != state:
+                violations.append(f"call {k}: the refused {op} changed the model's state")
+                m["state"] = state
+        elif status in (DISCARD, FATAL) or status > FATAL:
+            violations.append(f"call {k}: {op} in state {state} returned {status}")
+        elif status == ERROR and good_args:
+            violations.append(f"call {k}: {op} in state {state} with good arguments returned fmi2Error")
+        if before is not None and status == ERROR:
+            after = read_all(f"call {k} ({op}), after")
+            if after is not None and not all(
+                    (math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(after, before)):
+                changed = [v.name for v, a, b in zip(reals, after, before) if a != b][:3]
+                violations.append(f"call {k}: the refused {op} (state {state}) changed {changed}")
+        if len(violations) > 20:
+            break
+
+    for st, _ in saved:
+        fmu.freeFMUstate(st)
+    other.freeFMUstate(foreign_state)
+    fmu.freeInstance()
+    other.freeInstance()
+    return {"calls": calls, "violations": violations, "seen": seen}
+
+
 CASES = [(ident, seed) for ident in TARGETS for seed in range(SEQUENCES)]
+ME_SEQUENCES = 5
+ME_CASES = [(ident, seed) for ident in TARGETS for seed in range(ME_SEQUENCES)]
 
 
 @pytest.mark.parametrize("ident,seed", CASES, ids=[f"{i}-seed{s}" for i, s in CASES])
 def test_random_call_sequences(ident, seed):
+    _run_child("--child", ident, seed)
+
+
+@pytest.mark.parametrize("ident,seed", ME_CASES, ids=[f"{i}-me-seed{s}" for i, s in ME_CASES])
+def test_random_model_exchange_sequences(ident, seed):
+    _run_child("--child-me", ident, seed)
+
+
+def _run_child(mode, ident, seed):
     import helpers
 
     fmu = helpers.require_fmu(helpers.FMU_DIR / f"{ident}.fmu")
@@ -344,7 +652,7 @@ def test_random_call_sequences(ident, seed):
     # The seed differs per model and sequence, and is fixed: a failure is reproduced by the
     # command in its message.
     full_seed = 1000 * list(TARGETS).index(ident) + seed
-    cmd = [sys.executable, __file__, "--child", str(fmu), str(other), str(full_seed), str(CALLS)]
+    cmd = [sys.executable, __file__, mode, str(fmu), str(other), str(full_seed), str(CALLS)]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, cwd=HERE)
     except subprocess.TimeoutExpired:
@@ -359,9 +667,10 @@ def test_random_call_sequences(ident, seed):
     assert not result["violations"], f"{' '.join(cmd)}:\n  " + "\n  ".join(result["violations"])
 
 
-if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] == "--child":
+if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] in ("--child", "--child-me"):
     # The FMU's messages go to the helpers' dispatcher, which prints them: stdout is ours.
-    out = _child(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+    child = _child if sys.argv[1] == "--child" else _child_me
+    out = child(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
     sys.stdout.flush()
     print(json.dumps(out))
     sys.stdout.flush()

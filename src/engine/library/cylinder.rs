@@ -121,6 +121,9 @@ pub static CYLINDER: ComponentType = ComponentType {
     check,
     settle,
     eval,
+    // The stops' contact (the damping makes the force jump there).
+    indicators: 2,
+    indicator: |c, z| z.copy_from_slice(&[c.ports[2].x, c.p[2] - c.ports[2].x]),
     ..ComponentType::DEFAULT
 };
 
@@ -151,6 +154,9 @@ pub static END_STOPS: ComponentType = ComponentType {
     ],
     heats_oil: false,
     eval: end_stops,
+    // Contact with either stop (the damping makes the force jump there).
+    indicators: 2,
+    indicator: |c, z| z.copy_from_slice(&[c.ports[0].x, c.p[0] - c.ports[0].x]),
     ..ComponentType::DEFAULT
 };
 

@@ -221,6 +221,12 @@ pub struct ComponentType {
     /// Checks the initial values its ports see (a reservoir cannot start below its precharge).
     pub check_start: fn(&Ctx) -> Result<(), String>,
     pub eval: fn(&Ctx, &mut Out),
+    /// Event indicators of the law's kinks (Model Exchange: an importer's integrator stops where
+    /// one changes sign instead of grinding across the kink): how many, and their values, each
+    /// crossing zero at a kink (a valve cracking, a rod reaching a stop). docs/fmi.md lists which
+    /// laws have them and why the others do not.
+    pub indicators: usize,
+    pub indicator: fn(&Ctx, &mut [f64]),
 }
 
 pub fn all_inputs(_: &[usize], _: usize) -> bool {
@@ -347,6 +353,8 @@ impl ComponentType {
         settle: no_settle,
         check_start: no_start_check,
         eval: |_, _| {},
+        indicators: 0,
+        indicator: |_, _| {},
     };
 
     pub fn port(&self, name: &str) -> Option<usize> {

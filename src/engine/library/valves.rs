@@ -39,6 +39,9 @@ pub static CHECK_VALVE: ComponentType = ComponentType {
     ],
     outputs: &[signal("q", "m3/s", "flow from a to b")],
     eval: check_valve,
+    // The flow's kink where the valve cracks.
+    indicators: 1,
+    indicator: |c, z| z[0] = c.ports[0].p - c.ports[1].p - c.p[0],
     ..ComponentType::DEFAULT
 };
 
@@ -58,6 +61,9 @@ pub static RELIEF_VALVE: ComponentType = ComponentType {
     ],
     outputs: &[signal("q", "m3/s", "flow from a to b")],
     eval: relief_valve,
+    // The flow's kink where the valve opens.
+    indicators: 1,
+    indicator: |c, z| z[0] = c.ports[0].p - c.ports[1].p - c.p[0],
     ..ComponentType::DEFAULT
 };
 
