@@ -1,12 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{bfc59e5d-c941-b364-812e-767e65dab103}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{03edd11f-b84e-11fd-0b6a-caffc3b72bd3}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="ddh" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
     <Unit name="1/K">
       <BaseUnit K="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -19,6 +23,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -44,6 +51,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -61,6 +71,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -1076,6 +1089,57 @@
     <ScalarVariable name="solver.rtol" valueReference="292" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="293" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="294" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.state.z" valueReference="295" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.state.opening_state" valueReference="296" description="opening of acc_valve (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="297" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="298" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(acc.p)" valueReference="299" description="rate of change of acc.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="300" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="294"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="301" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="295"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(friction.state.z)" valueReference="302" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="296"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="303" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="297"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="304" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="291"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="305" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="67"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="306" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="68"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="307" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="308" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="309" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="71"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1198,6 +1262,21 @@
       <Unknown index="291"/>
       <Unknown index="292"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -1317,6 +1396,23 @@
       <Unknown index="269"/>
       <Unknown index="291"/>
       <Unknown index="292"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{3cd3693e-581b-9d5b-62df-127a3f5c62d5}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{1d88121f-b81c-ac7d-52c5-6acfab4ecadb}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="eha_crane_boom" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -19,6 +20,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -44,6 +48,9 @@
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
@@ -61,6 +68,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
@@ -1016,6 +1026,51 @@
     <ScalarVariable name="solver.rtol" valueReference="275" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="276" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="277" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.state.z" valueReference="278" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="279" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="280" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(R.p)" valueReference="281" description="rate of change of R.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="282" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="277"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="283" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="278"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(friction.state.z)" valueReference="284" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="279"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="285" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="274"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="286" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="287" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="288" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="61"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="289" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="62"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="290" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="63"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1129,6 +1184,20 @@
       <Unknown index="274"/>
       <Unknown index="275"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -1239,6 +1308,21 @@
       <Unknown index="253"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

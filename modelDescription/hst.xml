@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{03de5232-65c0-6515-eec1-2aa8bd58b236}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{5ecad300-6e83-8d67-694a-2e6950bed215}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="hst" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -20,6 +21,9 @@
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
     </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
@@ -31,6 +35,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -66,6 +73,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -1041,6 +1051,42 @@
     <ScalarVariable name="solver.rtol" valueReference="296" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="motor_shaft.w" valueReference="297" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(P1.p)" valueReference="298" description="rate of change of P1.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(P2.p)" valueReference="299" description="rate of change of P2.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(charge.p)" valueReference="300" description="rate of change of charge.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(relief_line.p)" valueReference="301" description="rate of change of relief_line.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(motor_shaft.w)" valueReference="302" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="298"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="303" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="295"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="304" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="305" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="306" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="307" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="308" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="73"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1173,6 +1219,19 @@
       <Unknown index="295"/>
       <Unknown index="296"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -1302,6 +1361,18 @@
       <Unknown index="272"/>
       <Unknown index="295"/>
       <Unknown index="296"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

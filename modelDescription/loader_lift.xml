@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{f25426f9-a0fb-19db-1311-a7767699aa0e}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{d0dd18d2-b739-17c8-bf63-80c9ea3a629f}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+  <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -14,11 +15,17 @@
     <Unit name="A">
       <BaseUnit A="1"/>
     </Unit>
+    <Unit name="A.s">
+      <BaseUnit s="1" A="1"/>
+    </Unit>
     <Unit name="A.s/rad">
       <BaseUnit s="1" A="1" rad="-1"/>
     </Unit>
     <Unit name="A/rad">
       <BaseUnit A="1" rad="-1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="H">
       <BaseUnit kg="1" m="2" s="-2" A="-2"/>
@@ -34,6 +41,9 @@
     </Unit>
     <Unit name="K/W">
       <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
+    <Unit name="K/s">
+      <BaseUnit s="-1" K="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -61,6 +71,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
@@ -95,6 +108,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
     </Unit>
@@ -121,8 +137,14 @@
     <Unit name="m3/s">
       <BaseUnit m="3" s="-1"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -976,6 +998,117 @@
     <ScalarVariable name="solver.rtol" valueReference="254" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="shaft.w" valueReference="255" description="speed of shaft (a state)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="256" description="position of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v" valueReference="257" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.i_d" valueReference="258" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.i_q" valueReference="259" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_d" valueReference="260" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_q" valueReference="261" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+      <Real unit="A.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.z_w" valueReference="262" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.state.p_f" valueReference="263" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.state.opening" valueReference="264" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_B.state.opening" valueReference="265" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_A.state.opening" valueReference="266" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pocv_B.state.opening" valueReference="267" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="268" description="rate of change of A.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(B.p)" valueReference="269" description="rate of change of B.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(PA.p)" valueReference="270" description="rate of change of PA.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(PB.p)" valueReference="271" description="rate of change of PB.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ACC.p)" valueReference="272" description="rate of change of ACC.p" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(shaft.w)" valueReference="273" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="256"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.x)" valueReference="274" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="257"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rod.v)" valueReference="275" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="258"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="276" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="259"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="277" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="260"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="278" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="261"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="279" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="262"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="280" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="263"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="281" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="264"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="282" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="265"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="283" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="266"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="284" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="267"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="285" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="268"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(thermal.T)" valueReference="286" description="rate of change of thermal.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="253"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="287" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+      <Real unit="W" derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="288" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+      <Real unit="W" derivative="74"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="289" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+      <Real unit="W" derivative="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="290" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="291" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="77"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1086,6 +1219,32 @@
       <Unknown index="253"/>
       <Unknown index="254"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
       <Unknown index="10"/>
@@ -1193,6 +1352,43 @@
       <Unknown index="220"/>
       <Unknown index="253"/>
       <Unknown index="254"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
