@@ -546,20 +546,25 @@ impl Network {
                 })
                 .collect()
         };
-        // Components that settle a node's pressure from the others' (a cylinder at rest).
-        for c in &self.components {
-            let ty = TYPES[c.ty];
-            let ports = gather(c, &p0);
-            let ctx = Ctx {
+        // A component before its states exist, seeing its ports' initial values.
+        // A component before its states exist, seeing its ports' initial values.
+        fn at_rest<'a>(c: &'a Component, ports: &'a [PortIn], fluid: &'a FluidState) -> Ctx<'a> {
+            Ctx {
                 p: &c.params,
                 options: &c.options,
                 u: &c.inputs,
                 s: &[],
-                ports: &ports,
-                fluid: &fluid,
+                ports,
+                fluid,
                 terms: &c.terms,
                 active: &c.active,
-            };
+            }
+        }
+        // Components that settle a node's pressure from the others' (a cylinder at rest).
+        for c in &self.components {
+            let ty = TYPES[c.ty];
+            let ports = gather(c, &p0);
+            let ctx = at_rest(c, &ports, &fluid);
             if let Some((port, p)) = (ty.settle)(&ctx) {
                 if let Link::Node(n) = c.links[port] {
                     if self.nodes[n].holder == Holder::State {
@@ -581,16 +586,7 @@ impl Network {
         for (i, c) in self.components.iter().enumerate() {
             let ty = TYPES[c.ty];
             let ports = gather(c, &p0);
-            let ctx = Ctx {
-                p: &c.params,
-                options: &c.options,
-                u: &c.inputs,
-                s: &[],
-                ports: &ports,
-                fluid: &fluid,
-                terms: &c.terms,
-                active: &c.active,
-            };
+            let ctx = at_rest(c, &ports, &fluid);
             (ty.check_start)(&ctx).map_err(|m| format!("{}: {m}", c.name))?;
             let k = layout.component_state[i];
             (ty.initial)(&ctx, &mut y[k..k + ty.states.len()]);

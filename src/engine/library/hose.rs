@@ -7,18 +7,9 @@ use crate::physics::lines::Hose;
 
 fn eval(c: &Ctx, o: &mut Out) {
     let h = Hose { length: c.p[0], diameter: c.p[1], wall_bulk_modulus: None };
-    let (p_a, p_b) = (c.ports[0].p, c.ports[1].p);
-    let q = h.flow(p_a - p_b, c.fluid.density, c.fluid.kinematic_viscosity);
+    let q = h.flow(c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
-    let at = Point {
-        dp: p_a - p_b,
-        p_a,
-        p_b,
-        mu: c.fluid.viscosity,
-        temperature: c.fluid.temperature,
-        ..Point::default()
-    };
-    let wall = sum_terms(c, o.term_y, &at)[Site::HoseWall as usize];
+    let wall = sum_terms(c, o.term_y, &across_ports(c))[Site::HoseWall as usize];
     for port in &mut o.ports[..2] {
         port.volume = 0.5 * h.volume();
         port.compliance = 0.5 * h.volume() * wall;

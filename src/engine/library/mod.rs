@@ -386,6 +386,19 @@ pub fn through(o: &mut Out, q: f64) {
     o.ports[1].flow = q;
 }
 
+/// What the effects of a two-port hydraulic component see: dp = p_a - p_b, nothing moving.
+pub fn across_ports(c: &Ctx) -> Point {
+    let (p_a, p_b) = (c.ports[0].p, c.ports[1].p);
+    Point {
+        dp: p_a - p_b,
+        p_a,
+        p_b,
+        mu: c.fluid.viscosity,
+        temperature: c.fluid.temperature,
+        ..Point::default()
+    }
+}
+
 /// The component's effects that are on, at point `at`, summed per site (index `Site as usize`);
 /// each one's output and viscosity share go into `term_y` (those of the effects that are off stay
 /// 0: the evaluation zeroes them).

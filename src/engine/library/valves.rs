@@ -1,27 +1,18 @@
 //! Boundaries, volumes and valves: one- and two-port hydraulic elements without states.
 
 use super::*;
+use crate::physics::orifice::{hydraulic_diameter, Orifice};
+use crate::physics::valves::{CheckValve, ReliefValve};
 
 /// A valve's seat: leaks across it (the effects at `Site::ValveLeak`), a to b, added to its flow.
 pub(super) fn seat_leak(c: &Ctx, o: &mut Out) -> f64 {
     if c.active.is_empty() {
         return 0.0;
     }
-    let (p_a, p_b) = (c.ports[0].p, c.ports[1].p);
-    let at = Point {
-        dp: p_a - p_b,
-        p_a,
-        p_b,
-        mu: c.fluid.viscosity,
-        temperature: c.fluid.temperature,
-        ..Point::default()
-    };
-    sum_terms(c, o.term_y, &at)[Site::ValveLeak as usize]
+    sum_terms(c, o.term_y, &across_ports(c))[Site::ValveLeak as usize]
 }
 
 pub(super) const SEAT: &[Site] = &[Site::ValveLeak];
-use crate::physics::orifice::{hydraulic_diameter, Orifice};
-use crate::physics::valves::{CheckValve, ReliefValve};
 
 /// Makes its node a pressure boundary; handled by the network, it computes nothing itself.
 pub static TANK: ComponentType = ComponentType {
