@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{32913917-47f0-a0d6-2517-7a3399cfb32e}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{bc99908d-9da2-08de-b228-5a32d47ade66}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -180,6 +180,9 @@
         <PlantParameter name="relief_A.gain"/>
         <PlantParameter name="relief_B.p_set"/>
         <PlantParameter name="relief_B.gain"/>
+        <PlantParameter name="fluid.beta_oil"/>
+        <PlantParameter name="fluid.density"/>
+        <PlantParameter name="fluid.temperature"/>
       </Annotations>
     </Tool>
   </VendorAnnotations>

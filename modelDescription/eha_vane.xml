@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{98d08808-9dc3-4ccb-9854-78c3da38297a}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{effe093d-279e-5707-272d-4ad0e5976d51}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -159,6 +159,9 @@
         <PlantParameter name="relief_A.gain"/>
         <PlantParameter name="relief_B.p_set"/>
         <PlantParameter name="relief_B.gain"/>
+        <PlantParameter name="fluid.beta_oil"/>
+        <PlantParameter name="fluid.density"/>
+        <PlantParameter name="fluid.temperature"/>
       </Annotations>
     </Tool>
   </VendorAnnotations>

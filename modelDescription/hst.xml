@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{07da2998-f8cf-89de-1647-dc5d8f119a0a}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{5daec30e-bcbe-c3c9-e323-4295d2e78039}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -140,6 +140,9 @@
         <PlantParameter name="cross_relief.p_set"/>
         <PlantParameter name="cross_relief.gain"/>
         <PlantParameter name="tank.p"/>
+        <PlantParameter name="fluid.beta_oil"/>
+        <PlantParameter name="fluid.density"/>
+        <PlantParameter name="fluid.temperature"/>
       </Annotations>
     </Tool>
   </VendorAnnotations>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{083a8b21-0e32-929d-fc1a-5d35735dc40c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{87c4b340-4310-c8f8-fe5b-7fb1a795b4bb}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -201,6 +201,9 @@
         <PlantParameter name="accumulator.p_pre"/>
         <PlantParameter name="accumulator.n"/>
         <PlantParameter name="accumulator.margin"/>
+        <PlantParameter name="fluid.beta_oil"/>
+        <PlantParameter name="fluid.density"/>
+        <PlantParameter name="fluid.temperature"/>
       </Annotations>
     </Tool>
   </VendorAnnotations>

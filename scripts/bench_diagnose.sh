@@ -7,7 +7,8 @@
 # The target (issue 15) is a diagnose median <= 2 s; the load average is printed beside it, since
 # the machine's 2 cores are often shared.
 #
-# Usage: scripts/bench_diagnose.sh [RUNS]     (default 5; env EHA, FMU, DATA override the paths)
+# Usage: scripts/bench_diagnose.sh [RUNS]     (default 5; env EHA, FMU, DATA override the paths,
+#        TARGET_S the target; scripts/bench_diagnose_ddh.sh runs it on a ddh measurement)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -15,7 +16,7 @@ RUNS=${1:-5}
 EHA=${EHA:-target/release/eha}
 FMU=${FMU:-fmu/eha_crane.fmu}
 DATA=${DATA:-tests/data/measured/demo_hidden_effect.csv.gz}
-TARGET_S=2
+TARGET_S=${TARGET_S:-2}
 
 for f in "$EHA" "$FMU" "$DATA"; do
     [[ -e $f ]] || { echo "bench_diagnose: $f is missing (run \`cargo build --release\` first)" >&2; exit 1; }

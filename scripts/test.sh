@@ -14,3 +14,5 @@ cargo bench --bench speed
 .venv/bin/python -m pytest tests/python -q
 # The diagnosis benchmark prints its figures (median wall time against the 10 s target).
 bash scripts/bench_diagnose.sh 3
+# The same with the full candidate set of a preset: a 10 s, 1 kHz ddh measurement (target 10 s).
+bash scripts/bench_diagnose_ddh.sh 3

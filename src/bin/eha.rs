@@ -139,7 +139,9 @@ enum Command {
         #[arg(long, value_name = "OUT.fmu")]
         write_fmu: Option<PathBuf>,
     },
-    /// Generate a synthetic measurement: a truth, an excitation of its own, white sensor noise.
+    /// Generate a synthetic measurement of any FMU: a truth, the user's cycle (--input) or an
+    /// excitation of its own, white sensor noise (--sigma CH=VALUE; default by unit, see
+    /// docs/diagnosis.md).
     Synth {
         #[command(flatten)]
         common: Common,
@@ -148,8 +150,20 @@ enum Command {
         truth: Vec<String>,
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        #[arg(long, default_value_t = 20.0)]
-        duration: f64,
+        /// Length of the own excitation, s (default 20; not with --input).
+        #[arg(long)]
+        duration: Option<f64>,
+        /// Replay this cycle: `time` and the FMU's inputs by name (an input without a column is
+        /// held at its start value); its time grid is the measurement's.
+        #[arg(long, value_name = "FILE")]
+        input: Option<PathBuf>,
+        /// An output to measure (repeatable; default: the rig's usual channels, see
+        /// docs/diagnosis.md).
+        #[arg(long = "measure", value_name = "OUTPUT")]
+        measure: Vec<String>,
+        /// The range an input of the own excitation moves in, INPUT=LO:HI, SI (repeatable).
+        #[arg(long = "range", value_name = "INPUT=LO:HI")]
+        range: Vec<String>,
         #[arg(long)]
         out: PathBuf,
     },
@@ -495,6 +509,11 @@ fn print_diagnosis(d: &Diagnosis) {
     }
     match d.verdict_belongs_to {
         "none" => eprintln!("verdict: none"),
+        w if d.verdict_group.len() > 1 => eprintln!(
+            "verdict: {} (a finding of the {w}; the measured channels cannot tell these apart, \
+             {} stands for them in the fit)",
+            d.verdict, d.verdict_fitted
+        ),
         w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
     }
 }
@@ -683,74 +702,171 @@ fn run_improve(
     Ok(())
 }
 
-fn run_synth(common: &Common, truth: &[String], seed: u64, duration: f64, out: &Path) -> Result<(), String> {
+/// What `eha synth` is asked for, beside the common options.
+struct SynthArgs<'a> {
+    truth: &'a [String],
+    seed: u64,
+    duration: Option<f64>,
+    input: Option<&'a Path>,
+    measure: &'a [String],
+    range: &'a [String],
+    out: &'a Path,
+}
+
+/// `--range INPUT=LO:HI` items.
+fn parse_ranges(items: &[String]) -> Result<synth::Ranges, String> {
+    option_pairs(items, "--range")?
+        .into_iter()
+        .map(|(n, v)| {
+            let bad = || format!("--range {n}={v}: expected LO:HI, two numbers");
+            let (a, b) = v.split_once(':').ok_or_else(bad)?;
+            let lo: f64 = a.trim().parse().map_err(|_| bad())?;
+            let hi: f64 = b.trim().parse().map_err(|_| bad())?;
+            Ok((n, (lo, hi)))
+        })
+        .collect()
+}
+
+fn run_synth(common: &Common, a: &SynthArgs) -> Result<(), String> {
     no_sensors(common, "synth")?;
-    if !common.column.is_empty() || !common.unit.is_empty() {
-        return Err("synth: --column and --unit apply to data that is read; synth writes SI".into());
-    }
     let fmu = Fmu::load(&common.fmu)?;
     // The model as it stands (--set), then the truth on top of it.
     let base = parse_settings(&fmu.info, &common.set, "--set")?;
-    let truth_settings = set_all(&base, &parse_settings(&fmu.info, truth, "--truth")?);
-    let dt = common.step.unwrap_or(1e-3);
-    if !(duration > 0.0 && duration.is_finite() && dt > 0.0 && dt < duration) {
-        return Err(format!(
-            "--duration {duration} and --step {dt} must be positive, the step below the duration"
-        ));
-    }
-    let (time, speed, load) = synth::excitation(seed, duration, dt);
-    let series = InputSeries {
-        times: time.clone(),
-        names: vec!["motor_speed".into(), "load_force".into()],
-        values: speed.iter().zip(&load).map(|(w, f)| vec![*w, *f]).collect(),
+    let truth_settings = set_all(&base, &parse_settings(&fmu.info, a.truth, "--truth")?);
+    let (series, held, source) = match a.input {
+        Some(file) => {
+            if a.duration.is_some() || common.step.is_some() || !a.range.is_empty() {
+                return Err("synth --input: the file's times are the grid; --duration, --step and --range apply to the own excitation".into());
+            }
+            let table = Table::read(file).map_err(|e| e.to_string())?;
+            let opts = BindOptions {
+                columns: option_pairs(&common.column, "--column")?,
+                units: option_pairs(&common.unit, "--unit")?,
+                ..BindOptions::default()
+            };
+            let table = remap(file, &table, &fmu.info, &opts).map_err(|e| e.to_string())?;
+            let (s, held) = synth::replay(file, &table, &fmu.info)?;
+            (s, held, format!("the cycle of {}", file.display()))
+        }
+        None => {
+            if !common.column.is_empty() || !common.unit.is_empty() {
+                return Err("synth: --column and --unit apply to an --input file; synth writes SI".into());
+            }
+            let duration = a.duration.unwrap_or(20.0);
+            let dt = common.step.unwrap_or(1e-3);
+            if !(duration > 0.0 && duration.is_finite() && dt > 0.0 && dt < duration) {
+                return Err(format!(
+                    "--duration {duration} and --step {dt} must be positive, the step below the duration"
+                ));
+            }
+            let s = synth::own_excitation(&fmu.info, a.seed, duration, dt, &parse_ranges(a.range)?)?;
+            (s, Vec::new(), format!("excitation seed {}", a.seed))
+        }
     };
-    let rows = synth::measure(&fmu, &truth_settings, &series, synth::SENSOR_NOISE, seed)?;
+    // The channels and their noise: --measure (else the defaults), --sigma (else by unit).
+    let names: Vec<String> =
+        if a.measure.is_empty() { synth::default_channels(&fmu.info) } else { a.measure.to_vec() };
+    if names.is_empty() {
+        return Err("the FMU has no output a rig would measure by default: name them with --measure".into());
+    }
+    let mut sigma: Vec<(String, f64)> = Vec::new();
+    for (n, v) in option_pairs(&common.sigma, "--sigma")? {
+        let x: f64 = v
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite() && *x >= 0.0)
+            .ok_or_else(|| format!("--sigma {n}={v}: not a number >= 0"))?;
+        if !names.contains(&n) {
+            return Err(format!("--sigma {n}: not a measured channel (measured: {})", names.join(", ")));
+        }
+        sigma.push((n, x));
+    }
+    let mut channels = Vec::new();
+    for n in &names {
+        let unit = fmu.info.var(n).map(|v| v.unit.clone()).unwrap_or_default();
+        let s = match sigma.iter().rev().find(|(m, _)| m == n) {
+            Some((_, s)) => *s,
+            None => synth::unit_noise(&unit).ok_or_else(|| {
+                format!("{n} ({unit}): no default noise for that unit; give it with --sigma {n}=VALUE")
+            })?,
+        };
+        channels.push((n.clone(), s));
+    }
+    let m = synth::measure(&fmu, &truth_settings, &series, &channels, a.measure.is_empty(), a.seed)?;
     let described: Vec<String> = truth_settings.iter().map(|(n, v)| format!("{n}={v}")).collect();
     let mut text = format!(
-        "# synthetic measurement of {}: truth {}; excitation seed {seed}\n",
+        "# synthetic measurement of {}: truth {}; {source}\n",
         common.fmu.display(),
         if described.is_empty() { "the FMU's defaults".to_string() } else { described.join(", ") }
     );
     text += &format!(
         "# sensor noise (1 sigma): {}\n",
-        synth::SENSOR_NOISE.iter().map(|(n, s)| format!("{n} {s}")).collect::<Vec<_>>().join(", ")
+        m.channels.iter().map(|(n, s)| format!("{n} {s}")).collect::<Vec<_>>().join(", ")
     );
-    text += "time,motor_speed,load_force";
-    for (n, _) in synth::SENSOR_NOISE {
+    if !held.is_empty() {
+        text += &format!("# held at their start values: {}\n", held.join(", "));
+    }
+    text += "time";
+    for n in series.names.iter().chain(m.channels.iter().map(|(n, _)| n)) {
         text += ",";
         text += n;
     }
     text.push('\n');
-    for r in &rows {
+    for r in &m.rows {
         text += &r.iter().map(|v| format!("{v:.9e}")).collect::<Vec<_>>().join(",");
         text.push('\n');
     }
     let mut pending = Pending::new();
-    pending.stage(out, &encode_for(out, &text)?)?;
+    pending.stage(a.out, &encode_for(a.out, &text)?)?;
     if let Some(r) = &common.report {
         let mut rep = Report {
-            title: format!("eha synth: {}", out.display()),
+            title: format!("eha synth: {}", a.out.display()),
             intro: esc(&text.lines().next().unwrap_or("")[2..]),
             ..Default::default()
         };
-        let series: Vec<(String, String, Vec<f64>)> = synth::SENSOR_NOISE
+        let first = 1 + series.names.len();
+        let plotted: Vec<(String, String, Vec<f64>)> = m
+            .channels
             .iter()
             .enumerate()
+            .take(8)
             .map(|(j, (name, _))| {
                 let unit = fmu.info.var(name).map(|v| v.unit.clone()).unwrap_or_default();
-                (name.to_string(), unit, rows.iter().map(|r| r[3 + j]).collect())
+                (name.clone(), unit, m.rows.iter().map(|r| r[first + j]).collect())
             })
             .collect();
-        rep.add_series("Synthetic measurement", "measurement", eha::tools::report::MEASURED, &time, &series)?;
+        rep.add_series(
+            "Synthetic measurement",
+            "measurement",
+            eha::tools::report::MEASURED,
+            &series.times,
+            &plotted,
+        )?;
         pending.stage(r, rep.html().as_bytes())?;
     }
     pending.commit()?;
     emit(
         common.json,
-        &json!({"out": out, "rows": rows.len(), "truth": settings_json(&fmu.info, &truth_settings), "seed": seed}),
+        &json!({
+            "out": a.out,
+            "rows": m.rows.len(),
+            "truth": settings_json(&fmu.info, &truth_settings),
+            "seed": a.seed,
+            "inputs": series.names,
+            "held": held,
+            "channels": m.channels.iter().map(|(n, s)| json!({"name": n, "sigma": s})).collect::<Vec<_>>(),
+        }),
     );
     if !common.json {
-        eprintln!("wrote {} samples to {}", rows.len(), out.display());
+        if !held.is_empty() {
+            eprintln!("inputs without a column, held at their start values: {}", held.join(", "));
+        }
+        eprintln!(
+            "wrote {} samples of {} to {}",
+            m.rows.len(),
+            m.channels.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(", "),
+            a.out.display()
+        );
     }
     Ok(())
 }
@@ -796,9 +912,18 @@ fn main() -> ExitCode {
         Command::Improve { common, data, max_rounds, write_fmu } => {
             run_improve(common, data, *max_rounds, write_fmu.as_deref())
         }
-        Command::Synth { common, truth, seed, duration, out } => {
-            run_synth(common, truth, *seed, *duration, out)
-        }
+        Command::Synth { common, truth, seed, duration, input, measure, range, out } => run_synth(
+            common,
+            &SynthArgs {
+                truth,
+                seed: *seed,
+                duration: *duration,
+                input: input.as_deref(),
+                measure,
+                range,
+                out,
+            },
+        ),
         Command::Build { config, out } => run_build(config, out),
     };
     match result {

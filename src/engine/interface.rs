@@ -335,7 +335,8 @@ pub fn describe(net: &Network, q: Quantity) -> Info {
 }
 
 /// The effects and plant parameters of a generated interface: every configured term and fluid
-/// effect is an effect; every physical parameter of a component (not a numerical one) may be wrong.
+/// effect is an effect; every physical parameter of a component or of the oil (not a numerical
+/// one) may be wrong.
 fn generated_annotations(net: &Network) -> (Vec<EffectNames>, Vec<String>) {
     let mut effects = Vec::new();
     for c in &net.components {
@@ -366,6 +367,7 @@ fn generated_annotations(net: &Network) -> (Vec<EffectNames>, Vec<String>) {
             plant.push(format!("{}.{}", c.name, p.spec.name));
         }
     }
+    plant.extend(FLUID.iter().filter(|p| p.fit == Fit::Shape).map(|p| format!("fluid.{}", p.name)));
     (effects, plant)
 }
 

@@ -1,7 +1,10 @@
-//! Why does the model disagree with the measurement? The candidates are every effect that is off
-//! and every plant parameter. Each is fitted to the residual, first through the linear sensitivity
-//! of the outputs (one FMU run with the candidate slightly on), then, for the leading ones, by a
-//! bounded Levenberg-Marquardt refit. Significance is judged against the noise floor of the data.
+//! Why does the model disagree with the measurement? The candidates are every effect that is off,
+//! every fitted parameter of every effect that is on, every plant parameter (the components' and
+//! the oil's) and the instruments' parameters. Each is fitted to the residual, first through the
+//! linear sensitivity of the outputs (one FMU run with the candidate slightly on or changed), then,
+//! for the leading ones, by real runs and a bounded Levenberg-Marquardt refit. Significance is
+//! judged against the noise floor of the data. Candidates the measured channels cannot tell apart
+//! are a confounded group, and a verdict among them names the group.
 
 use serde::Serialize;
 
@@ -33,7 +36,13 @@ pub struct Diagnosis {
     pub noise: std::collections::BTreeMap<String, f64>,
     pub noise_basis: std::collections::BTreeMap<String, String>,
     pub candidates: Vec<Candidate>,
+    /// The verdict: a candidate's name, `none`, or a confounded group's members joined by " | ".
     pub verdict: String,
+    /// The verdict's members, best first: one candidate, or a group the data cannot tell apart
+    /// (empty for `none`).
+    pub verdict_group: Vec<String>,
+    /// The member whose fit stands for the verdict (its estimates are in `start_values`).
+    pub verdict_fitted: String,
     /// Whose finding the verdict is: "plant", "instrument", or "none".
     pub verdict_belongs_to: &'static str,
     pub start_values: serde_json::Map<String, serde_json::Value>,
@@ -63,6 +72,12 @@ struct Cand {
     /// Index of the parameter the linear sensitivity is taken along, and the probe step.
     probe: usize,
     delta: f64,
+    /// Factors of the current value a parameter's check scans (the magnitudes of an effect that is
+    /// on: as far from linear as an effect's, so scanned like one); empty for none.
+    scan: &'static [f64],
+    /// An effect whose magnitude is 0 in the FMU (started from its scale instead): its scan is
+    /// around its linear estimate, the library having no value of its own to scan around.
+    zero_start: bool,
 }
 
 pub struct Options {
@@ -72,6 +87,9 @@ pub struct Options {
     pub max_iter: usize,
     /// How many plant parameters, best first by their linear estimate, have it checked by a run.
     pub check_parameters: usize,
+    /// How many effects, best first by their linear estimate, have it checked by runs (and their
+    /// magnitudes scanned).
+    pub check_effects: usize,
 }
 
 impl Options {
@@ -84,7 +102,7 @@ impl Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { refit: 5, max_iter: 15, check_parameters: 8 }
+        Options { refit: 5, max_iter: 15, check_parameters: 8, check_effects: 12 }
     }
 }
 
@@ -93,8 +111,47 @@ pub fn belongs_to(kind: &str) -> &'static str {
     match kind {
         "sensor" => "instrument",
         "none" => "none",
+        "group" => "plant or instrument",
         _ => "plant",
     }
+}
+
+/// The squared correlation of two sensitivities (None when one is missing or zero).
+fn rho2(a: &Option<Vec<f64>>, b: &Option<Vec<f64>>) -> Option<f64> {
+    let (a, b) = (a.as_ref()?, b.as_ref()?);
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    let bb: f64 = b.iter().map(|x| x * x).sum();
+    let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    (aa > 0.0 && bb > 0.0).then(|| ab * ab / (aa * bb))
+}
+
+/// The confounded group of the best candidate `best`: itself and every candidate it cannot be
+/// told apart from (`confounded_with`, or a linear sensitivity along nearly the same direction,
+/// rho^2 > 0.9, refitted) that, fitted alone, leaves about as little: its cost within what 25
+/// noise variances over the `n` residuals make (the same margin as the confound test), or within
+/// 5 % of what `best` explains of the baseline cost `c0`. Best first.
+fn group_of(
+    candidates: &[Candidate],
+    sens: &[Option<Vec<f64>>],
+    best: usize,
+    n: usize,
+    c0: f64,
+) -> Vec<String> {
+    let b = &candidates[best];
+    let margin = (25.0 / n as f64).max(0.05 * (c0 - b.cost));
+    let mut members: Vec<&Candidate> = candidates
+        .iter()
+        .enumerate()
+        .filter(|(j, c)| {
+            *j != best
+                && c.cost <= b.cost + margin
+                && (b.confounded_with.contains(&c.name)
+                    || (c.refitted && rho2(&sens[best], &sens[*j]).is_some_and(|r| r > 0.9)))
+        })
+        .map(|(_, c)| c)
+        .collect();
+    members.sort_by(|x, y| x.cost.total_cmp(&y.cost));
+    std::iter::once(b.name.clone()).chain(members.into_iter().map(|c| c.name.clone())).collect()
 }
 
 /// A cost at the noise floor: nothing can be told beyond it.
@@ -152,6 +209,8 @@ fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
             start,
             probe: 0,
             delta: 0.0,
+            scan: &[],
+            zero_start: false,
         });
     }
     Ok(cands)
@@ -167,15 +226,38 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
         let on = set(base, &e.switch, 1.0);
         let free: Vec<Free> = e.fit.iter().map(|n| problem.free(n)).collect::<Result<_, _>>()?;
-        let start: Vec<f64> = e.fit.iter().map(|n| value_of(info, &on, n).unwrap_or(0.0)).collect();
+        let mut start: Vec<f64> = e.fit.iter().map(|n| value_of(info, &on, n).unwrap_or(0.0)).collect();
         let probe = e.fit.iter().position(|n| *n == e.magnitude).unwrap_or(0);
+        // A magnitude of 0 (the library's default while off) starts from its scale.
+        let zero_start = start[probe] == 0.0;
+        if zero_start {
+            start[probe] = free[probe].scale;
+        }
         // The probe is a fraction of the library's magnitude: small enough to be linear.
         let delta = 0.1 * start[probe].abs().max(free[probe].scale * 1e-3);
-        cands.push(Cand { name: e.name.clone(), kind: "effect", on, free, start, probe, delta });
+        cands.push(Cand {
+            name: e.name.clone(),
+            kind: "effect",
+            on,
+            free,
+            start,
+            probe,
+            delta,
+            scan: &[],
+            zero_start,
+        });
     }
-    for p in &info.plant_parameters {
+    // The fitted parameters of the effects that are on may be wrong like any plant parameter.
+    let on_params: Vec<&String> = info
+        .effects
+        .iter()
+        .filter(|e| value_of(info, base, &e.switch).unwrap_or(0.0) != 0.0)
+        .flat_map(|e| e.fit.iter())
+        .collect();
+    let on_count = on_params.len();
+    for (k, p) in on_params.into_iter().chain(&info.plant_parameters).enumerate() {
         let current = value_of(info, base, p).unwrap_or(0.0);
-        if current == 0.0 {
+        if current == 0.0 || cands.iter().any(|c| c.name == *p) {
             continue;
         }
         let free = vec![problem.free(p)?];
@@ -186,7 +268,12 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             free,
             start: vec![current],
             probe: 0,
-            delta: 0.01 * current.abs(),
+            // The magnitudes of the effects that are on are linear in their effect, and often
+            // small beside the plant's own flows and forces: a 1 % probe would drown in the
+            // integration error, 10 % does not.
+            delta: if k < on_count { 0.1 } else { 0.01 } * current.abs(),
+            scan: if k < on_count { &[0.3, 3.0] } else { &[] },
+            zero_start: false,
         });
     }
     let plant_count = cands.len();
@@ -272,13 +359,20 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     // valves open, which moves the rod for good), so the linear estimate is checked by real runs,
     // together with a coarse scan of magnitudes around the library's value. Of the plant
     // parameters, the best by their linear estimate are checked.
-    let mut by_linear: Vec<usize> = (0..plant_count).filter(|&i| cands[i].kind == "parameter").collect();
-    by_linear.sort_by(|&a, &b| linear[a].1.total_cmp(&linear[b].1));
-    let checked: Vec<usize> = (0..plant_count)
-        .filter(|i| {
-            cands[*i].kind == "effect" || by_linear.iter().take(opts.check_parameters).any(|j| j == i)
-        })
-        .collect();
+    // Of the effects too, only the best by their linear estimate are checked: a plant carries
+    // dozens, and a run each (and a scan) for all would cost more than the rest of the diagnosis.
+    let leading = |kind: &str, take: usize| -> Vec<usize> {
+        let mut by_linear: Vec<usize> = (0..plant_count).filter(|&i| cands[i].kind == kind).collect();
+        by_linear.sort_by(|&a, &b| linear[a].1.total_cmp(&linear[b].1));
+        by_linear.truncate(take);
+        by_linear
+    };
+    let mut checked = leading("effect", opts.check_effects);
+    checked.extend(leading("parameter", opts.check_parameters));
+    // The magnitudes of the effects that are on are few, and as far from linear as an effect's.
+    checked.extend((0..plant_count).filter(|&i| !cands[i].scan.is_empty()));
+    checked.sort_unstable();
+    checked.dedup();
     let mut best_point: Vec<(f64, f64)> =
         cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
     let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
@@ -326,9 +420,12 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                 (1, _) => vec![linear[i].0],
                 (_, "effect") => {
                     let d = c.start[c.probe];
-                    [0.2 * d, d, 5.0 * d].into_iter().filter(|v| *v > f.lo && *v < f.hi).collect()
+                    let e = linear[i].0;
+                    let around =
+                        if c.zero_start && e > 0.0 { [0.3 * e, 3.0 * e, d] } else { [0.2 * d, d, 5.0 * d] };
+                    around.into_iter().filter(|v| *v > f.lo && *v < f.hi).collect()
                 }
-                _ => Vec::new(),
+                _ => c.scan.iter().map(|k| k * c.start[c.probe]).filter(|v| *v > f.lo && *v < f.hi).collect(),
             };
             for v in points {
                 if !v.is_finite() || (c.kind == "effect" && v <= 0.0) {
@@ -359,10 +456,15 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             }
         }
     }
-    // Unchecked parameters keep their linear prediction.
+    // Unchecked parameters keep their linear prediction; a checked one whose runs all failed
+    // (the FMU refused its estimate) explains nothing: its linear prediction is not to be trusted.
     for i in 0..plant_count {
-        if !best_point[i].1.is_finite() && !checked.contains(&i) {
-            best_point[i] = linear[i];
+        if !best_point[i].1.is_finite() {
+            if checked.contains(&i) {
+                linear[i] = (cands[i].start[cands[i].probe], c0);
+            } else {
+                best_point[i] = linear[i];
+            }
         }
     }
 
@@ -413,6 +515,36 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                 results[i] = Some(f);
             }
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
+        }
+    }
+    // Look-alikes of the leading plant candidate: those whose linear sensitivity points nearly
+    // the same way (rho^2 > 0.9) may do as well once refitted, even when their linear or checked
+    // estimate was poor (a leak far from linear in its coefficient through the valves it opens).
+    // Up to three are refitted, so that the verdict can name their group instead of the first
+    // member that reached the noise floor.
+    let lead = (0..plant_count).filter(|&i| results[i].is_some()).min_by(|&a, &b| {
+        let cost = |i: usize| results[i].as_ref().map_or(f64::INFINITY, |f| f.cost);
+        cost(a).total_cmp(&cost(b))
+    });
+    if let Some(l) = lead {
+        let mut alike: Vec<(usize, f64)> = (0..plant_count)
+            .filter(|&j| j != l && results[j].is_none() && best_point[j].1 < c0)
+            .filter_map(|j| rho2(&sens[l], &sens[j]).filter(|r| *r > 0.9).map(|r| (j, r)))
+            .collect();
+        alike.sort_by(|a, b| b.1.total_cmp(&a.1));
+        for &(j, _) in alike.iter().take(3) {
+            let c = &cands[j];
+            progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
+            let mut start = c.start.clone();
+            start[c.probe] = best_point[j].0;
+            let raw = best_raw[j].take();
+            match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw) {
+                Ok(f) => {
+                    runs += f.runs;
+                    results[j] = Some(f);
+                }
+                Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
+            }
         }
     }
     for (i, free, start) in extended {
@@ -500,19 +632,29 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let mut idx: Vec<usize> = (0..candidates.len()).collect();
     idx.sort_by(|&a, &b| candidates[a].cost.total_cmp(&candidates[b].cost));
     let best = idx.iter().copied().find(|&i| candidates[i].significant);
-    let (verdict, kind, verdict_settings, verdict_instruments, verdict_prediction) = match best {
+    let (verdict, verdict_group, kind, verdict_settings, verdict_instruments, verdict_prediction) = match best
+    {
         Some(i) => {
             let f = results[i].as_ref().expect("a significant candidate was fitted");
+            let group = group_of(&candidates, &sens, i, n, c0);
+            let kinds: Vec<&str> = group
+                .iter()
+                .filter_map(|m| candidates.iter().find(|c| &c.name == m).map(|c| belongs_to(c.kind)))
+                .collect();
+            // A group of the plant and the instrument belongs to neither alone.
+            let kind = if kinds.iter().all(|k| *k == kinds[0]) { cands[i].kind } else { "group" };
             (
-                cands[i].name.clone(),
-                cands[i].kind,
+                group.join(" | "),
+                group,
+                kind,
                 f.settings.clone(),
                 f.instruments.clone(),
                 Some(f.prediction.clone()),
             )
         }
-        None => ("none".to_string(), "none", base.clone(), problem.instruments.clone(), None),
+        None => ("none".to_string(), Vec::new(), "none", base.clone(), problem.instruments.clone(), None),
     };
+    let verdict_fitted = best.map_or_else(|| "none".to_string(), |i| cands[i].name.clone());
     progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();
     let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
@@ -522,6 +664,8 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         noise_basis: problem.noise_basis(),
         candidates: sorted,
         verdict,
+        verdict_group,
+        verdict_fitted,
         verdict_belongs_to: belongs_to(kind),
         start_values: settings_json(info, &verdict_settings),
         sensors: problem.sensors_json(&verdict_instruments),

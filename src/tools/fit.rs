@@ -288,7 +288,19 @@ pub fn fit_named(
         Some(sn) => p.sensor_value(instruments, sn),
         None => value_of(info, s, &f.name).unwrap_or(0.0),
     };
-    let start: Vec<f64> = frees.iter().map(|f| start_of(f, &s)).collect();
+    // An enabled effect's magnitude at 0 (the library's default while off) starts from its
+    // scale: at 0 a friction or a leak has no sensitivity to tell the first step.
+    let magnitudes: Vec<&String> = enable
+        .iter()
+        .filter_map(|e| info.effects.iter().find(|x| &x.name == e).map(|x| &x.magnitude))
+        .collect();
+    let start: Vec<f64> = frees
+        .iter()
+        .map(|f| match start_of(f, &s) {
+            v if v == 0.0 && magnitudes.contains(&&f.name) => f.scale,
+            v => v,
+        })
+        .collect();
     let before_raw = p.predict_raw_many(std::slice::from_ref(settings)).remove(0)?;
     let before_prediction = p.recorded_by(&before_raw, instruments);
     prog(&format!("fit: {} parameters", frees.len()));

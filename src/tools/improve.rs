@@ -133,10 +133,13 @@ pub fn improve(
             diagnoses.push(d);
             break;
         }
-        match d.candidates.iter().find(|c| c.name == verdict).map(|c| c.kind).unwrap_or("effect") {
-            "effect" => effects.push(verdict.clone()),
-            "sensor" => sensors.push(verdict.clone()),
-            _ => parameters.push(verdict.clone()),
+        // A confounded group is fitted through its best member: in the measured channels every
+        // member does the same, so the fit stands for the group.
+        let fitted = d.verdict_fitted.clone();
+        match d.candidates.iter().find(|c| c.name == fitted).map(|c| c.kind).unwrap_or("effect") {
+            "effect" => effects.push(fitted),
+            "sensor" => sensors.push(fitted),
+            _ => parameters.push(fitted),
         }
         // Refit everything found so far together, from the diagnosis' estimates.
         let start = set_all(&settings, &d.verdict_settings);

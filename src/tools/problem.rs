@@ -390,7 +390,7 @@ impl Problem<'_> {
         let scale = if current != 0.0 {
             current.abs()
         } else {
-            v.start.map(f64::abs).filter(|s| *s > 0.0).unwrap_or(1.0)
+            v.start.map(f64::abs).filter(|s| *s > 0.0).unwrap_or_else(|| zero_scale(&v.unit))
         };
         Ok(Free {
             name: name.into(),
@@ -490,6 +490,13 @@ impl Problem<'_> {
         }
         m
     }
+}
+
+/// The scale of a parameter whose value is 0 (an effect's magnitude while it is off): a
+/// millionth of its unit's physical limit (`meta::units::LIMITS`): 100 N of friction, 1e-12
+/// m3/(s Pa) of leakage, 1 N m of torque; a probe at a tenth of it is small, and linear.
+pub fn zero_scale(unit: &str) -> f64 {
+    1e-6 * crate::meta::units::limit(unit)
 }
 
 /// (min, max) of the values.

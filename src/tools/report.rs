@@ -340,6 +340,9 @@ impl Report {
             esc(verdict),
             match candidates.iter().find(|c| c.name == verdict).map(|c| belongs_to(c.kind)) {
                 Some(w) => format!(", a finding of the {w}"),
+                None if verdict.contains(" | ") => {
+                    ": a group of candidates the measured channels cannot tell apart".to_string()
+                }
                 None => String::new(),
             },
             g(baseline_cost)
