@@ -129,16 +129,12 @@ fn rho2(a: &Option<Vec<f64>>, b: &Option<Vec<f64>>) -> Option<f64> {
 /// told apart from (`confounded_with`, or a linear sensitivity along nearly the same direction,
 /// rho^2 > 0.9, refitted) that, fitted alone, leaves about as little: its cost within what 25
 /// noise variances over the `n` residuals make (the same margin as the confound test), or within
-/// 5 % of what `best` explains of the baseline cost `c0`. Best first.
-fn group_of(
-    candidates: &[Candidate],
-    sens: &[Option<Vec<f64>>],
-    best: usize,
-    n: usize,
-    c0: f64,
-) -> Vec<String> {
+/// 10 % of the best's own cost. Best first.
+fn group_of(candidates: &[Candidate], sens: &[Option<Vec<f64>>], best: usize, n: usize) -> Vec<String> {
     let b = &candidates[best];
-    let margin = (25.0 / n as f64).max(0.05 * (c0 - b.cost));
+    // Relative to what is left, not to what was explained: with a large misfit explained, 5 % of
+    // it would take in candidates that leave many times the noise.
+    let margin = (25.0 / n as f64).max(0.1 * b.cost);
     let mut members: Vec<&Candidate> = candidates
         .iter()
         .enumerate()
@@ -636,7 +632,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     {
         Some(i) => {
             let f = results[i].as_ref().expect("a significant candidate was fitted");
-            let group = group_of(&candidates, &sens, i, n, c0);
+            let group = group_of(&candidates, &sens, i, n);
             let kinds: Vec<&str> = group
                 .iter()
                 .filter_map(|m| candidates.iter().find(|c| &c.name == m).map(|c| belongs_to(c.kind)))
