@@ -516,8 +516,9 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     // Look-alikes of the leading plant candidate: those whose linear sensitivity points nearly
     // the same way (rho^2 > 0.9) may do as well once refitted, even when their linear or checked
     // estimate was poor (a leak far from linear in its coefficient through the valves it opens).
-    // Up to three are refitted, so that the verdict can name their group instead of the first
-    // member that reached the noise floor.
+    // Up to eight are refitted, so that the verdict can name their group instead of the first
+    // member that reached the noise floor (one leak path can have several: a pump's leak and the
+    // seat leaks of the valves across the same two nodes).
     let lead = (0..plant_count).filter(|&i| results[i].is_some()).min_by(|&a, &b| {
         let cost = |i: usize| results[i].as_ref().map_or(f64::INFINITY, |f| f.cost);
         cost(a).total_cmp(&cost(b))
@@ -528,7 +529,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             .filter_map(|j| rho2(&sens[l], &sens[j]).filter(|r| *r > 0.9).map(|r| (j, r)))
             .collect();
         alike.sort_by(|a, b| b.1.total_cmp(&a.1));
-        for &(j, _) in alike.iter().take(3) {
+        for &(j, _) in alike.iter().take(8) {
             let c = &cands[j];
             progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
             let mut start = c.start.clone();

@@ -247,7 +247,9 @@ def test_hst_against_the_thesis_steady_points():
     # The plant's candidates; the speed transmitter's offset and gain (issue 15) explain three
     # points as well as a displacement does, and three points cannot tell them apart.
     names = [c["name"] for c in second["candidates"] if c["kind"] != "sensor"]
-    assert names[0] in {"pump.D", "motor.D"}, names[:3]
+    # The volumetric side: a displacement, or the laminar leak of a unit (on in the preset, so its
+    # coefficient is a candidate), both of which take flow from the motor.
+    assert names[0] in {"pump.D", "motor.D", "pump.leak_laminar.K", "motor.leak_laminar.K"}, names[:3]
     speed_losses = {"motor.torque_hydrodynamic", "motor.torque_viscous_mu"}
     assert min(names.index(n) for n in speed_losses) < names.index("pump_drain.K"), names
     assert second["verdict"] == "none"
