@@ -10,26 +10,6 @@ use crate::meta::params::{Bound, Fit, ParamSpec};
 use crate::physics::fluid::nykanen_bulk_modulus;
 use crate::physics::viscosity::{OilDensity, Walther};
 
-const fn param(
-    name: &'static str,
-    unit: &'static str,
-    default: f64,
-    bound: Bound,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec { name, unit, default, bound, description, fit: Fit::Shape }
-}
-
-const fn fixed(
-    name: &'static str,
-    unit: &'static str,
-    default: f64,
-    bound: Bound,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec { name, unit, default, bound, description, fit: Fit::Fixed }
-}
-
 pub const BETA_OIL: usize = 0;
 pub const DENSITY: usize = 1;
 pub const EXPANSION: usize = 2;
@@ -41,20 +21,20 @@ pub const T_2: usize = 7;
 
 /// The oil's parameters, `fluid.<name>`.
 pub const FLUID: &[ParamSpec] = &[
-    param("beta_oil", "Pa", 1.5e9, Bound::Within(1e7, 1e10), "bulk modulus of the oil without air"),
-    param("density", "kg/m3", 870.0, Bound::Within(500.0, 2000.0), "oil density at the reference temperature"),
-    fixed("expansion", "1/K", 7e-4, Bound::Within(0.0, 0.01), "volumetric thermal expansion of the oil"),
-    param(
+    ParamSpec::shape("beta_oil", "Pa", 1.5e9, Bound::Within(1e7, 1e10), "bulk modulus of the oil without air"),
+    ParamSpec::shape("density", "kg/m3", 870.0, Bound::Within(500.0, 2000.0), "oil density at the reference temperature"),
+    ParamSpec::fixed("expansion", "1/K", 7e-4, Bound::Within(0.0, 0.01), "volumetric thermal expansion of the oil"),
+    ParamSpec::shape(
         "temperature",
         "K",
         313.15,
         Bound::Within(200.0, 500.0),
         "reference temperature: the oil's, unless it heats, and the one at which the viscosity-dependent coefficients hold",
     ),
-    fixed("nu_1", "m2/s", 46e-6, Bound::Within(1e-6, 1e-2), "kinematic viscosity at T_1 (ASTM D341 through two points)"),
-    fixed("T_1", "K", 313.15, Bound::Within(200.0, 500.0), "temperature of nu_1"),
-    fixed("nu_2", "m2/s", 6.8e-6, Bound::Within(1e-6, 1e-2), "kinematic viscosity at T_2"),
-    fixed("T_2", "K", 373.15, Bound::Within(200.0, 500.0), "temperature of nu_2"),
+    ParamSpec::fixed("nu_1", "m2/s", 46e-6, Bound::Within(1e-6, 1e-2), "kinematic viscosity at T_1 (ASTM D341 through two points)"),
+    ParamSpec::fixed("T_1", "K", 313.15, Bound::Within(200.0, 500.0), "temperature of nu_1"),
+    ParamSpec::fixed("nu_2", "m2/s", 6.8e-6, Bound::Within(1e-6, 1e-2), "kinematic viscosity at T_2"),
+    ParamSpec::fixed("T_2", "K", 373.15, Bound::Within(200.0, 500.0), "temperature of nu_2"),
 ];
 
 /// An effect of the oil itself (`fluid.<name>.*`).
@@ -89,8 +69,14 @@ pub static FLUID_EFFECTS: &[FluidEffect] = &[
                 description: "volume fraction of free air at p_ref",
                 fit: Fit::Magnitude,
             },
-            fixed("n_air", "1", 1.4, Bound::Within(1.0, 1.67), "polytropic exponent of the air"),
-            fixed("p_ref", "Pa", 1e5, Bound::Within(1e4, 1e6), "absolute pressure at which X0 is given"),
+            ParamSpec::fixed("n_air", "1", 1.4, Bound::Within(1.0, 1.67), "polytropic exponent of the air"),
+            ParamSpec::fixed(
+                "p_ref",
+                "Pa",
+                1e5,
+                Bound::Within(1e4, 1e6),
+                "absolute pressure at which X0 is given",
+            ),
         ],
     },
     FluidEffect {
@@ -110,15 +96,21 @@ pub static FLUID_EFFECTS: &[FluidEffect] = &[
                 fit: Fit::Magnitude,
             },
             // Not estimated by default: a run shorter than R_th C hardly shows it.
-            fixed(
+            ParamSpec::fixed(
                 "R_th",
                 "K/W",
                 1.0,
                 Bound::Within(1e-4, 1e4),
                 "thermal resistance from the oil to the surroundings",
             ),
-            fixed("T_sur", "K", 313.15, Bound::Within(200.0, 500.0), "temperature of the surroundings"),
-            fixed("T0", "K", 313.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
+            ParamSpec::fixed(
+                "T_sur",
+                "K",
+                313.15,
+                Bound::Within(200.0, 500.0),
+                "temperature of the surroundings",
+            ),
+            ParamSpec::fixed("T0", "K", 313.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
         ],
     },
 ];

@@ -14,31 +14,21 @@ use serde::{Deserialize, Serialize};
 use super::energy::Powers;
 use super::fluid::{self, Fluid};
 use super::library::{Ctx, Domain, FluidState, Out, PortIn, PortOut, Power, Role, TermSetting, TYPES};
-use crate::meta::params::{Bound, Fit, ParamSpec};
+use crate::meta::params::{Bound, ParamSpec};
 use crate::physics::effects::P_ATM;
 use crate::physics::viscosity::Walther;
-
-const fn thermal_param(
-    name: &'static str,
-    unit: &'static str,
-    default: f64,
-    bound: Bound,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec { name, unit, default, bound, description, fit: Fit::Shape }
-}
 
 /// The optional lumped thermal model of the wheel-loader EHA (`[thermal]`): the oil and the
 /// steel share one temperature, heated by every component's loss, cooled through the four
 /// elements of that EHA (free convection and radiation, `physics::thermal`) or one constant
 /// resistance. `thermal.<name>`.
 pub const THERMAL: &[ParamSpec] = &[
-    thermal_param("oil_mass", "kg", 7.39, Bound::Within(0.01, 1e4), "oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))"),
-    thermal_param("steel_mass", "kg", 160.0, Bound::Within(0.0, 1e5), "steel mass that shares the oil's temperature"),
-    thermal_param("ambient", "K", 293.15, Bound::Within(200.0, 400.0), "surrounding air temperature"),
-    thermal_param("T0", "K", 293.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
-    thermal_param("convection_factor", "1", 1.0, Bound::Within(1e-3, 1e3), "scales every convection coefficient"),
-    thermal_param("R_th", "K/W", 0.0, Bound::Within(0.0, 1e4), "one constant thermal resistance to ambient; 0: the wheel-loader EHA's four elements (pump, hoses, cylinder, accumulator)"),
+    ParamSpec::shape("oil_mass", "kg", 7.39, Bound::Within(0.01, 1e4), "oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))"),
+    ParamSpec::shape("steel_mass", "kg", 160.0, Bound::Within(0.0, 1e5), "steel mass that shares the oil's temperature"),
+    ParamSpec::shape("ambient", "K", 293.15, Bound::Within(200.0, 400.0), "surrounding air temperature"),
+    ParamSpec::shape("T0", "K", 293.15, Bound::Within(200.0, 500.0), "initial oil temperature"),
+    ParamSpec::shape("convection_factor", "1", 1.0, Bound::Within(1e-3, 1e3), "scales every convection coefficient"),
+    ParamSpec::shape("R_th", "K/W", 0.0, Bound::Within(0.0, 1e4), "one constant thermal resistance to ambient; 0: the wheel-loader EHA's four elements (pump, hoses, cylinder, accumulator)"),
 ];
 
 fn lumped(t: &[f64]) -> crate::physics::thermal::LumpedThermal {

@@ -61,6 +61,28 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
+    /// A physical parameter the diagnosis may estimate (`Fit::Shape`).
+    pub const fn shape(
+        name: &'static str,
+        unit: &'static str,
+        default: f64,
+        bound: Bound,
+        description: &'static str,
+    ) -> ParamSpec {
+        ParamSpec { name, unit, default, bound, description, fit: Fit::Shape }
+    }
+
+    /// A numerical or given parameter the diagnosis leaves alone (`Fit::Fixed`).
+    pub const fn fixed(
+        name: &'static str,
+        unit: &'static str,
+        default: f64,
+        bound: Bound,
+        description: &'static str,
+    ) -> ParamSpec {
+        ParamSpec { name, unit, default, bound, description, fit: Fit::Fixed }
+    }
+
     /// Checks a value against the range; the message names the parameter, the value and the rule.
     pub fn check(&self, value: f64) -> Result<(), String> {
         if self.admits(value) {
