@@ -15,7 +15,7 @@ use eha::tools::experiment::{parse_pairs, remap, Experiment, Options as BindOpti
 use eha::tools::fit::fit_named;
 use eha::tools::fmu::{Fmu, InputSeries};
 use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
-use eha::tools::format::{esc, g};
+use eha::tools::format::{difference, esc, g, quantity};
 use eha::tools::improve::{improve, Setup};
 use eha::tools::pool::default_workers;
 use eha::tools::problem::{Problem, Summary};
@@ -276,11 +276,11 @@ fn print_summary(label: &str, s: &Summary) {
     eprintln!("{label}: cost {} (1 = noise only)", g(s.cost));
     for (name, c) in &s.channels {
         eprintln!(
-            "  {name:<14} RMSE {:<11} NRMSE {:<10} max {:<11} bias {}",
-            g(c.rmse),
+            "  {name:<14} RMSE {:<14} NRMSE {:<10} max {:<14} bias {}",
+            difference(c.rmse, &c.unit),
             g(c.nrmse),
-            g(c.max_error),
-            g(c.bias)
+            difference(c.max_error, &c.unit),
+            difference(c.bias, &c.unit)
         );
     }
 }
@@ -468,16 +468,27 @@ fn print_detail(c: &Comparison, detail: &Detail) {
                 &format!("model vs measurement at {} steady-state points", points.len()),
                 &c.summary,
             );
+            let unit = |n: &str| c.units.get(n).map_or("", String::as_str);
             eprintln!("noise (1 sigma):");
             for (n, s) in &c.noise {
-                eprintln!("  {n:<14} {:<11} {}", g(*s), c.noise_basis.get(n).map_or("", String::as_str));
+                eprintln!(
+                    "  {n:<14} {:<14} {}",
+                    difference(*s, unit(n)),
+                    c.noise_basis.get(n).map_or("", String::as_str)
+                );
             }
             eprintln!("points (line, set values; measured, simulated, error = simulated - measured):");
             for p in points {
-                let set: Vec<String> = p.inputs.iter().map(|(n, v)| format!("{n}={}", g(*v))).collect();
+                let set: Vec<String> =
+                    p.inputs.iter().map(|(n, v)| format!("{n}={}", quantity(*v, unit(n)))).collect();
                 eprintln!("  line {:<5} {}", p.line, set.join(" "));
                 for (n, m) in &p.measured {
-                    eprintln!("    {n:<14} {:<11} {:<11} {}", g(*m), g(p.simulated[n]), g(p.error[n]));
+                    eprintln!(
+                        "    {n:<14} {:<14} {:<14} {}",
+                        quantity(*m, unit(n)),
+                        quantity(p.simulated[n], unit(n)),
+                        difference(p.error[n], unit(n))
+                    );
                 }
             }
         }
@@ -488,10 +499,11 @@ fn diagnosis_json(d: &Diagnosis) -> Value {
     serde_json::to_value(d).expect("serializable")
 }
 
-fn print_diagnosis(d: &Diagnosis) {
+fn print_diagnosis(d: &Diagnosis, unit_of: &dyn Fn(&str) -> String) {
     eprintln!("baseline cost {} (1 = noise only); candidates, best first:", g(d.baseline.cost));
     for c in d.candidates.iter().take(8) {
-        let est: Vec<String> = c.estimate.iter().map(|(k, v)| format!("{k}={}", g(*v))).collect();
+        let est: Vec<String> =
+            c.estimate.iter().map(|(k, v)| format!("{k}={}", quantity(*v, &unit_of(k)))).collect();
         eprintln!(
             "  {:<28} {:<10} cost {:<10} explained {:>5.1} %  {}  {}{}",
             c.name,
@@ -532,7 +544,7 @@ fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
             ..Default::default()
         };
         rep.add_measurement(&l.experiments, &d.baseline_prediction, d.verdict_prediction.as_ref(), &c)?;
-        rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
+        rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost, &|n| p.unit_of(n))?;
         if let Some(vp) = &d.verdict_prediction {
             let after = p.summary(vp);
             rep.add_error_fall(
@@ -548,7 +560,7 @@ fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     pending.commit()?;
     emit(common.json, &diagnosis_json(&d));
     if !common.json {
-        print_diagnosis(&d);
+        print_diagnosis(&d, &|n| p.unit_of(n));
     }
     Ok(())
 }
@@ -624,13 +636,14 @@ fn run_fit(
         print_summary("after", &f.after);
         for v in value["parameters"].as_array().into_iter().flatten() {
             let name = v["name"].as_str().unwrap_or("");
+            let unit = p.unit_of(name);
             eprintln!(
                 "  {:<10} {} = {}  (95 %: {} .. {})",
                 if name.starts_with("sensor.") { "instrument" } else { "plant" },
-                v["name"].as_str().unwrap_or(""),
-                g(v["value"].as_f64().unwrap_or(f64::NAN)),
-                g(v["ci95"][0].as_f64().unwrap_or(f64::NAN)),
-                g(v["ci95"][1].as_f64().unwrap_or(f64::NAN))
+                name,
+                quantity(v["value"].as_f64().unwrap_or(f64::NAN), &unit),
+                quantity(v["ci95"][0].as_f64().unwrap_or(f64::NAN), &unit),
+                quantity(v["ci95"][1].as_f64().unwrap_or(f64::NAN), &unit)
             );
         }
     }
@@ -669,7 +682,7 @@ fn run_improve(
         };
         rep.add_measurement(&l.experiments, &r.first_prediction, r.last_prediction.as_ref(), &c)?;
         if let Some(d) = r.diagnoses.first() {
-            rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost)?;
+            rep.add_candidates(&d.candidates, &d.verdict, d.baseline.cost, &|n| p.unit_of(n))?;
         }
         rep.add_error_fall(
             &r.costs,

@@ -148,9 +148,73 @@ pub fn per_second(name: &str) -> Option<&'static str> {
     UNITS.iter().find(|u| u.base == Some((e, f))).map(|u| u.name)
 }
 
+/// How a quantity of an SI unit is shown to engineers (text output, plots, reports):
+/// `shown = value * per_si - offset`; files and FMU variables stay in SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shown {
+    pub unit: &'static str,
+    pub per_si: f64,
+    pub offset: f64,
+}
+
+impl Shown {
+    /// A value of the quantity in the shown unit.
+    pub fn value(&self, si: f64) -> f64 {
+        si * self.per_si - self.offset
+    }
+
+    /// A difference (an error, a sigma, a bias) in the shown unit: no offset.
+    pub fn difference(&self, si: f64) -> f64 {
+        si * self.per_si
+    }
+}
+
+/// (SI unit, shown unit, shown per SI, offset): the units a hydraulic engineer reads.
+const SHOWN: &[(&str, &str, f64, f64)] = &[
+    ("Pa", "bar", 1e-5, 0.0),
+    ("m", "mm", 1e3, 0.0),
+    ("m/s", "mm/s", 1e3, 0.0),
+    ("m3", "l", 1e3, 0.0),
+    ("m3/s", "l/min", 6e4, 0.0),
+    // Displacements per radian (and per revolution, as declared) in cm3 per revolution.
+    ("m3/rad", "cm3/rev", 2.0 * std::f64::consts::PI * 1e6, 0.0),
+    ("m3/rev", "cm3/rev", 1e6, 0.0),
+    ("m3/(s.Pa)", "(l/min)/bar", 6e4 * 1e5, 0.0),
+    ("N", "kN", 1e-3, 0.0),
+    ("N.m", "N m", 1.0, 0.0),
+    ("rad/s", "rpm", 60.0 / (2.0 * std::f64::consts::PI), 0.0),
+    ("K", "degC", 1.0, 273.15),
+    ("W", "kW", 1e-3, 0.0),
+    ("J", "kJ", 1e-3, 0.0),
+];
+
+/// How a quantity in the SI unit `si` is shown; units without an engineering form as they are.
+pub fn shown(si: &str) -> Shown {
+    SHOWN.iter().find(|u| u.0 == si).map_or(
+        Shown { unit: UNITS.iter().find(|u| u.name == si).map_or("", |u| u.name), per_si: 1.0, offset: 0.0 },
+        |u| Shown { unit: u.1, per_si: u.2, offset: u.3 },
+    )
+}
+
 #[cfg(test)]
 mod limit_tests {
     use super::*;
+
+    #[test]
+    fn shown_units_are_the_engineers() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+        assert!(close(shown("Pa").value(2.5e7), 250.0) && shown("Pa").unit == "bar");
+        assert!(close(shown("m3/s").value(1e-3 / 60.0), 1.0));
+        // 1 rad/s = 60 / (2 pi) rpm.
+        assert!(close(shown("rad/s").value(2.0 * std::f64::consts::PI), 60.0));
+        // 10 cm3/rev = 1e-5 m3 / (2 pi rad).
+        assert!(close(shown("m3/rad").value(1e-5 / (2.0 * std::f64::consts::PI)), 10.0));
+        assert!(close(shown("K").value(293.15), 20.0) && close(shown("K").difference(0.5), 0.5));
+        assert_eq!((shown("kg").unit, shown("kg").per_si), ("kg", 1.0));
+        for (si, ..) in SHOWN {
+            assert!(lookup(si).is_some(), "{si} is shown but not declared");
+        }
+    }
 
     #[test]
     fn every_limited_unit_is_declared_once() {

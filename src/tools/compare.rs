@@ -63,6 +63,8 @@ pub struct Comparison {
     /// With several files: each file's errors and detail.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub per_file: Vec<FileComparison>,
+    /// The SI unit of every channel, noise and set value named above.
+    pub units: BTreeMap<String, String>,
     /// Per file, what the report shows.
     #[serde(skip)]
     pub details: Vec<Detail>,
@@ -112,8 +114,16 @@ pub fn compare(
     } else {
         Vec::new()
     };
+    let mut units = BTreeMap::new();
+    for name in summary.channels.keys().chain(details.iter().flat_map(|d| match d {
+        Detail::Steady { points } => points.iter().flat_map(|p| p.inputs.keys()).collect::<Vec<_>>(),
+        _ => Vec::new(),
+    })) {
+        units.entry(name.clone()).or_insert_with(|| problem.unit_of(name));
+    }
     Ok(Comparison {
         summary,
+        units,
         noise: problem.noise(),
         noise_basis: problem.noise_basis(),
         detail: if several { None } else { details.first().cloned() },

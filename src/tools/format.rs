@@ -19,6 +19,26 @@ pub fn g(x: f64) -> String {
     }
 }
 
+/// A value of a quantity in SI unit `si`, in the unit engineers read: "12.5 bar".
+pub fn quantity(x: f64, si: &str) -> String {
+    let u = crate::meta::units::shown(si);
+    with_unit(g(u.value(x)), u.unit)
+}
+
+/// A difference (an error, a sigma) of a quantity in SI unit `si`, in the unit engineers read.
+pub fn difference(x: f64, si: &str) -> String {
+    let u = crate::meta::units::shown(si);
+    with_unit(g(u.difference(x)), u.unit)
+}
+
+fn with_unit(v: String, unit: &str) -> String {
+    if unit.is_empty() || unit == "1" {
+        v
+    } else {
+        format!("{v} {unit}")
+    }
+}
+
 /// Text for HTML: the characters markup would take escaped.
 pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -34,6 +54,15 @@ mod tests {
         assert_eq!(g(0.012345), "0.01235");
         assert_eq!(g(2.5e-12), "2.500e-12");
         assert_eq!(g(1.0), "1");
+    }
+
+    #[test]
+    fn quantities_in_engineering_units() {
+        assert_eq!(quantity(2.5e7, "Pa"), "250 bar");
+        assert_eq!(difference(4.5e-4, "m"), "0.45 mm");
+        assert_eq!(quantity(293.15, "K"), "20 degC");
+        assert_eq!(difference(0.5, "K"), "0.5 degC");
+        assert_eq!(quantity(0.997, "1"), "0.997");
     }
 
     #[test]

@@ -54,6 +54,8 @@ pub type Prediction = Vec<Channels>;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct ChannelFit {
+    /// The channel's SI unit (of rmse, max_error and bias).
+    pub unit: String,
     pub rmse: f64,
     pub nrmse: f64,
     pub max_error: f64,
@@ -291,6 +293,29 @@ impl Problem<'_> {
         taus.iter().sum::<f64>() / taus.len() as f64
     }
 
+    /// The SI unit of a named quantity: an FMU variable, a measured channel or series (`p_A@2`),
+    /// or a sensor parameter (an offset in its channel's unit, a gain in 1, a lag or delay in s);
+    /// "" when unknown.
+    pub fn unit_of(&self, name: &str) -> String {
+        if name.starts_with("sensor.") {
+            return match SensorName::parse(name).map(|s| s.target) {
+                Ok(Target::Channel(ch, Param::Offset)) => self.unit_of(&ch),
+                Ok(Target::Channel(_, Param::Gain)) => "1".into(),
+                Ok(_) => "s".into(),
+                Err(_) => String::new(),
+            };
+        }
+        let base = name.rsplit_once('@').map_or(name, |(b, _)| b);
+        if let Some(v) = self.info.var(base) {
+            return v.unit.clone();
+        }
+        self.experiments
+            .iter()
+            .flat_map(|e| &e.channels)
+            .find(|c| c.name == base)
+            .map_or(String::new(), |c| c.unit.clone())
+    }
+
     /// Each measured series' name: the channel's, with `@N` for file N when there are several.
     pub fn series_names(&self) -> Vec<Vec<String>> {
         let several = self.experiments.len() > 1;
@@ -364,8 +389,13 @@ impl Problem<'_> {
             let mut cost = 0.0;
             for (((c, y), s), n) in e.channels.iter().zip(pf).zip(sf).zip(nf) {
                 let st = channel_stats(&c.measured, y);
-                let fit =
-                    ChannelFit { rmse: st.rmse, nrmse: st.nrmse, max_error: st.max_error, bias: st.bias };
+                let fit = ChannelFit {
+                    unit: c.unit.clone(),
+                    rmse: st.rmse,
+                    nrmse: st.nrmse,
+                    max_error: st.max_error,
+                    bias: st.bias,
+                };
                 cost += (st.rmse / s).powi(2) / e.channels.len() as f64;
                 own.insert(c.name.clone(), fit.clone());
                 channels.insert(n.clone(), fit);

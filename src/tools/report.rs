@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use super::compare::{Comparison, Detail, PointError, RegimeError};
 use super::diagnosis::{belongs_to, Candidate};
 use super::experiment::{Experiment, Kind};
-use super::format::{esc, g};
+use super::format::{esc, g, quantity};
 use super::metrics::Window;
 use super::problem::{Channels, Prediction};
 
@@ -52,13 +52,25 @@ fn range(series: &[&[f64]]) -> (f64, f64) {
 }
 
 /// A line chart as SVG: `lines` are (label, color, values at `t`); `shade` spans are drawn behind.
+/// Lines over time of a quantity in SI unit `si`, drawn in the unit engineers read (bar, mm, ...);
+/// `difference`: the lines are differences (residuals), shifted by no offset.
 pub fn line_chart(
     title: &str,
-    unit: &str,
+    si: &str,
+    difference: bool,
     t: &[f64],
     lines: &[(&str, RGBColor, &[f64])],
     shade: &[(f64, f64)],
 ) -> Result<String, String> {
+    let shown = crate::meta::units::shown(si);
+    let unit = if shown.unit.is_empty() { "1" } else { shown.unit };
+    let converted: Vec<Vec<f64>> = lines
+        .iter()
+        .map(|l| l.2.iter().map(|&v| if difference { shown.difference(v) } else { shown.value(v) }).collect())
+        .collect();
+    let lines: Vec<(&str, RGBColor, &[f64])> =
+        lines.iter().zip(&converted).map(|(l, v)| (l.0, l.1, v.as_slice())).collect();
+    let lines = &lines[..];
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 260)).into_drawing_area();
@@ -171,7 +183,7 @@ impl Report {
     ) -> Result<(), String> {
         let mut html = String::new();
         for (name, unit, values) in series {
-            html += &line_chart(name, unit, t, &[(label, color, values)], &[])?;
+            html += &line_chart(name, unit, false, t, &[(label, color, values)], &[])?;
         }
         self.section(heading, html);
         Ok(())
@@ -197,7 +209,8 @@ impl Report {
                 lines[1].0 = "model before";
                 lines.push(("model after", AFTER, &a[j]));
             }
-            html += &line_chart(&format!("{}: measured and model", c.name), &c.unit, time, &lines, &[])?;
+            html +=
+                &line_chart(&format!("{}: measured and model", c.name), &c.unit, false, time, &lines, &[])?;
             let rb: Vec<f64> = c.measured.iter().zip(&before[j]).map(|(m, y)| m - y).collect();
             let ra: Option<Vec<f64>> =
                 after.map(|a| c.measured.iter().zip(&a[j]).map(|(m, y)| m - y).collect());
@@ -209,6 +222,7 @@ impl Report {
             html += &line_chart(
                 &format!("{}: residual (measured - model), failing windows shaded", c.name),
                 &c.unit,
+                true,
                 time,
                 &res,
                 &shade,
@@ -243,11 +257,12 @@ impl Report {
     ) {
         let mut html = String::new();
         for (j, ch) in exp.channels.iter().enumerate() {
+            let shown = crate::meta::units::shown(&ch.unit);
             let _ = write!(
                 html,
                 "<h3>{} [{}]</h3><table><tr><th>line</th><th>set</th><th>measured</th><th>model{}</th>{}</tr>",
                 esc(&ch.name),
-                esc(&ch.unit),
+                esc(if shown.unit.is_empty() { "1" } else { shown.unit }),
                 if after.is_some() { " before" } else { "" },
                 if after.is_some() { "<th>model after</th>" } else { "" }
             );
@@ -259,9 +274,9 @@ impl Report {
                     "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}</tr>",
                     p.line,
                     set.join(" "),
-                    g(ch.measured[k]),
-                    g(before[j][k]),
-                    after.map(|a| format!("<td>{}</td>", g(a[j][k]))).unwrap_or_default()
+                    g(shown.value(ch.measured[k])),
+                    g(shown.value(before[j][k])),
+                    after.map(|a| format!("<td>{}</td>", g(shown.value(a[j][k])))).unwrap_or_default()
                 );
             }
             html += "</table>";
@@ -334,6 +349,7 @@ impl Report {
         candidates: &[Candidate],
         verdict: &str,
         baseline_cost: f64,
+        unit_of: &dyn Fn(&str) -> String,
     ) -> Result<(), String> {
         let mut t = format!(
             "<p>Verdict: <b class=\"verdict\">{}</b>{} (baseline cost {}; 1 = noise only).</p><table><tr><th>rank</th><th>candidate</th><th>kind</th><th>estimate</th><th>cost</th><th>explained</th><th>significant</th><th>cannot be told apart from</th><th>belongs to</th></tr>",
@@ -348,8 +364,11 @@ impl Report {
             g(baseline_cost)
         );
         for (i, c) in candidates.iter().enumerate() {
-            let est: Vec<String> =
-                c.estimate.iter().map(|(k, v)| format!("{} = {}", esc(k), g(*v))).collect();
+            let est: Vec<String> = c
+                .estimate
+                .iter()
+                .map(|(k, v)| format!("{} = {}", esc(k), esc(&quantity(*v, &unit_of(k)))))
+                .collect();
             let _ = write!(
                 t,
                 "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -418,9 +437,9 @@ mod tests {
     fn charts_are_svg_with_their_labels() {
         let t: Vec<f64> = (0..100).map(|k| k as f64 * 0.01).collect();
         let y: Vec<f64> = t.iter().map(|v| v.sin()).collect();
-        let svg = line_chart("p_A", "Pa", &t, &[("measured", MEASURED, &y)], &[(0.2, 0.3)]).unwrap();
+        let svg = line_chart("p_A", "Pa", false, &t, &[("measured", MEASURED, &y)], &[(0.2, 0.3)]).unwrap();
         assert!(
-            svg.starts_with("<svg") && svg.contains("measured") && svg.contains("p_A"),
+            svg.starts_with("<svg") && svg.contains("measured") && svg.contains("p_A [bar]"),
             "{}",
             &svg[..200]
         );

@@ -4,6 +4,7 @@ loader of the gzipped reference traces."""
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -74,6 +75,19 @@ def load_trace():
 @pytest.fixture(scope="session")
 def base_trace(load_trace):
     return load_trace("base_cycle")
+
+
+def pytest_sessionfinish(session):
+    # Under pytest-xdist each worker holds its own WORST_ERRORS: hand them to the controller.
+    if hasattr(session.config, "workeroutput"):
+        session.config.workeroutput["worst_errors"] = json.dumps(helpers.WORST_ERRORS)
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_testnodedown(node, error):
+    worst = getattr(node, "workeroutput", {}).get("worst_errors")
+    if worst:
+        helpers.WORST_ERRORS.update({k: {c: tuple(v) for c, v in chs.items()} for k, chs in json.loads(worst).items()})
 
 
 def pytest_terminal_summary(terminalreporter):

@@ -138,6 +138,16 @@ def test_measured_vs_model_shows_measurement_model_and_fitted_model(report):
         assert len(long_lines) == 3, (title, len(long_lines))
 
 
+def test_plots_are_in_the_units_engineers_read(report):
+    # SPEC's channels are in SI (Pa, m, N m); the plots show bar, mm and N m.
+    _, text, _, _ = report
+    titles = [svg_title(svg) for svg in svgs(section(text, "Measured and model"))]
+    wanted = {"p_A": "bar", "p_B": "bar", "p_R": "bar", "x_rod": "mm", "motor_torque": "N m"}
+    for ch, unit in wanted.items():
+        assert f"{ch}: measured and model [{unit}]" in titles, (ch, titles)
+        assert f"{ch}: residual (measured - model), failing windows shaded [{unit}]" in titles, (ch, titles)
+
+
 def test_residuals_shade_the_failing_windows(report):
     """Each residual figure shades exactly compare's worst windows, at their place on the time
     axis: the shading's x is an affine function of the window's start, its width one of its

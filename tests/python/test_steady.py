@@ -74,7 +74,8 @@ def test_compare_prints_the_point_table(tmp_path):
     p = run_eha("compare", "--fmu", SPEED_FMU, "--data", data, "--report", tmp_path / "r.html")
     assert p.returncode == 0, p.stderr
     assert "at 5 steady-state points" in p.stderr and "line 8" in p.stderr, p.stderr
-    assert "load_force=8000" in p.stderr
+    # The text shows the units engineers read: the 8000 N load as 8 kN, pressures in bar.
+    assert "load_force=8 kN" in p.stderr and " bar" in p.stderr, p.stderr
     html = (tmp_path / "r.html").read_text()
     assert "steady-state points" in html and "<svg" not in html.split("steady-state points")[1][:200]
 
