@@ -14,6 +14,11 @@ use super::pool::Pool;
 use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
 use super::settings::Settings;
 
+/// The tolerance of the reference run that measures the model's numerical error: 100x below the
+/// FMUs' default 1e-6, so the reference's own error adds ~2 % to the estimate (base cycle: 2.4 %
+/// against a run at 1e-9), at half the cost of a run at 1e-9 (0.43 s against 0.81 s for 20 s).
+pub const REFERENCE_RTOL: f64 = 1e-8;
+
 /// The model as it stands and the data it is compared with.
 pub struct Problem<'a> {
     pub fmu_path: &'a Path,
@@ -134,11 +139,11 @@ impl Problem<'_> {
     }
 
     /// Adds the model's own numerical error to the noise floor: the RMS difference, per channel,
-    /// between a run at the FMU's tolerance and one at 1e-9. Without it, data with little noise
+    /// between a run at the FMU's tolerance and one at `REFERENCE_RTOL`. Without it, data with little noise
     /// (or none) would make integration error look like a missing effect. Returns the run at the
     /// FMU's tolerance (the plant's outputs, before the instruments).
     pub fn include_numerical_error(&mut self) -> Result<Prediction, String> {
-        let jobs = [(self.base.clone(), None), (self.base.clone(), Some(1e-9))];
+        let jobs = [(self.base.clone(), None), (self.base.clone(), Some(REFERENCE_RTOL))];
         let mut runs = self.predict_with(&jobs).into_iter();
         let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
         self.estimate_noise(&a);
