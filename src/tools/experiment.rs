@@ -98,6 +98,11 @@ pub const STEADY_MARKER: &str = "experiment: steady";
 pub const SETTLE_RTOL: f64 = 1e-6;
 pub const SETTLE_NOISE: f64 = 1e-3;
 pub const SETTLE_CHUNK: f64 = 1.0;
+/// The communication step of a steady-state point unless `--step` says otherwise (or the FMU's
+/// default step is longer): the inputs are held, so the step only sets how often the settling is
+/// watched (100 times a chunk), and the solver's own steps may grow as the transient decays. At
+/// the FMUs' 1 ms, hst's three thesis points took 5x longer to diagnose for the same values.
+pub const STEADY_STEP: f64 = 0.01;
 /// The noise assumed for a steady-state channel without a given sigma, as a share of its span.
 pub const DEFAULT_SIGMA_SHARE: f64 = 0.005;
 
@@ -391,7 +396,8 @@ impl Binder<'_> {
         if !(opts.settle_time > 0.0 && opts.settle_time.is_finite()) {
             return Err(self.err(0, 0, format!("--settle-time {} must be > 0", opts.settle_time)));
         }
-        let step = step_or(opts.step.or(self.fmu.default_step), 1e-3).map_err(|m| self.err(0, 0, m))?;
+        let step = step_or(opts.step, STEADY_STEP.max(self.fmu.default_step.unwrap_or(0.0)))
+            .map_err(|m| self.err(0, 0, m))?;
         let tol = channels
             .iter()
             .map(|c| {

@@ -237,7 +237,12 @@ def test_hst_against_the_thesis_steady_points():
     first = json.loads(res.stdout)
     level = {"boost_relief.p_set", "makeup_2.p_crack", "tank.p"}
     plant = [c for c in first["candidates"] if c["kind"] != "sensor"]
-    assert plant[0]["name"] in level, [c["name"] for c in plant[:3]]
+    # First: the pressure level, or what the three points cannot tell from it (the boost pump's
+    # leaks lower the low side as its relief setting does: confounded, at the same cost to 1e-6).
+    top = plant[0]
+    best_level = min(c["cost"] for c in plant if c["name"] in level)
+    assert top["name"] in level or level & set(top["confounded_with"]), [c["name"] for c in plant[:3]]
+    assert top["cost"] >= best_level * (1 - 1e-6), (top, best_level)
     assert first["verdict"] == "none", first["verdict"]
     est = [c for c in first["candidates"] if c["name"] == "boost_relief.p_set"][0]
     p_set = list(est["estimate"].values())[0]
