@@ -274,7 +274,7 @@ fn run_engine(c: &Cycle) -> f64 {
 fn main() {
     let filter: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with('-'));
     let (h32, h32_text) = hoses(32);
-    let cases = vec![
+    let cases = [
         base_cycle("eha_crane, base cycle", 2000.0, builtin("eha_crane"), None, 20.0),
         torque_cycle(),
         hst(),

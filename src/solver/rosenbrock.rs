@@ -16,6 +16,9 @@
 //! as states with a zero column in the Jacobian (their rows dg/dy are taken with it) and stay
 //! out of the error test.
 
+// The coefficients as Rang & Angermann publish them (17 digits), not rounded to f64's shortest form.
+#![allow(clippy::excessive_precision)]
+
 use super::linalg::{all_finite, mat_vec_add};
 use super::{Integrator, OdeSystem, StepFail, StepOutcome, Tolerance, Work};
 

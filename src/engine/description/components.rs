@@ -58,7 +58,7 @@ pub fn read(
                     for (tk, tv) in in_order(table(src, pv, &key)?) {
                         let tkey = format!("{key}.{}", tk.get_ref());
                         let term = decl.effect(tk.get_ref()).ok_or_else(|| {
-                            let known: Vec<&str> = decl.effects().map(|e| library_name(e)).collect();
+                            let known: Vec<&str> = decl.effects().map(library_name).collect();
                             src.error(
                                 tk.span(),
                                 &tkey,
