@@ -488,7 +488,9 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                 let fixed = fixed_params_of(info, &c.name, &c.free);
                 if c.kind == "effect" && f.cost > 2.0 && !fixed.is_empty() {
                     let mut free = c.free.clone();
-                    free.extend(fixed.iter().map(|n| problem.free(n)).collect::<Result<Vec<_>, _>>()?);
+                    free.extend(
+                        fixed.iter().map(|n| problem.free_regularising(n)).collect::<Result<Vec<_>, _>>()?,
+                    );
                     let mut start = f.values.clone();
                     start.extend(fixed.iter().map(|n| value_of(info, &c.on, n).unwrap_or(0.0)));
                     progress(&format!("diagnose: refitting {} with its regularising parameters", c.name));

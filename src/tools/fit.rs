@@ -309,7 +309,7 @@ pub fn fit_named(
     let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
     if r.cost > 2.0 && !fixed.is_empty() {
         let mut wider = frees.clone();
-        wider.extend(fixed.iter().map(|n| p.free(n)).collect::<Result<Vec<_>, _>>()?);
+        wider.extend(fixed.iter().map(|n| p.free_regularising(n)).collect::<Result<Vec<_>, _>>()?);
         let mut start = r.values.clone();
         start.extend(fixed.iter().map(|n| value_of(info, &s, n).unwrap_or(0.0)));
         prog(&format!("fit: freeing {} too", fixed.join(", ")));

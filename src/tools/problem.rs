@@ -19,6 +19,9 @@ use super::settings::Settings;
 /// against a run at 1e-9), at half the cost of a run at 1e-9 (0.43 s against 0.81 s for 20 s).
 pub const REFERENCE_RTOL: f64 = 1e-8;
 
+/// How far a freed regularising parameter may move from its value, as a factor either way.
+pub const REGULARISING_SPAN: f64 = 10.0;
+
 /// The model as it stands and the data it is compared with.
 pub struct Problem<'a> {
     pub fmu_path: &'a Path,
@@ -434,6 +437,20 @@ impl Problem<'_> {
             scale,
             sensor: None,
         })
+    }
+
+    /// An effect's regularising parameter (a smoothing velocity, say) freed to fit a law the
+    /// library's form does not quite match: within a decade of its value as it stands (and its
+    /// min/max). Below that the smoothing becomes a jump the solver crawls across: unbounded, one
+    /// refit of cylinder_pressure_friction on a Coulomb measurement took 76 s of 89.
+    pub fn free_regularising(&self, name: &str) -> Result<Free, String> {
+        let mut f = self.free(name)?;
+        let current = value_of(self.info, &self.base, name).unwrap_or(0.0).abs();
+        if current > 0.0 {
+            f.lo = f.lo.max(current / REGULARISING_SPAN);
+            f.hi = f.hi.min(current * REGULARISING_SPAN);
+        }
+        Ok(f)
     }
 
     /// The parameters `name` frees: one, or for a sensor parameter named without a file, one per
