@@ -219,7 +219,8 @@ impl CurrentLoop {
     /// d, +w_el (L_d i_d + psi) on q. Each axis then sees only R_s + L s, and with
     /// K_ic / K_pc = R_s / L the PI zero cancels that pole: i / i_ref = 1 / (1 + s L / K_pc)
     /// (Harnefors, Nee, IEEE Trans. Ind. Appl. 34(1):133-141, 1998).
-    fn unlimited(&self, m: &Pmsm, z: [f64; 2], i_ref: [f64; 2], i: [f64; 2], w_mech: f64) -> [f64; 2] {
+    /// The voltages before the limit.
+    pub fn unlimited(&self, m: &Pmsm, z: [f64; 2], i_ref: [f64; 2], i: [f64; 2], w_mech: f64) -> [f64; 2] {
         let w_el = m.electrical_speed(w_mech);
         [
             self.k_p * (i_ref[0] - i[0]) + self.k_i * z[0] - w_el * m.l_q * i[1],
@@ -264,7 +265,8 @@ impl SpeedLoop {
     /// K_ps = 2.28 A s/rad, K_is = 115 A/rad (source, lift); ASSUMED current limit 300 A.
     pub const WHEEL_LOADER: SpeedLoop = SpeedLoop { k_p: 2.28, k_i: 115.0, i_max: 300.0 };
 
-    fn unlimited(&self, z: f64, w_ref: f64, w: f64) -> f64 {
+    /// The q current set point before the limit, A.
+    pub fn unlimited(&self, z: f64, w_ref: f64, w: f64) -> f64 {
         self.k_p * (w_ref - w) + self.k_i * z
     }
 

@@ -3,6 +3,7 @@
 //! energy comes from the DC link (`supplied`); what it loses is copper, iron and inverter.
 
 use super::*;
+use crate::meta::math::Portable;
 use crate::physics::load_holding::LoadHoldingValve;
 use crate::physics::pmsm::{self, CurrentLoop, Inverter, IronLoss, Pmsm, PositionLoop, SpeedLoop};
 
@@ -20,25 +21,34 @@ fn parts(p: &[f64]) -> (Pmsm, CurrentLoop, SpeedLoop, Inverter, IronLoss, Positi
     )
 }
 
-fn eval(c: &Ctx, o: &mut Out) {
-    let (m, current, speed, inverter, iron, position) = parts(c.p);
-    let (w, x) = (c.ports[0].w, c.ports[3].x);
+/// The load pressure the loops see, Pa, and the speed set point: the input, or (control =
+/// position) the position loop's.
+fn speed_set_point(c: &Ctx, position: &PositionLoop) -> (f64, f64) {
     let (d_pump, a_a, a_b) = (c.p[18], c.p[19], c.p[20]);
     let p_load = (c.ports[1].p - 1e5) - (c.ports[2].p - 1e5) * a_b / a_a;
+    if c.options[0] != 2 {
+        return (p_load, c.u[1]);
+    }
+    let x = c.ports[3].x;
+    let v_cmd = position.output(c.s[5], c.u[2], c.u[3], x, p_load);
+    // Eq. 3.19: the pump meters the chamber the load pressurises, A_a while the load pushes
+    // the rod in (dp_L > 0), the annulus A_b when it pulls (dp_L <= 0); the accumulator
+    // makes up the other side.
+    let area = if p_load > 0.0 { a_a } else { a_b };
+    // Eq. 3.18: no speed command while the load-holding valves are closed, so the loop does
+    // not wind the shaft up against them. Their state follows their own rule.
+    let open = LoadHoldingValve::WHEEL_LOADER.rule(c.u[4] > 0.5, c.u[2] - x);
+    (p_load, if open { pmsm::motor_speed_for_rod_velocity(v_cmd, d_pump, area) } else { 0.0 })
+}
+
+fn eval(c: &Ctx, o: &mut Out) {
+    let (m, current, speed, inverter, iron, position) = parts(c.p);
+    let w = c.ports[0].w;
     let s = c.s;
     let (i, z) = ([s[0], s[1]], [s[2], s[3]]);
     let mode = c.options[0];
-    let mut w_ref = c.u[1];
+    let (p_load, w_ref) = speed_set_point(c, &position);
     if mode == 2 {
-        let v_cmd = position.output(s[5], c.u[2], c.u[3], x, p_load);
-        // Eq. 3.19: the pump meters the chamber the load pressurises, A_a while the load pushes
-        // the rod in (dp_L > 0), the annulus A_b when it pulls (dp_L <= 0); the accumulator
-        // makes up the other side.
-        let area = if p_load > 0.0 { a_a } else { a_b };
-        // Eq. 3.18: no speed command while the load-holding valves are closed, so the loop does
-        // not wind the shaft up against them. Their state follows their own rule.
-        let open = LoadHoldingValve::WHEEL_LOADER.rule(c.u[4] > 0.5, c.u[2] - x);
-        w_ref = if open { pmsm::motor_speed_for_rod_velocity(v_cmd, d_pump, area) } else { 0.0 };
         o.ds[5] = position.rates(s[5], p_load);
     }
     let i_q_ref = if mode == 0 {
@@ -158,5 +168,31 @@ pub static PMSM_DRIVE: ComponentType = ComponentType {
         s.copy_from_slice(&[0.0, i_q, 0.0, m.r_s * i_q / current.k_i, i_q / speed.k_i, p[21]]);
     },
     eval,
+    indicators: 5,
+    indicator: pmsm_indicators,
     ..ComponentType::DEFAULT
 };
+
+/// The switches of the drive's laws (each 1 where its law has no such switch in the chosen
+/// control): the speed loop's current limit (both signs), the voltage limit, and (control =
+/// position) the sign of the load pressure, which picks the metered area, and the load-holding
+/// rule's 1 mm error, which zeroes the speed set point.
+fn pmsm_indicators(c: &Ctx, out: &mut [f64]) {
+    let (m, current, speed, _, _, position) = parts(c.p);
+    let (w, s, mode) = (c.ports[0].w, c.s, c.options[0]);
+    let (p_load, w_ref) = speed_set_point(c, &position);
+    let (i_q_ref, i_unlimited) = if mode == 0 {
+        (m.q_current_for_torque(c.u[0]).clamp(-speed.i_max, speed.i_max), None)
+    } else {
+        (speed.output(s[4], w_ref, w), Some(speed.unlimited(s[4], w_ref, w)))
+    };
+    let u = current.unlimited(&m, [s[2], s[3]], [speed.d_current_ref(), i_q_ref], [s[0], s[1]], w);
+    let error = LoadHoldingValve::WHEEL_LOADER.error_threshold;
+    out.copy_from_slice(&[
+        i_unlimited.map_or(1.0, |i| speed.i_max - i),
+        i_unlimited.map_or(1.0, |i| speed.i_max + i),
+        current.u_max - u[0].hypot_(u[1]),
+        if mode == 2 { p_load } else { 1.0 },
+        if mode == 2 { (c.u[2] - c.ports[3].x).abs() - error } else { 1.0 },
+    ]);
+}

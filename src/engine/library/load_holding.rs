@@ -32,6 +32,15 @@ pub static PILOT_CHECK_VALVE: ComponentType = ComponentType {
     states: &[(signal("opening", "1", "opening"), 1.0)],
     sites: valves::SEAT,
     eval: pilot_check,
+    // The opening's clamp to [0, 1], and the ends of the steady opening's linear range (the
+    // control pressure at cracking and at full opening).
+    indicators: 4,
+    indicator: |c, z| {
+        let v = pocv(c.p);
+        let excess = v.control_pressure(c.ports[0].p, c.ports[1].p, c.ports[2].p) - v.cracking_pressure;
+        valves::opening_indicators(c, &mut z[..2]);
+        z[2..].copy_from_slice(&[excess, v.regulation_range - excess]);
+    },
     ..ComponentType::DEFAULT
 };
 
@@ -75,5 +84,13 @@ pub static LOAD_HOLDING_VALVE: ComponentType = ComponentType {
     has_input: |options, i| i == 0 || options[0] == 1,
     sites: valves::SEAT,
     eval: lhv,
+    // The opening's clamp to [0, 1]; with rule = command_or_error, the 1 mm error that opens
+    // the valve (the opening's rate jumps there; 1 without that rule).
+    indicators: 3,
+    indicator: |c, z| {
+        valves::opening_indicators(c, &mut z[..2]);
+        let threshold = LoadHoldingValve::WHEEL_LOADER.error_threshold;
+        z[2] = if c.options[0] == 1 { (c.u[1] - c.ports[2].x).abs() - threshold } else { 1.0 };
+    },
     ..ComponentType::DEFAULT
 };

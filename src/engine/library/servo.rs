@@ -6,17 +6,25 @@ use super::*;
 
 const CONTROL: &[&str] = &["torque", "speed", "pressure", "position"];
 
-fn eval(c: &Ctx, o: &mut Out) {
+/// The cascade: (p_ref, e_p, w_ref, e_w, t_cmd), each loop's set point the input or the output
+/// of the loop around it.
+fn cascade(c: &Ctx) -> [f64; 5] {
     let (w, p_l, x) = (c.ports[0].w, c.ports[1].p - c.ports[2].p, c.ports[3].x);
     let mode = c.options[0];
-    let [j, b, t_max, k_x, k_pp, k_ip, k_pw, k_iw] =
-        [c.p[0], c.p[1], c.p[2], c.p[3], c.p[4], c.p[5], c.p[6], c.p[7]];
-    // Each loop's set point is the input or the output of the loop around it.
+    let [k_x, k_pp, k_ip, k_pw, k_iw] = [c.p[3], c.p[4], c.p[5], c.p[6], c.p[7]];
     let p_ref = if mode == 3 { k_x * (c.u[3] - x) } else { c.u[2] };
     let e_p = p_ref - p_l;
     let w_ref = if mode >= 2 { k_pp * e_p + k_ip * c.s[0] } else { c.u[1] };
     let e_w = w_ref - w;
     let t_cmd = if mode >= 1 { k_pw * e_w + k_iw * c.s[1] } else { c.u[0] };
+    [p_ref, e_p, w_ref, e_w, t_cmd]
+}
+
+fn eval(c: &Ctx, o: &mut Out) {
+    let (w, p_l) = (c.ports[0].w, c.ports[1].p - c.ports[2].p);
+    let mode = c.options[0];
+    let [j, b, t_max] = [c.p[0], c.p[1], c.p[2]];
+    let [p_ref, e_p, w_ref, e_w, t_cmd] = cascade(c);
     let t = t_cmd.clamp(-t_max, t_max);
     o.ds[0] = if mode >= 2 { e_p } else { 0.0 };
     // Conditional integration: the speed integrator holds while the torque saturates outwards.
@@ -67,5 +75,12 @@ pub static SERVO_MOTOR: ComponentType = ComponentType {
     ],
     has_input: |options, i| i == options[0],
     eval,
+    // The torque limit's two ends (where the speed integrator also starts or stops holding);
+    // with control = torque the command is the input, whose jumps are events already.
+    indicators: 2,
+    indicator: |c, z| {
+        let (t_max, t_cmd) = (c.p[2], cascade(c)[4]);
+        z.copy_from_slice(&[t_max - t_cmd, t_max + t_cmd]);
+    },
     ..ComponentType::DEFAULT
 };

@@ -132,8 +132,16 @@ pub static ON_OFF_VALVE: ComponentType = ComponentType {
     sites: SEAT,
     initial: |c, s| s[0] = c.p[2],
     eval: on_off_valve,
+    // The flow's kinks where the opening's clamp to [0, 1] bites.
+    indicators: 2,
+    indicator: opening_indicators,
     ..ComponentType::DEFAULT
 };
+
+/// The clamp of a lagged opening (the component's first state) to [0, 1]: zero at either end.
+pub(super) fn opening_indicators(c: &Ctx, z: &mut [f64]) {
+    z.copy_from_slice(&[c.s[0], 1.0 - c.s[0]]);
+}
 
 fn laminar_leak(c: &Ctx, o: &mut Out) {
     let q = c.p[0] * (c.ports[0].p - c.ports[1].p);
