@@ -1,8 +1,9 @@
 """Model Exchange (issue 14): every FMU declares <ModelExchange> beside <CoSimulation>, implemented
 by the same binary. Checked here with fmpy: its CVODE (BDF, dense Newton, atol = rtol * nominal)
-and an explicit Euler at a small step reproduce SPEC's traces; every preset's default experiment
-in ME agrees with its CS run; fmpy's validation is clean; the directional derivatives (from the
-engine's Jacobian) agree with central differences taken through the C API.
+and an explicit Euler at a small step reproduce SPEC's traces; CVODE passes every preset's kinks
+without a step-size collapse; every preset's default experiment in ME agrees with its CS run;
+fmpy's validation is clean; the directional derivatives (from the engine's Jacobian) agree with
+central differences taken through the C API, kinks handled.
 
 The ME runs drive the FMU themselves (fmpy's FMU2Model and its CVodeSolver) rather than through
 simulate_fmu, so that the inputs are held over each 1 ms row exactly as the traces were computed
@@ -34,21 +35,13 @@ SOLVER_RTOL = {"effect_cylinder_stribeck": 1e-10}
 PRESET_FMUS = sorted(p for p in helpers.FMU_DIR.glob("*.fmu"))
 STOP_S = 2.0  # of the default experiments compared in ME and CS
 
-# What fails today, reported rather than dropped (strict: a fix makes the test say so).
-_KINK = ("the operating points of its default experiment sit on kinks (valves at cracking, "
-         "openings clamped at 0, rods at a stop) or rows at round-off, where central differences "
-         "of either side disagree; to be resolved by choosing points off the kinks")
-DD_KNOWN = {"ddh": _KINK, "eha_crane_boom": _KINK, "eha_vane": _KINK, "hst": _KINK, "loader_lift": _KINK}
-ME_CS_KNOWN = {
-    "hst": "makeup valves at their cracking pressure: 2.4e-4 of a 2e-8 m3/s range",
-    "loader_lift": "the PMSM drive's currents and torque differ by up to 1e-3 of their (tiny) ranges, "
-                   "cylinder.v by 0.6 of a range at round-off",
-}
-
-
-def _params(known):
-    return [pytest.param(p, id=p.stem, marks=[pytest.mark.xfail(strict=True, reason=known[p.stem])]
-                         if p.stem in known else []) for p in PRESET_FMUS]
+# Both integrators' rtol in the ME vs CS comparison (see its test). The loader at 1e-13: its
+# open pilot check valve passes between two 15 bar volumes a flow whose whole range, 2.8e-9
+# m3/s, is 0.14 Pa of their difference, 1e-7 of the pressures, so that 1e-4 of it asks the
+# pressures to 1e-11 (measured, the runs' difference: 2.9e-10 m3/s at 1e-9, 6.5e-12 at 1e-11,
+# 1.5e-12 at 1e-12, 8.7e-14 at 1e-13). The others at 1e-11: at 1e-13 the Co-Simulation
+# integrator gives up at eha_vane's end stop (its step falls to 1e-14 s).
+ME_CS_RTOL = {"loader_lift": 1e-13}
 
 
 def _cvode(name, *argtypes):
@@ -142,9 +135,11 @@ class Me:
         self.fmu.freeInstance()
 
 
-def run_cvode(me: Me, times, inputs: dict, outputs, rtol):
+def run_cvode(me: Me, times, inputs: dict, outputs, rtol, restart=True):
     """Integrates row by row with CVODE, stopped at every row's end, the inputs of row k held over
-    it; returns the outputs at every row (the first from the initial state) and CVODE's counts."""
+    it; returns the outputs at every row (the first from the initial state) and CVODE's counts.
+    With restart (for inputs that jump at every row) each row ends in an input event and a
+    restart of CVODE; without, CVODE goes on across the rows (only stopped at their ends)."""
     solver = CVodeSolver(
         nx=me.nx,
         nz=me.nz,
@@ -167,13 +162,14 @@ def run_cvode(me: Me, times, inputs: dict, outputs, rtol):
     res[0] = me.fmu.getReal(out_vrs)
     t = float(times[0])
     events = 0
-    totals = {"steps": 0, "error_test_failures": 0}
-    worst_row = 0  # the most steps one row took (restarts within it included in the next)
+    totals = {"steps": 0, "error_test_failures": 0}  # of the finished CVODE runs (before resets)
+    worst_row, worst_at = 0, float(times[0])  # the most steps a row took per (re)start in it, and where
     for k in range(len(times) - 1):
         if names:
             me.fmu.setReal(vrs, [float(inputs[n][k]) for n in names])
         t1 = float(times[k + 1])
         CVodeSetStopTime(solver.cvode_mem, t1)
+        row_steps, row_events = -count(solver)["steps"], 0
         while True:
             returned, roots, t = solver.step(t, t1)
             me.fmu.setTime(t)
@@ -183,26 +179,34 @@ def run_cvode(me: Me, times, inputs: dict, outputs, rtol):
                 break
             # A kink the model declared an event indicator for: an event, then on from there.
             events += 1
+            row_events += 1
             me.fmu.enterEventMode()
-            info = me.event_iteration()
+            me.event_iteration()
             me.fmu.enterContinuousTimeMode()
             counted = count(solver)
             totals = {key: totals[key] + counted[key] for key in totals}
+            row_steps += counted["steps"]
             solver.reset(t)
-            del info
             if t >= t1 - 1e-12 * max(1.0, abs(t1)):
                 break
         res[k + 1] = me.fmu.getReal(out_vrs)
+        counted = count(solver)
+        # Each (re)start climbs from CVODE's initial step size: steps per start of the row.
+        if (row_steps + counted["steps"]) / (1 + row_events) > worst_row:
+            worst_row, worst_at = (row_steps + counted["steps"]) / (1 + row_events), float(times[k])
+        if not restart:
+            continue
         # The held inputs jump at every row: an input event, as fmpy handles one (an event
         # iteration, and the integrator restarted there).
         me.fmu.enterEventMode()
         me.event_iteration()
         me.fmu.enterContinuousTimeMode()
+        totals = {key: totals[key] + counted[key] for key in totals}
+        solver.reset(t)
+    if not restart:
         counted = count(solver)
         totals = {key: totals[key] + counted[key] for key in totals}
-        worst_row = max(worst_row, counted["steps"])
-        solver.reset(t)
-    return res, {**totals, "events": events, "most_steps_in_a_row": worst_row}
+    return res, {**totals, "events": events, "most_steps_per_start": worst_row, "in_the_row_at_s": worst_at}
 
 
 def count(solver):
@@ -319,7 +323,8 @@ def test_cvode_reproduces_the_trace(path, load_trace, tmp_path_factory):
     rows = len(t) - 1
     print(f"ME CVODE {name}: worst {max(worst.values()):.2e} {worst}; {stats['steps']} steps "
           f"({stats['steps'] / rows:.2f} per 1 ms row), {stats['error_test_failures']} error-test failures, "
-          f"{stats['events']} events, at most {stats['most_steps_in_a_row']} steps in one row")
+          f"{stats['events']} events, at most {stats['most_steps_per_start']:.0f} steps per start in the row at "
+          f"{stats['in_the_row_at_s']:.3f} s")
     assert not failures, f"{name}:\n  " + "\n  ".join(failures)
     # No step-size collapse: CVODE restarts at every row (the inputs jump), so it needs a few
     # steps per row from its initial step size up; a collapse at a kink would show as hundreds of
@@ -327,7 +332,7 @@ def test_cvode_reproduces_the_trace(path, load_trace, tmp_path_factory):
     # 7.9 and 12 to 21, the Stribeck trace apart); at a tighter rtol the steps shrink as
     # rtol^(1/5) (BDF up to order 5), and the bounds grow so.
     more = (1e-6 / rtol) ** 0.2
-    assert stats["steps"] <= 10 * more * rows and stats["most_steps_in_a_row"] <= 40 * more, stats
+    assert stats["steps"] <= 10 * more * rows and stats["most_steps_per_start"] <= 40 * more, stats
 
 
 @pytest.mark.parametrize("name", ["base_cycle", "torque_cycle"])
@@ -354,29 +359,79 @@ def _real_outputs(md):
     return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
 
-@pytest.mark.parametrize("fmu", _params(ME_CS_KNOWN))
-def test_default_experiment_in_me_agrees_with_cs(fmu):
+# Start values that make a preset's first STOP_S seconds cross the kinks its default experiment
+# (a plant settling at rest) does not: the loader lifts 0.1 m with its valves commanded open (the
+# PMSM's voltage and current limits, the pilot check valves' opening, the 1 mm rule).
+EXCITATIONS = {
+    "loader_lift": {"drive.x_ref": 0.3, "drive.lhv_command": 1.0, "lhv_A.command": 1.0, "lhv_B.command": 1.0},
+}
+# The presets whose run must cross an event indicator (the others stay off their kinks then).
+CROSSES = {"eha_vane": "the servo's torque limit, the jack's end stop", "hst": "a make-up valve cracking",
+           "loader_lift": "the PMSM's limits, the 1 mm rule"}
+
+
+@pytest.mark.parametrize("fmu", PRESET_FMUS, ids=[p.stem for p in PRESET_FMUS])
+def test_cvode_passes_the_presets_kinks_without_a_step_size_collapse(fmu, tmp_path_factory):
+    """The presets' kinks beyond SPEC's traces (servo and PMSM limits, the loader's valves): each
+    preset's first STOP_S seconds (its default experiment, or EXCITATIONS) with CVODE at rtol 1e-6,
+    stopped at every 1 ms row and restarted only at events. A collapse at a kink would show as
+    thousands of steps in a row (CVODE's step down at round-off, 1e-14 s); bounds: 3 steps per
+    row on average (measured 1.0 to 1.7) and 100 per start of CVODE in any row (each start climbs
+    from its initial step; measured 7 to 52, the most where eha_vane's jack bounces on its stop
+    with the servo's torque limit flipping sign)."""
+    md = read_model_description(str(fmu))
+    stop = min(float(md.defaultExperiment.stopTime), STOP_S)
+    t = np.arange(0.0, stop + 1e-9, float(md.defaultExperiment.stepSize))
+    me = Me(fmu, tmp_path_factory.mktemp("kinks"), inputs=EXCITATIONS.get(fmu.stem, {}), tolerance=1e-6)
+    try:
+        values, stats = run_cvode(me, t, {}, _real_outputs(md), 1e-6, restart=False)
+    finally:
+        me.free()
+    rows = len(t) - 1
+    print(f"{fmu.stem}: {stats['steps']} steps ({stats['steps'] / rows:.2f} per row), {stats['events']} events, "
+          f"{stats['error_test_failures']} error-test failures, at most {stats['most_steps_per_start']:.0f} steps "
+          f"per start in the row at {stats['in_the_row_at_s']:.3f} s")
+    assert np.all(np.isfinite(values))
+    if fmu.stem in CROSSES:
+        assert stats["events"] > 0, f"no event indicator crossed: expected {CROSSES[fmu.stem]}"
+    assert stats["steps"] <= 3 * rows and stats["most_steps_per_start"] <= 100, stats
+
+
+@pytest.mark.parametrize("fmu", PRESET_FMUS, ids=[p.stem for p in PRESET_FMUS])
+def test_default_experiment_in_me_agrees_with_cs(fmu, tmp_path_factory):
     """Both over the FMU's default experiment (no inputs: their start values) on its output grid,
-    at rtol 1e-9 both, so that the difference is the interfaces' and not the two integrators'
-    errors (at the default 1e-6 a channel that hardly moves, a rod settling by 60 um/s, differs by
-    the integrators' atol, a percent of its range). A channel's range is its span, but at least
-    1e-6 of the largest value of its unit among the outputs and the start values (a span at
-    round-off, as of a loss that is zero, is no range). The first STOP_S seconds of the experiment (CI time: at rtol 1e-9
-    the presets' 10 to 20 s take minutes each)."""
+    at rtol 1e-11 both (the loader at 1e-13, see ME_CS_RTOL), so that the difference is the
+    interfaces' and not the two integrators' errors. At 1e-9 the integrators differ by more than 1e-4 of some ranges, each converging as
+    rtol is tightened (measured against runs at 1e-12): hst's make-up valve opens within a
+    millisecond, and its flow sampled mid-way is 2e-11 m3/s (1e-3 of its range) off in both; the
+    loader's PMSM currents, which move by 1e-5 of their magnitude at rest, differ by 1e-3 of that
+    span. A channel's range is its span, but at least 1e-6 of the largest value of its unit among
+    the outputs and the start values (a span at round-off, as of a loss that is zero, is no
+    range). The first STOP_S seconds of the experiment.
+
+    The ME run is CVODE (fmpy's CVodeSolver) stopped at every output point, as an importer with
+    a communication grid runs it, not fmpy's simulate_fmu: that lets CVODE step up to 1/50 of
+    the run past the output points and the kinks, and a root it finds after such a step is
+    placed on the step's interpolant, computed with the law past the kink (hst at rtol 1e-11:
+    the charge pressure 0.03 Pa off at the make-up valve's cracking, 3000 times its atol)."""
     md = read_model_description(str(fmu))
     outputs = _real_outputs(md)
     units = {v.name: v.unit for v in md.modelVariables}
     interval = float(md.defaultExperiment.stepSize)
     stop = min(float(md.defaultExperiment.stopTime), STOP_S)
+    rtol = ME_CS_RTOL.get(fmu.stem, 1e-11)
     cs = simulate_fmu(str(fmu), fmi_type="CoSimulation", output=outputs, output_interval=interval,
-                      stop_time=stop, relative_tolerance=1e-9)
-    me = simulate_fmu(str(fmu), fmi_type="ModelExchange", output=outputs, output_interval=interval,
-                      stop_time=stop, relative_tolerance=1e-9, record_events=False)
+                      stop_time=stop, relative_tolerance=rtol)
+    model = Me(fmu, tmp_path_factory.mktemp("me_cs"), tolerance=rtol)
+    try:
+        values, _ = run_cvode(model, cs["time"], {}, outputs, rtol, restart=False)
+    finally:
+        model.free()
+    me = {ch: values[:, j] for j, ch in enumerate(outputs)}
+    me["time"] = cs["time"]
     largest = _largest_per_unit(md)
     for ch in outputs:
         largest[units[ch]] = max(largest.get(units[ch], 0.0), float(np.max(np.abs(cs[ch]))))
-    assert len(cs) == len(me)
-    assert np.allclose(cs["time"], me["time"], rtol=0, atol=1e-9)
     worst = (0.0, None)
     failures = []
     for ch in outputs:
@@ -403,41 +458,67 @@ def _largest_per_unit(md) -> dict:
     return out
 
 
-def _jacobians(me: Me, unknowns, knowns, nominal):
-    """The directional derivatives one known at a time (the FMU's, from the engine's Jacobian)
-    and central differences through the C API (fmi2SetContinuousStates or fmi2SetReal on the
-    inputs, then fmi2GetReal), with steps of 1e-5 of each known's magnitude or nominal (the FMU's
-    own are eps^(1/3), 6e-6)."""
-    u_vrs = [me.vr(n) for n in unknowns]
-    k_vrs = [me.vr(n) for n in knowns]
-    dd = np.array([me.fmu.getDirectionalDerivative(u_vrs, [vr], [1.0]) for vr in k_vrs]).T
-    fd = np.zeros_like(dd)
-    x0 = me.x()
-    state_names = [s.name for s in me.states]
-    for j, name in enumerate(knowns):
-        if name in state_names:
-            k = state_names.index(name)
-            h = 1e-5 * max(abs(x0[k]), nominal[j])
-            side = []
-            for sign in (1.0, -1.0):
-                x = x0.copy()
-                x[k] += sign * h
-                me.set_x(x)
-                side.append(np.array(me.fmu.getReal(u_vrs)))
+class _Differences:
+    """Central differences through the C API (fmi2SetContinuousStates, or fmi2SetReal on an input,
+    then fmi2GetReal) at one point of a plant, one known at a time, with steps of 1e-5 of the
+    known's magnitude or nominal (the FMU's own are eps^(1/3), 6e-6: another step and another
+    path, so that the comparison checks the FMU's derivatives and not a copy of its arithmetic)."""
+
+    def __init__(self, me: Me, unknowns, knowns, nominal):
+        self.me, self.unknowns, self.knowns, self.nominal = me, unknowns, knowns, np.asarray(nominal)
+        self.u_vrs = [me.vr(n) for n in unknowns]
+        self.state_names = [s.name for s in me.states]
+
+    def _value(self, j):
+        name = self.knowns[j]
+        if name in self.state_names:
+            return self.me.x()[self.state_names.index(name)]
+        return self.me.get([name])[0]
+
+    def shift(self, j, offset):
+        """Moves known j by `offset` (until moved back)."""
+        me, name = self.me, self.knowns[j]
+        if name in self.state_names:
+            x = me.x()
+            x[self.state_names.index(name)] += offset
+            me.set_x(x)
+        else:
+            me.fmu.setReal([me.vr(name)], [me.get([name])[0] + offset])
+
+    def _at(self, j, offset):
+        """The unknowns with known j moved by `offset`, then put back exactly."""
+        me, name = self.me, self.knowns[j]
+        if name in self.state_names:
+            x0 = me.x()
+            x = x0.copy()
+            x[self.state_names.index(name)] += offset
+            me.set_x(x)
+            values = np.array(me.fmu.getReal(self.u_vrs))
             me.set_x(x0)
         else:
             u0 = me.get([name])[0]
-            h = 1e-5 * max(abs(u0), nominal[j])
-            side = []
-            for sign in (1.0, -1.0):
-                me.fmu.setReal([me.vr(name)], [u0 + sign * h])
-                side.append(np.array(me.fmu.getReal(u_vrs)))
+            me.fmu.setReal([me.vr(name)], [u0 + offset])
+            values = np.array(me.fmu.getReal(self.u_vrs))
             me.fmu.setReal([me.vr(name)], [u0])
-        fd[:, j] = (side[0] - side[1]) / (2 * h)
-    # Linearity: one call with every known seeded is the sum of the columns.
-    seed = np.linspace(0.5, 1.5, len(knowns)) / np.asarray(nominal)
-    combined = np.array(me.fmu.getDirectionalDerivative(u_vrs, k_vrs, list(seed)))
-    return dd, fd, combined, seed
+        return values
+
+    def step(self, j):
+        return 1e-5 * max(abs(self._value(j)), self.nominal[j])
+
+    def column(self, j):
+        """Column j: Richardson's extrapolation of the central differences at h and h/2 (as the
+        FMU does; truncation error O(h^4)), and what shows that no slope is defined at the
+        point's scale: the one-sided differences at h (forward, backward) and the two central
+        differences, which agree to h f'' (1e-5 of the slope) and O(h^2) (1e-10) where smooth."""
+        h = self.step(j)
+        f0 = np.array(self.me.fmu.getReal(self.u_vrs))
+        fp, fm = self._at(j, h), self._at(j, -h)
+        hp, hm = self._at(j, h / 2), self._at(j, -h / 2)
+        d1, d2 = (fp - fm) / (2 * h), (hp - hm) / h
+        one_sided = np.abs((fp - f0) / h - (f0 - fm) / h)
+        # Where smooth, the one-sided differences agree to h f'' (1e-5 of the slope), the
+        # central ones to O(h^2) (1e-10): 1e-4 and 1e-7 of the scale are far beyond either.
+        return (4 * d2 - d1) / 3, np.maximum(one_sided * 1e-3, np.abs(d1 - d2))
 
 
 def _operating_points(fmu: Path):
@@ -455,15 +536,24 @@ def _operating_points(fmu: Path):
     return {}, t, [2, 4, 6]
 
 
-@pytest.mark.parametrize("fmu", _params(DD_KNOWN))
+@pytest.mark.parametrize("fmu", PRESET_FMUS, ids=[p.stem for p in PRESET_FMUS])
 def test_directional_derivatives_agree_with_central_differences(fmu, tmp_path_factory):
     """Every derivative and output with respect to every state and input, at three operating
-    points in motion (not the initial state: a plant at rest sits on its kinks, zero speeds in
-    the |w| and tanh(w / w_c) laws, equal pressures, closed valves, where the slope is not
-    defined): each entry of the Jacobian to 1e-6 of its row's largest entry, all in the knowns'
-    nominal units (d unknown_i / d known_j times known_j's nominal), the row's scale at least 1e-6
-    of the largest value of the unknown's unit in the plant (a row of zeros, a pump's loss at
-    rest, differs at 1e-21 W)."""
+    points along a run (SPEC's cycles on the contract FMUs, the default experiment on the
+    presets): each entry of the Jacobian, in the known's nominal units (d unknown_i / d known_j
+    times known_j's nominal), to 1e-6 of its scale. The scale of an entry is the largest entry of
+    its unit in its row or in its column (a loss computed as power in minus power out is zero to
+    the round-off of those powers, which the other entries of its unit in the column measure),
+    and at least 1e-6 of the largest value of its unit in the plant.
+
+    Kinks: where a law has a kink (a valve at cracking, a closed valve's clamped opening, a rod at
+    a stop, the energy split at zero power) or a singular point (|w|^2.5 at rest) within the
+    steps, no slope is defined at the point. Such an entry shows it: its forward and backward
+    differences, or its central differences at h and h/2, disagree by more than 1e-4 of its
+    scale (where the laws are smooth they agree to 1e-5 of the slope, or to 1e-10). Its column is
+    then checked on either side instead, at the point moved by +-4 h along the known (past a
+    kink within h, 3 h from it), where every entry of the column must agree to 1e-6. An entry
+    that fails with no kink shown is a failure, and so is any entry of a moved column."""
     inputs, t, points = _operating_points(fmu)
     me = Me(fmu, tmp_path_factory.mktemp("dd"), inputs={n: inputs[n][0] for n in inputs})
     md = me.md
@@ -472,37 +562,84 @@ def test_directional_derivatives_agree_with_central_differences(fmu, tmp_path_fa
     unknowns = [d.variable.name for d in md.derivatives] + _real_outputs(md)
     knowns = states + input_names
     units = {v.name: v.unit for v in md.modelVariables}
+    unit_of = np.array([units[n] for n in unknowns])
+    same_unit = [np.flatnonzero(unit_of == u) for u in unit_of]
     largest = _largest_per_unit(md)
     nominal_x = np.zeros(me.nx)
     me.fmu.getNominalsOfContinuousStates(nominal_x.ctypes.data_as(POINTER(c_double)), me.nx)
-    worst = 0.0
+    u_vrs = [me.vr(n) for n in unknowns]
+    worst, moved, failures = 0.0, [], []
+
+    def floor():
+        """1e-6 of the largest value of each row's unit (start values and unknowns now)."""
+        f = {}
+        for name, v in zip(unknowns, np.abs(me.get(unknowns))):
+            f[units[name]] = max(f.get(units[name], largest.get(units[name], 0.0)), v)
+        return np.array([1e-6 * f[units[n]] for n in unknowns])
+
+    def check(diff, j, row_max, low):
+        """Column j here (the rows' scales those of the operating point, also where a column
+        is moved off a kink): the FMU's and the differences' columns, the error relative to
+        each entry's scale, and whether each entry shows a kink."""
+        dd = np.array(me.fmu.getDirectionalDerivative(u_vrs, [me.vr(knowns[j])], [1.0]))
+        fd, spread = diff.column(j)
+        n = diff.nominal[j]
+        col = np.abs(fd) * n
+        scale = np.maximum.reduce([row_max, np.array([col[k].max() for k in same_unit]), low])
+        scale = np.where(scale > 0, scale, np.inf)
+        return dd, fd, np.abs(dd - fd) * n / scale, spread * n / scale > 1e-7
+
     try:
         done = 0
         for p in points:
             if p > done:
                 run_cvode(me, t[done : p + 1], {n: inputs[n][done:p] for n in inputs}, [], 1e-6)
                 done = p
+            where = f"{fmu.stem} at t = {t[p]:.3f} s"
             u_nominal = [max(abs(me.get([n])[0]), 1.0) for n in input_names]
-            nominal = list(nominal_x) + u_nominal
-            dd, fd, combined, seed = _jacobians(me, unknowns, knowns, nominal)
-            scaled = lambda a: a * np.asarray(nominal)[None, :]  # noqa: E731
-            row = np.max(np.abs(scaled(fd)), axis=1, keepdims=True)
-            values = np.abs(me.get(unknowns))
-            floor = {}
-            for name, v in zip(unknowns, values):
-                floor[units[name]] = max(floor.get(units[name], largest.get(units[name], 0.0)), v)
-            row = np.maximum(row, 1e-6 * np.array([[floor[units[n]]] for n in unknowns]))
-            err = np.abs(scaled(dd) - scaled(fd))
-            bad = np.argwhere(err > 1e-6 * row + 1e-300)
-            if row.max() > 0:
-                worst = max(worst, float(np.max(err / np.where(row > 0, row, np.inf))))
-            assert not len(bad), (
-                f"{fmu.stem} at t = {t[p]:.3f} s: "
-                + "; ".join(f"d {unknowns[i]} / d {knowns[j]}: {dd[i, j]:.9g} vs {fd[i, j]:.9g}"
-                            for i, j in bad[:6]))
+            nominal = np.array(list(nominal_x) + u_nominal)
+            diff = _Differences(me, unknowns, knowns, nominal)
+            low = floor()
+            # The rows' scales need the whole Jacobian first.
+            row_max = np.max(np.abs(np.array([diff.column(j)[0] for j in range(len(knowns))]).T) * nominal, axis=1)
+            for j in range(len(knowns)):
+                dd, fd, rel, kink = check(diff, j, row_max, low)
+                bad = rel > 1e-6
+                failures += [f"{where}: d {unknowns[i]} / d {knowns[j]}: {dd[i]:.9g} vs {fd[i]:.9g}"
+                             for i in np.flatnonzero(bad & ~kink)]
+                worst = max(worst, float(np.max(rel[~kink], initial=0.0)))
+                if not np.any(bad & kink):
+                    continue
+                # A kink within the steps: the column on either side of it, as near as the
+                # laws are smooth at the steps' scale there (a power law's singularity, as of an
+                # opening's area at 0, reaches further than a kink).
+                moved.append(f"d {unknowns[np.flatnonzero(bad & kink)[0]]} / d {knowns[j]} at t = {t[p]:.3f} s")
+                h = diff.step(j)
+                for side in (1.0, -1.0):
+                    pending = bad & kink
+                    for distance in (4.0, 40.0, 400.0):
+                        diff.shift(j, side * distance * h)
+                        try:
+                            dd2, fd2, rel2, kink2 = check(diff, j, row_max, floor())
+                        finally:
+                            diff.shift(j, -side * distance * h)
+                        worst = max(worst, float(np.max(rel2[~kink2], initial=0.0)))
+                        failures += [f"{where}, {knowns[j]} moved by {side * distance:+.0f} h: d {unknowns[i]} / d "
+                                     f"{knowns[j]}: {dd2[i]:.9g} vs {fd2[i]:.9g}"
+                                     for i in np.flatnonzero((rel2 > 1e-6) & ~kink2)]
+                        pending = pending & (rel2 > 1e-6) & kink2
+                        if not pending.any():
+                            break
+                    failures += [f"{where}: d {unknowns[i]} / d {knowns[j]}: no smooth point within 400 h "
+                                 f"{'above' if side > 0 else 'below'}" for i in np.flatnonzero(pending)]
             # The seeded call is J v, to round-off of the columns' sum.
-            assert np.allclose(combined, dd @ seed, rtol=1e-9, atol=1e-12 * np.max(np.abs(dd @ seed), initial=1.0))
+            dd_all = np.array([me.fmu.getDirectionalDerivative(u_vrs, [me.vr(k)], [1.0]) for k in knowns]).T
+            seed = np.linspace(0.5, 1.5, len(knowns)) / nominal
+            combined = np.array(me.fmu.getDirectionalDerivative(u_vrs, [me.vr(k) for k in knowns], list(seed)))
+            assert np.allclose(combined, dd_all @ seed, rtol=1e-9, atol=1e-12 * np.max(np.abs(dd_all @ seed), initial=1.0))
     finally:
         me.free()
-    print(f"{fmu.stem}: directional derivatives vs central differences, worst {worst:.2e} of the row's scale "
-          f"({len(unknowns)} unknowns x {len(knowns)} knowns at {len(points)} points)")
+    print(f"{fmu.stem}: directional derivatives vs central differences, worst {worst:.2e} of the scale "
+          f"({len(unknowns)} unknowns x {len(knowns)} knowns at {len(points)} points; {len(moved)} columns "
+          f"checked either side of a kink, as {moved[:6]})")
+    assert not failures, f"{len(failures)} entries:\n  " + "\n  ".join(failures[:12])
