@@ -79,37 +79,110 @@ ALLOWED = {
 }
 
 
+class _Run:
+    """What both children share: the seeded choices, the instances, the call counter, the reads
+    before and after a call, the verdict on each call and the summary."""
+
+    def __init__(self, seed: int, prefix: str, allowed: dict):
+        import random
+        import tempfile
+
+        self.rng = random.Random(seed)
+        self.tmp = Path(tempfile.mkdtemp(prefix=prefix))
+        self.allowed = allowed
+        self.violations: list[str] = []
+        self.calls = 0
+        self.seen: dict[str, int] = {}  # "op in state -> status": how often, for the coverage summary
+        self.m = {"state": INSTANTIATED, "t": 0.0, "stop": None}  # the model of the state machine
+
+    def load(self, path, name, kind):
+        """An instance of `kind` (fmpy's FMU2Slave or FMU2Model) of the FMU at `path`."""
+        import fmpy
+        from fmpy import read_model_description
+
+        import helpers
+
+        md = read_model_description(path)
+        d = self.tmp / name
+        fmpy.extract(path, unzipdir=str(d))
+        interface = md.coSimulation if kind.__name__ == "FMU2Slave" else md.modelExchange
+        f = kind(guid=md.guid, unzipDirectory=str(d), modelIdentifier=interface.modelIdentifier, instanceName=name)
+        f.instantiate(callbacks=helpers.CALLBACKS, loggingOn=False)
+        return f, md
+
+    def invoke(self, f):
+        """(status, result) of one call; fmpy raises for statuses above fmi2Warning."""
+        from fmpy.fmi1 import FMICallException
+
+        self.calls += 1
+        try:
+            return OK, f()
+        except FMICallException as e:
+            return e.status, None
+
+    def finite_or(self, where, values, names=None):
+        bad = [(n, v) for n, v in zip(names or range(len(values)), values) if not math.isfinite(v)]
+        if bad:
+            self.violations.append(f"{where}: fmi2OK with a non-finite value {bad[:3]}")
+
+    def read_all(self, fmu, reals, where):
+        """Every Real variable, if reading is allowed: fmi2OK with finite values, or fmi2Error."""
+        if self.m["state"] not in self.allowed["getReal"]:
+            return None
+        status, values = self.invoke(lambda: fmu.getReal([v.valueReference for v in reals]))
+        if status == OK:
+            self.finite_or(f"{where}: getReal", values, [v.name for v in reals])
+            return values
+        if status != ERROR:
+            self.violations.append(f"{where}: getReal of all variables returned {status}")
+        return None
+
+    def value(self):
+        rng = self.rng
+        return rng.choice([0.0, 1.0, -1.0, 100.0, 2e3, 1e-9, 1e308, -1e308, float("nan"), float("inf"),
+                           rng.uniform(-1e3, 1e3), rng.uniform(0, 1e6)])
+
+    def judge(self, k, op, state, status, good_args, changed_on_purpose, before, after):
+        """The verdict on call k: a refused call is fmi2Error and changes nothing; an allowed one
+        with good arguments succeeds; none is fmi2Discard or fmi2Fatal."""
+        key = f"{op} in {state} -> {status}"
+        self.seen[key] = self.seen.get(key, 0) + 1
+        if state not in self.allowed[op]:
+            if status != ERROR:
+                self.violations.append(f"call {k}: {op} in state {state} returned {status}, not fmi2Error")
+            if self.m["state"] != state:
+                self.violations.append(f"call {k}: the refused {op} changed the model's state")
+                self.m["state"] = state
+        elif status in (DISCARD, FATAL) or status > FATAL:
+            self.violations.append(f"call {k}: {op} in state {state} returned {status}")
+        elif status == ERROR and good_args and not changed_on_purpose:
+            self.violations.append(f"call {k}: {op} in state {state} with good arguments returned fmi2Error")
+        if before is not None and status == ERROR and not changed_on_purpose:
+            values = after()
+            if values is not None and not all(
+                    (math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(values, before[1])):
+                changed = [n for n, a, b in zip(before[0], values, before[1]) if a != b][:3]
+                self.violations.append(f"call {k}: the refused {op} (state {state}) changed {changed}")
+
+    def finish(self, fmu, other, saved, foreign_state):
+        for st, _ in saved:
+            fmu.freeFMUstate(st)
+        other.freeFMUstate(foreign_state)
+        fmu.freeInstance()
+        other.freeInstance()
+        return {"calls": self.calls, "violations": self.violations, "seen": self.seen}
+
+
 def _child(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
-    import ctypes
-    import random
     import struct
-    import tempfile
     import zlib
 
-    import fmpy
-    from fmpy import read_model_description
-    from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Slave
 
-    import helpers
-
-    rng = random.Random(seed)
-    tmp = Path(tempfile.mkdtemp(prefix="eha-fuzz-"))
-    violations: list[str] = []
-    calls = 0
-    seen: dict[str, int] = {}  # "op in state -> status": how often, for the coverage summary
-
-    def load(path, name):
-        md = read_model_description(path)
-        d = tmp / name
-        fmpy.extract(path, unzipdir=str(d))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName=name)
-        s.instantiate(callbacks=helpers.CALLBACKS, loggingOn=False)
-        return s, md
-
-    fmu, md = load(fmu_path, "target")
-    other, _ = load(other_path, "other")
+    run = _Run(seed, "eha-fuzz-", ALLOWED)
+    rng, violations, m = run.rng, run.violations, run.m
+    fmu, md = run.load(fmu_path, "target", FMU2Slave)
+    other, _ = run.load(other_path, "other", FMU2Slave)
     reals = [v for v in md.modelVariables if v.type == "Real"]
     bools = [v for v in md.modelVariables if v.type == "Boolean"]
     real_vrs = [v.valueReference for v in reals]
@@ -123,37 +196,16 @@ def _child(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
     foreign_state = other.getFMUstate()
     foreign_blob = other.serializeFMUstate(foreign_state)
 
-    # The model of the FMU's state machine: its state, time, stop time; and saved FMU states.
-    m = {"state": INSTANTIATED, "t": 0.0, "stop": None}
     saved: list[tuple] = []  # (pointer, copy of m)
     blobs: list[tuple] = []  # (bytes, copy of m, the Real variables then or None)
 
     def invoke(name, f):
-        """(status, result) of one call; fmpy raises for statuses above fmi2Warning."""
-        nonlocal calls
-        calls += 1
-        try:
-            return OK, f()
-        except FMICallException as e:
-            return e.status, None
+        return run.invoke(f)
 
     def read_all(where):
-        """Every Real variable, if reading is allowed: fmi2OK with finite values, or fmi2Error."""
-        if m["state"] not in ALLOWED["getReal"]:
-            return None
-        status, values = invoke("getReal", lambda: fmu.getReal(real_vrs))
-        if status == OK:
-            bad = [(v.name, x) for v, x in zip(reals, values) if not math.isfinite(x)]
-            if bad:
-                violations.append(f"{where}: getReal returned fmi2OK with {bad[:3]}")
-            return values
-        if status != ERROR:
-            violations.append(f"{where}: getReal of all variables returned {status}")
-        return None
+        return run.read_all(fmu, reals, where)
 
-    def value():
-        return rng.choice([0.0, 1.0, -1.0, 100.0, 2e3, 1e-9, 1e308, -1e308, float("nan"), float("inf"),
-                           rng.uniform(-1e3, 1e3), rng.uniform(0, 1e6)])
+    value = run.value
 
     def crafted():
         """One of our blobs with a number of the state set to NaN or an infinity, and a correct
@@ -308,34 +360,12 @@ def _child(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
         else:
             raise AssertionError(op)
 
-        key = f"{op} in {state} -> {status}"
-        seen[key] = seen.get(key, 0) + 1
-        if not allowed:
-            if status != ERROR:
-                violations.append(f"call {k}: {op} in state {state} returned {status}, not fmi2Error")
-            if m["state"] != state:
-                violations.append(f"call {k}: the refused {op} changed the model's state")
-                m["state"] = state
-        else:
-            if status in (DISCARD, FATAL) or status > FATAL:
-                violations.append(f"call {k}: {op} in state {state} returned {status}")
-            elif status == ERROR and good_args and not expect_change:
-                violations.append(f"call {k}: {op} in state {state} with good arguments returned fmi2Error")
-        if before is not None and status == ERROR and not expect_change:
-            after = read_all(f"call {k} ({op}), after")
-            if after is not None and after != before and not all(
-                    (math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(after, before)):
-                changed = [v.name for v, a, b in zip(reals, after, before) if a != b][:3]
-                violations.append(f"call {k}: the refused {op} (state {state}) changed {changed}")
+        run.judge(k, op, state, status, good_args, expect_change, before and ([v.name for v in reals], before),
+                  lambda: read_all(f"call {k} ({op}), after"))
         if len(violations) > 20:
             break
 
-    for st, _ in saved:
-        fmu.freeFMUstate(st)
-    other.freeFMUstate(foreign_state)
-    fmu.freeInstance()
-    other.freeInstance()
-    return {"calls": calls, "violations": violations, "seen": seen}
+    return run.finish(fmu, other, saved, foreign_state)
 
 
 # FMI 2.0 ME, the states that occur here (docs/fmi.md).
@@ -370,34 +400,14 @@ ME_ALLOWED = {
 
 def _child_me(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
     import ctypes
-    import random
-    import tempfile
 
-    import fmpy
     import numpy as np
-    from fmpy import read_model_description
-    from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Model
 
-    import helpers
-
-    rng = random.Random(seed)
-    tmp = Path(tempfile.mkdtemp(prefix="eha-fuzz-me-"))
-    violations: list[str] = []
-    calls = 0
-    seen: dict[str, int] = {}
-
-    def load(path, name):
-        md = read_model_description(path)
-        d = tmp / name
-        fmpy.extract(path, unzipdir=str(d))
-        f = FMU2Model(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.modelExchange.modelIdentifier,
-                      instanceName=name)
-        f.instantiate(callbacks=helpers.CALLBACKS, loggingOn=False)
-        return f, md
-
-    fmu, md = load(fmu_path, "target")
-    other, _ = load(other_path, "other")
+    run = _Run(seed, "eha-fuzz-me-", ME_ALLOWED)
+    rng, violations, m = run.rng, run.violations, run.m
+    fmu, md = run.load(fmu_path, "target", FMU2Model)
+    other, _ = run.load(other_path, "other", FMU2Model)
     nx, nz = md.numberOfContinuousStates, md.numberOfEventIndicators
     reals = [v for v in md.modelVariables if v.type == "Real"]
     real_vrs = [v.valueReference for v in reals]
@@ -413,18 +423,10 @@ def _child_me(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
     other.exitInitializationMode()
     foreign_state = other.getFMUstate()
 
-    m = {"state": INSTANTIATED, "stop": None}
     saved: list[tuple] = []
     blobs: list[tuple] = []
     x_last = [None]
-
-    def invoke(f):
-        nonlocal calls
-        calls += 1
-        try:
-            return OK, f()
-        except FMICallException as e:
-            return e.status, None
+    invoke, value = run.invoke, run.value
 
     def array(n, fill=0.0):
         return np.full(n, fill, dtype=np.float64)
@@ -433,23 +435,10 @@ def _child_me(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
         return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
     def finite_or(where, values):
-        if any(not math.isfinite(v) for v in values):
-            violations.append(f"{where}: fmi2OK with a non-finite value {list(values)[:4]}")
+        run.finite_or(where, values)
 
     def read_all(where):
-        if m["state"] not in ME_ALLOWED["getReal"]:
-            return None
-        status, values = invoke(lambda: fmu.getReal(real_vrs))
-        if status == OK:
-            finite_or(where, values)
-            return values
-        if status != ERROR:
-            violations.append(f"{where}: getReal of all variables returned {status}")
-        return None
-
-    def value():
-        return rng.choice([0.0, 1.0, -1.0, 100.0, 2e3, 1e-9, 1e308, float("nan"), float("inf"),
-                           rng.uniform(-1e3, 1e3), rng.uniform(0, 1e6)])
+        return run.read_all(fmu, reals, where)
 
     ops = list(ME_ALLOWED) + ["setContinuousStates", "getDerivatives", "setTime", "completedIntegratorStep"]
     onward = {INSTANTIATED: ["setupExperiment", "enterInitializationMode", "setReal", "getNominals"],
@@ -595,38 +584,17 @@ def _child_me(fmu_path: str, other_path: str, seed: int, n_calls: int) -> dict:
                     blobs.append((blob, dict(m)))
                 fmu.freeFMUstate(st)
         elif op == "doStep":
-            calls += 1
+            run.calls += 1
             status = do_step(fmu.component, 0.0, 1e-3, 1)
         else:
             raise AssertionError(op)
 
-        key = f"{op} in {state} -> {status}"
-        seen[key] = seen.get(key, 0) + 1
-        if not allowed:
-            if status != ERROR:
-                violations.append(f"call {k}: {op} in state {state} returned {status}, not fmi2Error")
-            if m["state"] != state:
-                violations.append(f"call {k}: the refused {op} changed the model's state")
-                m["state"] = state
-        elif status in (DISCARD, FATAL) or status > FATAL:
-            violations.append(f"call {k}: {op} in state {state} returned {status}")
-        elif status == ERROR and good_args:
-            violations.append(f"call {k}: {op} in state {state} with good arguments returned fmi2Error")
-        if before is not None and status == ERROR:
-            after = read_all(f"call {k} ({op}), after")
-            if after is not None and not all(
-                    (math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(after, before)):
-                changed = [v.name for v, a, b in zip(reals, after, before) if a != b][:3]
-                violations.append(f"call {k}: the refused {op} (state {state}) changed {changed}")
+        run.judge(k, op, state, status, good_args, False, before and ([v.name for v in reals], before),
+                  lambda: read_all(f"call {k} ({op}), after"))
         if len(violations) > 20:
             break
 
-    for st, _ in saved:
-        fmu.freeFMUstate(st)
-    other.freeFMUstate(foreign_state)
-    fmu.freeInstance()
-    other.freeInstance()
-    return {"calls": calls, "violations": violations, "seen": seen}
+    return run.finish(fmu, other, saved, foreign_state)
 
 
 CASES = [(ident, seed) for ident in TARGETS for seed in range(SEQUENCES)]
