@@ -506,8 +506,9 @@ class _Differences:
         return 1e-5 * max(abs(self._value(j)), self.nominal[j])
 
     def column(self, j):
-        """Column j: Richardson's extrapolation of the central differences at h and h/2 (as the
-        FMU does; truncation error O(h^4)), and what shows that no slope is defined at the
+        """Column j: Richardson's extrapolation of the central differences at h and h/2
+        (truncation error O(h^4), a reference better than the FMU's plain central difference
+        at its own step), and what shows that no slope is defined at the
         point's scale: the one-sided differences at h (forward, backward) and the two central
         differences, which agree to h f'' (1e-5 of the slope) and O(h^2) (1e-10) where smooth."""
         h = self.step(j)
