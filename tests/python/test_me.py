@@ -32,6 +32,10 @@ TRACES = helpers.trace_files()
 # As in test_reference_traces.py: on the Stribeck trace the plant amplifies integration errors
 # about 4000-fold around 13.95 s, so it is checked at rtol 1e-8 (CS does the same).
 SOLVER_RTOL = {"effect_cylinder_stribeck": 1e-10}
+# Explicit Euler's step where 10 us is not enough: its first-order error on the Stribeck trace
+# (which amplifies errors, as CVODE's rtol above shows) was 4.5e-3 of a range at 10 us and 8.8e-4
+# at 2 us, proportional to the step: 1 us leaves a margin.
+EULER_STEP = {"effect_cylinder_stribeck": 1e-6}
 PRESET_FMUS = sorted(p for p in helpers.FMU_DIR.glob("*.fmu"))
 STOP_S = 2.0  # of the default experiments compared in ME and CS
 
@@ -335,19 +339,21 @@ def test_cvode_reproduces_the_trace(path, load_trace, tmp_path_factory):
     assert stats["steps"] <= 10 * more * rows and stats["most_steps_per_start"] <= 40 * more, stats
 
 
-@pytest.mark.parametrize("name", ["base_cycle", "torque_cycle"])
-def test_explicit_euler_reproduces_the_start_of_the_trace(name, load_trace, tmp_path_factory):
+@pytest.mark.parametrize("path", TRACES, ids=[p.name.removesuffix(".csv.gz") for p in TRACES])
+def test_explicit_euler_reproduces_the_start_of_the_trace(path, load_trace, tmp_path_factory):
     """Explicit Euler at 10 us (the plant's fastest mode, the end stops' and valves', is a few
     thousand per second: 1e-5 s is well inside Euler's stability limit, and its first-order error
-    over a row is small) on the first 0.5 s of the trace."""
-    tr = load_trace(name)
+    over a row is small) on the first 0.5 s of every trace, with its effect on (a whole 20 s
+    trace is 2e6 Euler steps through Python: minutes per trace)."""
+    tr = load_trace(path)
+    name = path.name.removesuffix(".csv.gz")
     n = 501
     t = tr.data["time"][:n]
     inputs = {c: tr.data[c][:n] for c in tr.inputs}
     me = Me(helpers.require_fmu(tr.fmu), tmp_path_factory.mktemp("euler"),
-            inputs={c: inputs[c][0] for c in inputs})
+            start_values=tr.start_values, inputs={c: inputs[c][0] for c in inputs})
     try:
-        res = run_euler(me, t, inputs, tr.outputs, 1e-5)
+        res = run_euler(me, t, inputs, tr.outputs, EULER_STEP.get(name, 1e-5))
     finally:
         me.free()
     worst, failures = check_trace(tr, res, rows=slice(0, n))
