@@ -750,9 +750,12 @@ mod tests {
         // p_B is the same at every point: its assumed noise is 0.5 % of its magnitude.
         assert_eq!(e.channels[1].sigma, 0.005 * 6e5);
         assert!(e.channels[1].sigma_basis.starts_with("assumed"));
-        // The FMU's default step (DefaultExperiment stepSize), chunks of 1 s, and bands of 1e-6 of
-        // the largest magnitude plus 1e-3 of the noise.
-        assert_eq!((s.settle.step, s.settle.chunk, s.settle.max_time), (1e-3, 1.0, 60.0));
+        // STEADY_STEP (longer than the FMU's 1 ms default step), chunks of 1 s, and bands of 1e-6
+        // of the largest magnitude plus 1e-3 of the noise.
+        assert_eq!((s.settle.step, s.settle.chunk, s.settle.max_time), (STEADY_STEP, 1.0, 60.0));
+        // --step wins.
+        let e = bind(STEADY, &Options { step: Some(2e-3), ..Options::default() }).unwrap();
+        assert_eq!(steady(&e).settle.step, 2e-3);
         assert!((s.settle.tol[0] - (1e-6 * 1.5e6 + 1e-3 * 5e3)).abs() < 1e-9);
         // --sigma wins over the comment.
         let opts = Options { sigma: vec![("p_A".into(), 7e3)], ..Options::default() };
