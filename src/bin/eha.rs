@@ -17,8 +17,9 @@ use eha::tools::fmu::{Fmu, InputSeries};
 use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
 use eha::tools::format::{esc, g};
 use eha::tools::improve::{improve, Setup};
+use eha::tools::plausible::{parse_range, Implausible};
 use eha::tools::pool::default_workers;
-use eha::tools::problem::{Problem, Summary};
+use eha::tools::problem::{stated_ranges, Problem, Summary};
 use eha::tools::report::Report;
 use eha::tools::sensors::SensorName;
 use eha::tools::settings::{set, set_all, Settings};
@@ -69,6 +70,10 @@ struct Common {
     /// One instrument for every data file (default: each file has its own sensors).
     #[arg(long)]
     shared_sensors: bool,
+    /// The plausible range of a plant parameter, NAME=LO:HI in SI (repeatable; either side may
+    /// be empty; over the data's `# plausible:` lines and the range by kind, docs/diagnosis.md).
+    #[arg(long = "plausible", value_name = "NAME=LO:HI")]
+    plausible: Vec<String>,
     /// A data column under its own name, FMU_NAME=COLUMN (repeatable; over `# columns:`).
     #[arg(long = "column", value_name = "FMU_NAME=COLUMN")]
     column: Vec<String>,
@@ -298,6 +303,9 @@ fn no_sensors(common: &Common, command: &str) -> Result<(), String> {
             "{command}: --sensor and --shared-sensors apply to compare, diagnose, fit and improve"
         ));
     }
+    if !common.plausible.is_empty() {
+        return Err(format!("{command}: --plausible applies to compare, diagnose, fit and improve"));
+    }
     Ok(())
 }
 
@@ -404,6 +412,17 @@ fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
             .ok_or_else(|| format!("--sensor {name}={value}: not a number"))?;
         given_sensors.push((s, v));
     }
+    let mut plausible = stated_ranges(&l.info, &l.base, &l.experiments);
+    for (name, value) in option_pairs(&common.plausible, "--plausible")? {
+        match l.info.var(&name) {
+            Some(v) if v.causality == "parameter" && v.kind == VarKind::Real => {}
+            _ => {
+                return Err(format!("--plausible {name}={value}: the FMU has no real parameter of that name"))
+            }
+        }
+        let (lo, hi) = parse_range(&value).map_err(|m| format!("--plausible {name}={value}: {m}"))?;
+        plausible.state(&l.info, &l.base, &name, lo, hi, "--plausible");
+    }
     Ok(Setup {
         fmu_path: &common.fmu,
         info: &l.info,
@@ -411,6 +430,7 @@ fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
         workers: common.workers.unwrap_or_else(default_workers),
         shared_sensors: common.shared_sensors,
         given_sensors,
+        plausible: Some(plausible),
     })
 }
 
@@ -516,6 +536,22 @@ fn print_diagnosis(d: &Diagnosis) {
         ),
         w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
     }
+    print_implausible(&d.verdict_implausible, "the verdict", "improve does not apply it");
+}
+
+/// The changes outside their plausible range, and what they most likely mean.
+fn print_implausible(items: &[Implausible], what: &str, then: &str) {
+    if items.is_empty() {
+        return;
+    }
+    eprintln!(
+        "implausible: {what} moves {} outside its plausible range, most likely compensating for \
+         something else (a law the library lacks, another cause); {then}:",
+        if items.len() == 1 { "a parameter" } else { "parameters" }
+    );
+    for i in items {
+        eprintln!("  {}", i.text());
+    }
 }
 
 fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
@@ -609,6 +645,8 @@ fn run_fit(
         pending.stage(r, rep.html().as_bytes())?;
     }
     pending.commit()?;
+    // What the user asked to fit is fitted; a change outside its plausible range is said.
+    let implausible = p.plausible.check(f.parameters.iter().map(|q| (&q.name, &q.value)));
     let value = json!({
         "before": summary_json(&f.before),
         "after": summary_json(&f.after),
@@ -617,6 +655,7 @@ fn run_fit(
         "parameters": f.parameters,
         "start_values": settings_json(&l.info, &f.settings),
         "sensors": p.sensors_json(&f.instruments),
+        "implausible": implausible,
     });
     emit(common.json, &value);
     if !common.json {
@@ -633,6 +672,7 @@ fn run_fit(
                 g(v["ci95"][1].as_f64().unwrap_or(f64::NAN))
             );
         }
+        print_implausible(&implausible, "the fit", "fitted as asked, check it");
     }
     Ok(())
 }
@@ -681,6 +721,7 @@ fn run_improve(
     let value = json!({
         "steps": r.steps,
         "verdicts": found,
+        "implausible": r.implausible,
         "start_values": settings_json(&l.info, &r.settings),
         "sensors": r.sensors_json,
     });
@@ -698,6 +739,14 @@ fn run_improve(
             "found in the instruments: {}",
             if r.sensors.is_empty() { "nothing".into() } else { r.sensors.join(", ") }
         );
+        if let Some(last) = r.steps.last().filter(|s| !s.implausible.is_empty()) {
+            print_implausible(
+                &last.implausible,
+                &format!("round {}'s verdict {}", last.round, last.verdict),
+                "not applied",
+            );
+            eprintln!("improve stopped there");
+        }
     }
     Ok(())
 }

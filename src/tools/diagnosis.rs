@@ -11,6 +11,7 @@ use serde::Serialize;
 use super::experiment::Kind;
 use super::fit::{fixed_params_of, FitResult, Stop};
 use super::fmu_info::{settings_json, value_of};
+use super::plausible::Implausible;
 use super::problem::{Free, Prediction, Problem, Summary};
 use super::sensors::{Instrument, Param, SensorName, Target};
 use super::settings::{set, Settings};
@@ -28,6 +29,9 @@ pub struct Candidate {
     pub confounded_with: Vec<String>,
     /// Whether the cost comes from a nonlinear refit (else from the linear sensitivity).
     pub refitted: bool,
+    /// The estimates outside their plausible range (empty when all are plausible): such a change
+    /// most likely compensates for something else.
+    pub implausible: Vec<Implausible>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -45,6 +49,9 @@ pub struct Diagnosis {
     pub verdict_fitted: String,
     /// Whose finding the verdict is: "plant", "instrument", or "none".
     pub verdict_belongs_to: &'static str,
+    /// The verdict's estimates outside their plausible range: when not empty, the verdict is
+    /// implausible (most likely compensating for something else) and `improve` does not apply it.
+    pub verdict_implausible: Vec<Implausible>,
     pub start_values: serde_json::Map<String, serde_json::Value>,
     /// The instruments with the verdict: every sensor parameter that is not ideal.
     pub sensors: serde_json::Map<String, serde_json::Value>,
@@ -587,7 +594,9 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         };
         // The share of the residual above the noise floor (cost 1) that the candidate removes.
         let explained = if c0 > 1.0 { ((c0 - cost) / (c0 - 1.0)).clamp(0.0, 1.0) } else { 0.0 };
-        let estimate = c.free.iter().zip(&values).map(|(f, v)| (f.name.clone(), *v)).collect();
+        let estimate: std::collections::BTreeMap<String, f64> =
+            c.free.iter().zip(&values).map(|(f, v)| (f.name.clone(), *v)).collect();
+        let implausible = problem.plausible.check(&estimate);
         candidates.push(Candidate {
             name: c.name.clone(),
             kind: c.kind,
@@ -597,6 +606,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             significant,
             confounded_with: Vec::new(),
             refitted,
+            implausible,
         });
     }
     // Candidate j cannot be told apart from i when j, fitted in i's place, reproduces what i
@@ -652,6 +662,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         None => ("none".to_string(), Vec::new(), "none", base.clone(), problem.instruments.clone(), None),
     };
     let verdict_fitted = best.map_or_else(|| "none".to_string(), |i| cands[i].name.clone());
+    let verdict_implausible = best.map_or_else(Vec::new, |i| candidates[i].implausible.clone());
     progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();
     let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
@@ -664,6 +675,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         verdict_group,
         verdict_fitted,
         verdict_belongs_to: belongs_to(kind),
+        verdict_implausible,
         start_values: settings_json(info, &verdict_settings),
         sensors: problem.sensors_json(&verdict_instruments),
         baseline_prediction: baseline,

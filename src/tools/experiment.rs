@@ -34,6 +34,8 @@ pub struct Experiment {
     pub instrument: Instrument,
     /// The sensor parameters the file states: known, so not diagnosis candidates.
     pub fixed_sensors: Vec<SensorName>,
+    /// Plausible ranges the file states (`# plausible: NAME=LO:HI`, SI): (name, lo, hi, where).
+    pub plausible: Vec<(String, f64, f64, String)>,
 }
 
 #[derive(Clone, Debug)]
@@ -331,6 +333,7 @@ impl Binder<'_> {
             kind: Kind::Series(Series { time, grid: InputSeries { times: grid_times, names, values } }),
             instrument: Instrument::default(),
             fixed_sensors: Vec::new(),
+            plausible: Vec::new(),
         })
     }
 
@@ -412,6 +415,7 @@ impl Binder<'_> {
             kind: Kind::Steady(Steady { inputs, points, settle }),
             instrument: Instrument::default(),
             fixed_sensors: Vec::new(),
+            plausible: Vec::new(),
         })
     }
 }
@@ -438,6 +442,7 @@ impl Experiment {
         let b = Binder { file, table, fmu };
         let mut e = b.bind(opts)?;
         (e.instrument, e.fixed_sensors) = b.sensors(&e.channels, matches!(e.kind, Kind::Series(_)))?;
+        e.plausible = b.plausible()?;
         Ok(e)
     }
 
@@ -648,6 +653,28 @@ pub fn remap(file: &Path, table: &Table, fmu: &FmuInfo, opts: &Options) -> Resul
 }
 
 impl Binder<'_> {
+    /// The plausible ranges the file states in `# plausible: NAME=LO:HI, ...` lines (NAME a
+    /// parameter of the FMU, LO and HI in SI; either may be empty: unbounded there).
+    fn plausible(&self) -> Result<Vec<(String, f64, f64, String)>, DataError> {
+        let mut out = Vec::new();
+        for (name, value, line, col) in given_items(self.file, self.table, "plausible:", &[])? {
+            match self.fmu.var(&name) {
+                Some(v) if v.causality == "parameter" && v.kind == VarKind::Real => {}
+                _ => {
+                    return Err(self.err(
+                        line,
+                        col,
+                        format!("{name}: the FMU has no real parameter of that name"),
+                    ))
+                }
+            }
+            let (lo, hi) = super::plausible::parse_range(&value)
+                .map_err(|m| self.err(line, col, format!("{name}={value}: {m}")))?;
+            out.push((name, lo, hi, format!("{}:{line}:{col}", self.file.display())));
+        }
+        Ok(out)
+    }
+
     /// The instrument the file states in `# sensor: NAME=VALUE, ...` lines (NAME as
     /// `sensor.<CH>.offset|gain|tau` or `sensor.delay`, values in SI).
     fn sensors(
@@ -829,6 +856,26 @@ mod tests {
         let opts = Options { sigma: vec![("x_rod".into(), 1e-5)], ..Options::default() };
         let e = bind(&format!("{head}motor_speed,load_force,p_A\n0,0,1e6\n"), &opts).unwrap_err();
         assert!(e.message.starts_with("--sigma x_rod:"), "{e}");
+    }
+
+    #[test]
+    fn plausible_ranges_are_read_and_their_errors_named_at_line_and_column() {
+        let head = "# experiment: steady\n";
+        let rows = "motor_speed,load_force,p_A\n0,0,1e6\n";
+        let e = bind(
+            &format!("{head}# plausible: rv_set=2.9e6:3.1e6, d_piston=:0.07\n{rows}"),
+            &Options::default(),
+        )
+        .unwrap();
+        assert_eq!(e.plausible.len(), 2);
+        assert_eq!((e.plausible[0].0.as_str(), e.plausible[0].1, e.plausible[0].2), ("rv_set", 2.9e6, 3.1e6));
+        assert_eq!(e.plausible[0].3, "d.csv:2:14");
+        assert_eq!((e.plausible[1].1, e.plausible[1].2), (f64::NEG_INFINITY, 0.07));
+        refused(&format!("{head}# plausible: rv_set=2e6:3e6, nosuch=1:2\n{rows}"), 2, 30, &["nosuch"]);
+        refused(&format!("{head}# plausible: rv_set=3e6:2e6\n{rows}"), 2, 14, &["rv_set", "LO is above HI"]);
+        refused(&format!("{head}# plausible: rv_set=3e6\n{rows}"), 2, 14, &["LO:HI"]);
+        // An output is no parameter.
+        refused(&format!("{head}# plausible: p_A=0:1\n{rows}"), 2, 14, &["no real parameter"]);
     }
 
     #[test]

@@ -9,6 +9,7 @@ use super::diagnosis::{diagnose, Diagnosis, Options};
 use super::experiment::Experiment;
 use super::fit::{fit_named, Fitted};
 use super::fmu_info::FmuInfo;
+use super::plausible::{Implausible, Plausible};
 use super::problem::{Prediction, Problem, Summary};
 use super::sensors::{Instrument, SensorName};
 use super::settings::{set_all, Settings};
@@ -23,6 +24,10 @@ pub struct Step {
     pub after: Option<Summary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub parameters: Option<Vec<Fitted>>,
+    /// Why the round was not applied: the verdict (or the joint refit with it) moves these
+    /// parameters outside their plausible range. Empty when it was applied.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub implausible: Vec<Implausible>,
 }
 
 pub struct Improvement {
@@ -44,12 +49,19 @@ pub struct Improvement {
     pub last_summary: Option<Summary>,
     pub last_prediction: Option<Prediction>,
     pub diagnoses: Vec<Diagnosis>,
+    /// What stopped `improve` short of a verdict `none`: the changes of the last round outside
+    /// their plausible range (not applied). Empty otherwise.
+    pub implausible: Vec<Implausible>,
 }
 
 impl Improvement {
-    /// Everything found, in the order found.
+    /// Everything found and applied, in the order found (an implausible verdict is not applied).
     pub fn verdicts(&self) -> Vec<String> {
-        self.steps.iter().filter(|s| s.verdict != "none").map(|s| s.verdict.clone()).collect()
+        self.steps
+            .iter()
+            .filter(|s| s.verdict != "none" && s.implausible.is_empty())
+            .map(|s| s.verdict.clone())
+            .collect()
     }
 }
 
@@ -62,6 +74,9 @@ pub struct Setup<'a> {
     pub shared_sensors: bool,
     /// Sensor parameters given on the command line (over the files' own `# sensor:` lines).
     pub given_sensors: Vec<(SensorName, f64)>,
+    /// The plausible ranges around the model as the user stated it (None: by kind and the data
+    /// files' `# plausible:` lines, around the `base` of each problem).
+    pub plausible: Option<Plausible>,
 }
 
 impl<'a> Setup<'a> {
@@ -88,6 +103,9 @@ impl<'a> Setup<'a> {
         if let Some(ins) = instruments {
             p.instruments = ins.to_vec();
         }
+        if let Some(r) = &self.plausible {
+            p.plausible = r.clone();
+        }
         p.include_numerical_error()?;
         Ok(p)
     }
@@ -111,8 +129,18 @@ pub fn improve(
     let mut last_summary = None;
     let mut diagnoses = Vec::new();
     let mut sensors_json = serde_json::Map::new();
+    let mut implausible = Vec::new();
+    // Every round judges plausibility against the model as the user stated it, not as the
+    // rounds before left it: otherwise small steps could walk a diameter anywhere.
+    let first_problem = setup.problem(base, None)?;
+    let plausible = setup.plausible.clone().unwrap_or_else(|| first_problem.plausible.clone());
+    let mut first_problem = Some(first_problem);
     for round in 1..=max_rounds.max(1) {
-        let p = setup.problem(&settings, instruments.as_deref())?;
+        let mut p = match first_problem.take() {
+            Some(p) => p,
+            None => setup.problem(&settings, instruments.as_deref())?,
+        };
+        p.plausible = plausible.clone();
         prog(&format!("improve: round {round}"));
         let d = diagnose(&p, &Options::default(), prog)?;
         if first.is_none() {
@@ -127,8 +155,17 @@ pub fn improve(
             before: d.baseline.clone(),
             after: None,
             parameters: None,
+            implausible: Vec::new(),
         };
         if verdict == "none" {
+            steps.push(step);
+            diagnoses.push(d);
+            break;
+        }
+        if !d.verdict_implausible.is_empty() {
+            prog(&format!("improve: {verdict} moves a parameter outside its plausible range: not applied"));
+            step.implausible = d.verdict_implausible.clone();
+            implausible = step.implausible.clone();
             steps.push(step);
             diagnoses.push(d);
             break;
@@ -136,15 +173,29 @@ pub fn improve(
         // A confounded group is fitted through its best member: in the measured channels every
         // member does the same, so the fit stands for the group.
         let fitted = d.verdict_fitted.clone();
+        let (mut effects_now, mut parameters_now, mut sensors_now) =
+            (effects.clone(), parameters.clone(), sensors.clone());
         match d.candidates.iter().find(|c| c.name == fitted).map(|c| c.kind).unwrap_or("effect") {
-            "effect" => effects.push(fitted),
-            "sensor" => sensors.push(fitted),
-            _ => parameters.push(fitted),
+            "effect" => effects_now.push(fitted),
+            "sensor" => sensors_now.push(fitted),
+            _ => parameters_now.push(fitted),
         }
         // Refit everything found so far together, from the diagnosis' estimates.
         let start = set_all(&settings, &d.verdict_settings);
-        let free: Vec<String> = parameters.iter().chain(&sensors).cloned().collect();
-        let f = fit_named(&p, &start, &d.verdict_instruments, &effects, &free, prog)?;
+        let free: Vec<String> = parameters_now.iter().chain(&sensors_now).cloned().collect();
+        let f = fit_named(&p, &start, &d.verdict_instruments, &effects_now, &free, prog)?;
+        // The joint refit may move what was found before: it is held to the same ranges.
+        let moved = p.plausible.check(f.parameters.iter().map(|q| (&q.name, &q.value)));
+        if !moved.is_empty() {
+            prog(&format!("improve: the refit with {verdict} moves a parameter outside its plausible range: not applied"));
+            step.parameters = Some(f.parameters.clone());
+            step.implausible = moved;
+            implausible = step.implausible.clone();
+            steps.push(step);
+            diagnoses.push(d);
+            break;
+        }
+        (effects, parameters, sensors) = (effects_now, parameters_now, sensors_now);
         settings = f.settings.clone();
         sensors_json = p.sensors_json(&f.instruments);
         instruments = Some(f.instruments.clone());
@@ -170,5 +221,6 @@ pub fn improve(
         last_summary,
         last_prediction,
         diagnoses,
+        implausible,
     })
 }

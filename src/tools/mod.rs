@@ -1,6 +1,6 @@
 //! The measurement tools around the FMU. Imports run one way, from the bottom up:
 //! format, settings, signal -> fmu_info -> settle -> fmu -> pool -> data, units, sensors ->
-//! experiment -> problem -> fit -> diagnosis -> improve -> compare -> report; metrics, stats and
+//! experiment, plausible -> problem -> fit -> diagnosis -> improve -> compare -> report; metrics, stats and
 //! the file helpers beside them.
 
 pub mod build_fmu;
@@ -15,6 +15,7 @@ pub mod format;
 pub mod improve;
 pub mod metrics;
 pub mod output;
+pub mod plausible;
 pub mod pool;
 pub mod problem;
 pub mod report;

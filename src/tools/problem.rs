@@ -10,6 +10,7 @@ use serde::Serialize;
 use super::experiment::{Experiment, Kind, ESTIMATED};
 use super::fmu_info::{value_of, FmuInfo, VarInfo};
 use super::metrics::{channel_stats, correlation_time, noise_model, NoiseModel};
+use super::plausible::Plausible;
 use super::pool::Pool;
 use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
 use super::settings::Settings;
@@ -37,6 +38,9 @@ pub struct Problem<'a> {
     pub fixed_sensors: Vec<SensorName>,
     /// The plant's outputs of the model as it stands, once run.
     pub base_raw: Option<Prediction>,
+    /// The plausible range of every plant parameter, around the model as the user stated it
+    /// (not as a round of `improve` left it).
+    pub plausible: Plausible,
     pub workers: usize,
     /// Loaded FMUs, one per worker, started at the first run.
     pool: std::sync::OnceLock<Pool<Job>>,
@@ -114,6 +118,7 @@ impl Problem<'_> {
         let basis =
             experiments.iter().map(|e| e.channels.iter().map(|c| c.sigma_basis.clone()).collect()).collect();
         let noise_models = experiments.iter().map(|e| vec![None; e.channels.len()]).collect();
+        let plausible = stated_ranges(info, &base, experiments);
         Problem {
             fmu_path,
             info,
@@ -126,6 +131,7 @@ impl Problem<'_> {
             noise_models,
             fixed_sensors: experiments.iter().flat_map(|e| e.fixed_sensors.clone()).collect(),
             base_raw: None,
+            plausible,
             workers,
             pool: std::sync::OnceLock::new(),
         }
@@ -490,6 +496,15 @@ impl Problem<'_> {
         }
         m
     }
+}
+
+/// The plausible ranges by kind around `base`, with those the data files state (`# plausible:`).
+pub fn stated_ranges(info: &FmuInfo, base: &Settings, experiments: &[Experiment]) -> Plausible {
+    let mut p = Plausible::of(info, base);
+    for (name, lo, hi, at) in experiments.iter().flat_map(|e| &e.plausible) {
+        p.state(info, base, name, *lo, *hi, at);
+    }
+    p
 }
 
 /// The scale of a parameter whose value is 0 (an effect's magnitude while it is off): a

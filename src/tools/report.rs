@@ -336,7 +336,7 @@ impl Report {
         baseline_cost: f64,
     ) -> Result<(), String> {
         let mut t = format!(
-            "<p>Verdict: <b class=\"verdict\">{}</b>{} (baseline cost {}; 1 = noise only).</p><table><tr><th>rank</th><th>candidate</th><th>kind</th><th>estimate</th><th>cost</th><th>explained</th><th>significant</th><th>cannot be told apart from</th><th>belongs to</th></tr>",
+            "<p>Verdict: <b class=\"verdict\">{}</b>{} (baseline cost {}; 1 = noise only).</p><table><tr><th>rank</th><th>candidate</th><th>kind</th><th>estimate</th><th>cost</th><th>explained</th><th>significant</th><th>cannot be told apart from</th><th>belongs to</th><th>outside its plausible range</th></tr>",
             esc(verdict),
             match candidates.iter().find(|c| c.name == verdict).map(|c| belongs_to(c.kind)) {
                 Some(w) => format!(", a finding of the {w}"),
@@ -352,7 +352,7 @@ impl Report {
                 c.estimate.iter().map(|(k, v)| format!("{} = {}", esc(k), g(*v))).collect();
             let _ = write!(
                 t,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 i + 1,
                 esc(&c.name),
                 c.kind,
@@ -361,10 +361,22 @@ impl Report {
                 100.0 * c.explained,
                 if c.significant { "yes" } else { "no" },
                 esc(&c.confounded_with.join(", ")),
-                belongs_to(c.kind)
+                belongs_to(c.kind),
+                esc(&c.implausible.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join(", "))
             );
         }
         t += "</table>";
+        // The verdict's own member (the first of a group) stands for it.
+        let first = verdict.split(" | ").next().unwrap_or(verdict);
+        if let Some(c) = candidates.iter().find(|c| c.name == first).filter(|c| !c.implausible.is_empty()) {
+            t += "<p class=\"implausible\"><b>Implausible:</b> the verdict moves a parameter outside its \
+                  plausible range, most likely compensating for something else (a law the library \
+                  lacks, another cause); <code>eha improve</code> does not apply it.</p><ul>";
+            for i in &c.implausible {
+                let _ = write!(t, "<li>{}</li>", esc(&i.text()));
+            }
+            t += "</ul>";
+        }
         let bars: Vec<(String, f64)> =
             candidates.iter().take(15).map(|c| (c.name.clone(), c.explained)).collect();
         t += &bar_chart("share of the residual above the noise each candidate explains", &bars, false)?;
