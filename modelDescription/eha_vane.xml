@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{97fd06c6-96ce-6cd9-2697-083385d2f765}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{90006c15-6efb-4bdd-989f-c6feb3a65d98}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="eha_vane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -144,12 +144,16 @@
         <Effect name="pump.torque_stribeck" switch="pump.torque_stribeck.enabled" magnitude="pump.torque_stribeck.T_s" fit="pump.torque_stribeck.T_s pump.torque_stribeck.w_s"/>
         <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
         <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
+        <Effect name="pump.leak_table" switch="pump.leak_table.enabled" magnitude="pump.leak_table.K" fit="pump.leak_table.K pump.leak_table.s0 pump.leak_table.s1 pump.leak_table.s2 pump.leak_table.s3 pump.leak_table.s4 pump.leak_table.s5 pump.leak_table.s6 pump.leak_table.s7"/>
+        <Effect name="pump.torque_loss_table" switch="pump.torque_loss_table.enabled" magnitude="pump.torque_loss_table.T_0" fit="pump.torque_loss_table.T_0 pump.torque_loss_table.s0 pump.torque_loss_table.s1 pump.torque_loss_table.s2 pump.torque_loss_table.s3 pump.torque_loss_table.s4 pump.torque_loss_table.s5 pump.torque_loss_table.s6 pump.torque_loss_table.s7"/>
         <Effect name="jack.friction_viscous" switch="jack.friction_viscous.enabled" magnitude="jack.friction_viscous.b" fit="jack.friction_viscous.b"/>
         <Effect name="jack.leak_internal" switch="jack.leak_internal.enabled" magnitude="jack.leak_internal.K" fit="jack.leak_internal.K"/>
         <Effect name="jack.leak_rod_seal" switch="jack.leak_rod_seal.enabled" magnitude="jack.leak_rod_seal.K" fit="jack.leak_rod_seal.K"/>
         <Effect name="jack.friction_coulomb" switch="jack.friction_coulomb.enabled" magnitude="jack.friction_coulomb.F_c" fit="jack.friction_coulomb.F_c"/>
         <Effect name="jack.friction_stribeck" switch="jack.friction_stribeck.enabled" magnitude="jack.friction_stribeck.F_s" fit="jack.friction_stribeck.F_s jack.friction_stribeck.v_s"/>
         <Effect name="jack.friction_pressure" switch="jack.friction_pressure.enabled" magnitude="jack.friction_pressure.k_pf" fit="jack.friction_pressure.k_pf"/>
+        <Effect name="jack.friction_table" switch="jack.friction_table.enabled" magnitude="jack.friction_table.F_0" fit="jack.friction_table.F_0 jack.friction_table.s0 jack.friction_table.s1 jack.friction_table.s2 jack.friction_table.s3 jack.friction_table.s4 jack.friction_table.s5 jack.friction_table.s6 jack.friction_table.s7"/>
+        <Effect name="jack.leak_table" switch="jack.leak_table.enabled" magnitude="jack.leak_table.K" fit="jack.leak_table.K jack.leak_table.s0 jack.leak_table.s1 jack.leak_table.s2 jack.leak_table.s3 jack.leak_table.s4 jack.leak_table.s5 jack.leak_table.s6 jack.leak_table.s7"/>
         <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
         <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
         <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
@@ -525,304 +529,454 @@
     <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="111" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_piston" valueReference="112" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_table.enabled" valueReference="112" description="switches on the effect of pump: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.K" valueReference="113" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s0" valueReference="114" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s1" valueReference="115" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s2" valueReference="116" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s3" valueReference="117" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s4" valueReference="118" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s5" valueReference="119" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s6" valueReference="120" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s7" valueReference="121" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.dp_span" valueReference="122" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.q" valueReference="123" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.enabled" valueReference="124" description="switches on the effect of pump: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T_0" valueReference="125" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s0" valueReference="126" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s1" valueReference="127" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s2" valueReference="128" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s3" valueReference="129" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s4" valueReference="130" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s5" valueReference="131" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s6" valueReference="132" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s7" valueReference="133" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_span" valueReference="134" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_c" valueReference="135" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T" valueReference="136" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.d_piston" valueReference="137" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod" valueReference="113" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod" valueReference="138" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.stroke" valueReference="114" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.stroke" valueReference="139" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_a0" valueReference="115" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_a0" valueReference="140" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.V_b0" valueReference="116" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.V_b0" valueReference="141" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.mass" valueReference="117" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.mass" valueReference="142" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="500.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.x0" valueReference="118" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.x0" valueReference="143" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.k_stop" valueReference="119" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.k_stop" valueReference="144" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_stop" valueReference="120" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_stop" valueReference="145" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.d_rod_a" valueReference="121" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.d_rod_a" valueReference="146" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.025" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="122" description="switches on the effect of jack: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.enabled" valueReference="147" description="switches on the effect of jack: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.b" valueReference="123" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_viscous.b" valueReference="148" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="2000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F" valueReference="124" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F" valueReference="149" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_viscous.F_visc" valueReference="125" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_viscous.F_visc" valueReference="150" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_internal.enabled" valueReference="126" description="switches on the effect of jack: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.leak_internal.enabled" valueReference="151" description="switches on the effect of jack: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_internal.K" valueReference="127" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.leak_internal.K" valueReference="152" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_internal.q" valueReference="128" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.leak_internal.q" valueReference="153" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_internal.q_visc" valueReference="129" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.leak_internal.q_visc" valueReference="154" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_rod_seal.enabled" valueReference="130" description="switches on the effect of jack: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.leak_rod_seal.enabled" valueReference="155" description="switches on the effect of jack: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_rod_seal.K" valueReference="131" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.leak_rod_seal.K" valueReference="156" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_rod_seal.q" valueReference="132" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.leak_rod_seal.q" valueReference="157" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.leak_rod_seal.q_visc" valueReference="133" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.leak_rod_seal.q_visc" valueReference="158" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_coulomb.enabled" valueReference="134" description="switches on the effect of jack: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_coulomb.enabled" valueReference="159" description="switches on the effect of jack: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_coulomb.F_c" valueReference="135" description="Coulomb friction force" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_coulomb.F_c" valueReference="160" description="Coulomb friction force" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_coulomb.v_c" valueReference="136" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_coulomb.v_c" valueReference="161" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_coulomb.F" valueReference="137" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_coulomb.F" valueReference="162" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_stribeck.enabled" valueReference="138" description="switches on the effect of jack: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_stribeck.enabled" valueReference="163" description="switches on the effect of jack: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_stribeck.F_s" valueReference="139" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_stribeck.F_s" valueReference="164" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_stribeck.v_s" valueReference="140" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_stribeck.v_s" valueReference="165" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_stribeck.v_c" valueReference="141" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_stribeck.v_c" valueReference="166" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_stribeck.F" valueReference="142" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_stribeck.F" valueReference="167" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_pressure.enabled" valueReference="143" description="switches on the effect of jack: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_pressure.enabled" valueReference="168" description="switches on the effect of jack: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_pressure.k_pf" valueReference="144" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_pressure.k_pf" valueReference="169" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
       <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_pressure.v_c" valueReference="145" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="jack.friction_pressure.v_c" valueReference="170" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="jack.friction_pressure.F" valueReference="146" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="jack.friction_pressure.F" valueReference="171" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="147" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.friction_table.enabled" valueReference="172" description="switches on the effect of jack: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.F_0" valueReference="173" description="force scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s0" valueReference="174" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s1" valueReference="175" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s2" valueReference="176" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s3" valueReference="177" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s4" valueReference="178" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s5" valueReference="179" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s6" valueReference="180" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.s7" valueReference="181" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.v_span" valueReference="182" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.v_c" valueReference="183" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_table.F" valueReference="184" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.enabled" valueReference="185" description="switches on the effect of jack: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.K" valueReference="186" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s0" valueReference="187" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s1" valueReference="188" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s2" valueReference="189" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s3" valueReference="190" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s4" valueReference="191" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s5" valueReference="192" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s6" valueReference="193" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.s7" valueReference="194" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.dp_span" valueReference="195" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.leak_table.q" valueReference="196" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="197" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="148" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="198" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="149" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="199" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="150" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="200" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.K" valueReference="151" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="201" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q" valueReference="152" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="202" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="153" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="203" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="154" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="204" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="155" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="205" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="156" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="206" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.K" valueReference="157" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="207" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q" valueReference="158" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="208" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="159" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="209" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="160" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="210" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="161" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="211" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="162" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="212" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="163" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="213" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="164" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="214" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="165" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="215" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="166" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="216" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="167" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="217" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="168" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="218" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="169" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="219" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="170" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="220" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="171" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="221" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="172" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="222" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="173" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="223" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="174" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="224" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="175" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="225" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="176" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="226" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="177" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="227" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="178" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="228" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="179" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="229" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="180" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="230" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="181" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="231" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="182" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="232" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="183" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="233" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="184" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="234" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="185" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="235" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="186" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="236" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="187" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="237" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="188" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="238" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="189" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="239" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="190" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="240" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="191" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="241" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="192" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="242" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="193" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="243" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="194" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="244" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="195" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="245" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="196" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="246" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_pressure" valueReference="197" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_pressure" valueReference="247" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_speed" valueReference="198" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_speed" valueReference="248" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="199" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="249" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="200" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="250" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="201" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="195"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="251" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="245"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="202" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="196"/>
+    <ScalarVariable name="der(rod.x)" valueReference="252" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="246"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="203" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="197"/>
+    <ScalarVariable name="der(rod.v)" valueReference="253" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="247"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="204" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
-      <Real unit="Pa" derivative="198"/>
+    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="254" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
+      <Real unit="Pa" derivative="248"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_speed)" valueReference="205" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="199"/>
+    <ScalarVariable name="der(servo.state.int_speed)" valueReference="255" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="249"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="206" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="192"/>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="256" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="242"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="207" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="257" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="47"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="208" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="258" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="48"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="209" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="259" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="49"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="210" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="260" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="50"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="211" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="261" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="51"/>
     </ScalarVariable>
   </ModelVariables>
@@ -891,40 +1045,44 @@
       <Unknown index="105"/>
       <Unknown index="109"/>
       <Unknown index="112"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="138"/>
-      <Unknown index="143"/>
-      <Unknown index="147"/>
-      <Unknown index="153"/>
+      <Unknown index="124"/>
+      <Unknown index="137"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
       <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="158"/>
       <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="171"/>
+      <Unknown index="163"/>
+      <Unknown index="168"/>
       <Unknown index="172"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-    </Outputs>
-    <Derivatives>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
+      <Unknown index="185"/>
+      <Unknown index="197"/>
       <Unknown index="203"/>
       <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
       <Unknown index="209"/>
       <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -990,43 +1148,47 @@
       <Unknown index="105"/>
       <Unknown index="109"/>
       <Unknown index="112"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="138"/>
-      <Unknown index="143"/>
-      <Unknown index="147"/>
-      <Unknown index="153"/>
+      <Unknown index="124"/>
+      <Unknown index="137"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
       <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="158"/>
       <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="171"/>
+      <Unknown index="163"/>
+      <Unknown index="168"/>
       <Unknown index="172"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
+      <Unknown index="185"/>
       <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
       <Unknown index="203"/>
       <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
       <Unknown index="209"/>
       <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

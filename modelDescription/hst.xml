@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{e5976c71-72c8-fbb4-0c2d-53b9d4dcd2a2}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{36a620ef-8455-4653-ded1-566b8e379792}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="hst" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -102,6 +102,8 @@
         <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
         <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
         <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
+        <Effect name="pump.leak_table" switch="pump.leak_table.enabled" magnitude="pump.leak_table.K" fit="pump.leak_table.K pump.leak_table.s0 pump.leak_table.s1 pump.leak_table.s2 pump.leak_table.s3 pump.leak_table.s4 pump.leak_table.s5 pump.leak_table.s6 pump.leak_table.s7"/>
+        <Effect name="pump.torque_loss_table" switch="pump.torque_loss_table.enabled" magnitude="pump.torque_loss_table.T_0" fit="pump.torque_loss_table.T_0 pump.torque_loss_table.s0 pump.torque_loss_table.s1 pump.torque_loss_table.s2 pump.torque_loss_table.s3 pump.torque_loss_table.s4 pump.torque_loss_table.s5 pump.torque_loss_table.s6 pump.torque_loss_table.s7"/>
         <Effect name="motor.leak_laminar" switch="motor.leak_laminar.enabled" magnitude="motor.leak_laminar.K" fit="motor.leak_laminar.K"/>
         <Effect name="motor.torque_coulomb" switch="motor.torque_coulomb.enabled" magnitude="motor.torque_coulomb.T_c" fit="motor.torque_coulomb.T_c"/>
         <Effect name="motor.torque_pressure_abs" switch="motor.torque_pressure_abs.enabled" magnitude="motor.torque_pressure_abs.K_m" fit="motor.torque_pressure_abs.K_m"/>
@@ -115,6 +117,8 @@
         <Effect name="motor.torque_viscous" switch="motor.torque_viscous.enabled" magnitude="motor.torque_viscous.B" fit="motor.torque_viscous.B"/>
         <Effect name="motor.torque_stribeck" switch="motor.torque_stribeck.enabled" magnitude="motor.torque_stribeck.T_s" fit="motor.torque_stribeck.T_s motor.torque_stribeck.w_s"/>
         <Effect name="motor.torque_pressure" switch="motor.torque_pressure.enabled" magnitude="motor.torque_pressure.c_p" fit="motor.torque_pressure.c_p"/>
+        <Effect name="motor.leak_table" switch="motor.leak_table.enabled" magnitude="motor.leak_table.K" fit="motor.leak_table.K motor.leak_table.s0 motor.leak_table.s1 motor.leak_table.s2 motor.leak_table.s3 motor.leak_table.s4 motor.leak_table.s5 motor.leak_table.s6 motor.leak_table.s7"/>
+        <Effect name="motor.torque_loss_table" switch="motor.torque_loss_table.enabled" magnitude="motor.torque_loss_table.T_0" fit="motor.torque_loss_table.T_0 motor.torque_loss_table.s0 motor.torque_loss_table.s1 motor.torque_loss_table.s2 motor.torque_loss_table.s3 motor.torque_loss_table.s4 motor.torque_loss_table.s5 motor.torque_loss_table.s6 motor.torque_loss_table.s7"/>
         <Effect name="boost.leak_laminar" switch="boost.leak_laminar.enabled" magnitude="boost.leak_laminar.K" fit="boost.leak_laminar.K"/>
         <Effect name="boost.leak_laminar_mu" switch="boost.leak_laminar_mu.enabled" magnitude="boost.leak_laminar_mu.K_mu" fit="boost.leak_laminar_mu.K_mu"/>
         <Effect name="boost.leak_turbulent" switch="boost.leak_turbulent.enabled" magnitude="boost.leak_turbulent.K_t" fit="boost.leak_turbulent.K_t"/>
@@ -128,6 +132,8 @@
         <Effect name="boost.torque_pressure" switch="boost.torque_pressure.enabled" magnitude="boost.torque_pressure.c_p" fit="boost.torque_pressure.c_p"/>
         <Effect name="boost.torque_pressure_abs" switch="boost.torque_pressure_abs.enabled" magnitude="boost.torque_pressure_abs.K_m" fit="boost.torque_pressure_abs.K_m"/>
         <Effect name="boost.torque_hydrodynamic" switch="boost.torque_hydrodynamic.enabled" magnitude="boost.torque_hydrodynamic.K_h" fit="boost.torque_hydrodynamic.K_h"/>
+        <Effect name="boost.leak_table" switch="boost.leak_table.enabled" magnitude="boost.leak_table.K" fit="boost.leak_table.K boost.leak_table.s0 boost.leak_table.s1 boost.leak_table.s2 boost.leak_table.s3 boost.leak_table.s4 boost.leak_table.s5 boost.leak_table.s6 boost.leak_table.s7"/>
+        <Effect name="boost.torque_loss_table" switch="boost.torque_loss_table.enabled" magnitude="boost.torque_loss_table.T_0" fit="boost.torque_loss_table.T_0 boost.torque_loss_table.s0 boost.torque_loss_table.s1 boost.torque_loss_table.s2 boost.torque_loss_table.s3 boost.torque_loss_table.s4 boost.torque_loss_table.s5 boost.torque_loss_table.s6 boost.torque_loss_table.s7"/>
         <Effect name="boost_relief.leak_laminar" switch="boost_relief.leak_laminar.enabled" magnitude="boost_relief.leak_laminar.K" fit="boost_relief.leak_laminar.K"/>
         <Effect name="makeup_1.leak_laminar" switch="makeup_1.leak_laminar.enabled" magnitude="makeup_1.leak_laminar.K" fit="makeup_1.leak_laminar.K"/>
         <Effect name="makeup_2.leak_laminar" switch="makeup_2.leak_laminar.enabled" magnitude="makeup_2.leak_laminar.K" fit="makeup_2.leak_laminar.K"/>
@@ -541,553 +547,778 @@
     <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="125" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_drain.K" valueReference="126" description="leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_table.enabled" valueReference="126" description="switches on the effect of pump: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.K" valueReference="127" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s0" valueReference="128" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s1" valueReference="129" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s2" valueReference="130" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s3" valueReference="131" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s4" valueReference="132" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s5" valueReference="133" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s6" valueReference="134" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s7" valueReference="135" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.dp_span" valueReference="136" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.q" valueReference="137" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.enabled" valueReference="138" description="switches on the effect of pump: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T_0" valueReference="139" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s0" valueReference="140" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s1" valueReference="141" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s2" valueReference="142" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s3" valueReference="143" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s4" valueReference="144" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s5" valueReference="145" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s6" valueReference="146" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s7" valueReference="147" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_span" valueReference="148" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_c" valueReference="149" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T" valueReference="150" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_drain.K" valueReference="151" description="leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.D" valueReference="127" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.D" valueReference="152" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.055e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="128" description="switches on the effect of motor: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_laminar.enabled" valueReference="153" description="switches on the effect of motor: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.K" valueReference="129" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_laminar.K" valueReference="154" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="9.25e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q" valueReference="130" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_laminar.q" valueReference="155" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="131" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_laminar.q_visc" valueReference="156" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="132" description="switches on the effect of motor: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_coulomb.enabled" valueReference="157" description="switches on the effect of motor: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="133" description="Coulomb friction torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_coulomb.T_c" valueReference="158" description="Coulomb friction torque" causality="parameter" variability="tunable">
       <Real unit="N.m" start="1.691" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="134" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_coulomb.w_c" valueReference="159" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_coulomb.T" valueReference="135" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_coulomb.T" valueReference="160" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.enabled" valueReference="136" description="switches on the effect of motor: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure_abs.enabled" valueReference="161" description="switches on the effect of motor: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.K_m" valueReference="137" description="torque per pressure difference" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure_abs.K_m" valueReference="162" description="torque per pressure difference" causality="parameter" variability="tunable">
       <Real unit="m3/rad" start="1e-8" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.w_c" valueReference="138" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure_abs.w_c" valueReference="163" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure_abs.T" valueReference="139" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_pressure_abs.T" valueReference="164" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="140" description="switches on the effect of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_viscous_mu.enabled" valueReference="165" description="switches on the effect of motor: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="141" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_viscous_mu.K_v" valueReference="166" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="142" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_viscous_mu.T" valueReference="167" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="143" description="switches on the effect of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_hydrodynamic.enabled" valueReference="168" description="switches on the effect of motor: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="144" description="torque per speed squared" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_hydrodynamic.K_h" valueReference="169" description="torque per speed squared" causality="parameter" variability="tunable">
       <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="145" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_hydrodynamic.T" valueReference="170" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar_mu.enabled" valueReference="146" description="switches on the effect of motor: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_laminar_mu.enabled" valueReference="171" description="switches on the effect of motor: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar_mu.K_mu" valueReference="147" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_laminar_mu.K_mu" valueReference="172" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_laminar_mu.q" valueReference="148" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_laminar_mu.q" valueReference="173" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_turbulent.enabled" valueReference="149" description="switches on the effect of motor: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_turbulent.enabled" valueReference="174" description="switches on the effect of motor: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_turbulent.K_t" valueReference="150" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_turbulent.K_t" valueReference="175" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_turbulent.dp_s" valueReference="151" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_turbulent.dp_s" valueReference="176" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_turbulent.q" valueReference="152" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_turbulent.q" valueReference="177" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_speed.enabled" valueReference="153" description="switches on the effect of motor: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_speed.enabled" valueReference="178" description="switches on the effect of motor: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_speed.C" valueReference="154" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_speed.C" valueReference="179" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_speed.q" valueReference="155" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_speed.q" valueReference="180" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.enabled" valueReference="156" description="switches on the effect of motor: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.enabled" valueReference="181" description="switches on the effect of motor: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.alpha0" valueReference="157" description="intercept" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.alpha0" valueReference="182" description="intercept" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.beta1" valueReference="158" description="coefficient of |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.beta1" valueReference="183" description="coefficient of |dp|" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.beta2" valueReference="159" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.beta2" valueReference="184" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.beta3" valueReference="160" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.beta3" valueReference="185" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.dp_s" valueReference="161" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_regression.dp_s" valueReference="186" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_regression.q" valueReference="162" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_regression.q" valueReference="187" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_motoring.enabled" valueReference="163" description="switches on the effect of motor: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_motoring.enabled" valueReference="188" description="switches on the effect of motor: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_motoring.K_m" valueReference="164" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_motoring.K_m" valueReference="189" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_motoring.w_c" valueReference="165" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.leak_motoring.w_c" valueReference="190" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.leak_motoring.q" valueReference="166" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.leak_motoring.q" valueReference="191" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous.enabled" valueReference="167" description="switches on the effect of motor: viscous friction torque B w" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_viscous.enabled" valueReference="192" description="switches on the effect of motor: viscous friction torque B w" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous.B" valueReference="168" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_viscous.B" valueReference="193" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous.T" valueReference="169" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_viscous.T" valueReference="194" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_viscous.T_visc" valueReference="170" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_viscous.T_visc" valueReference="195" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_stribeck.enabled" valueReference="171" description="switches on the effect of motor: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_stribeck.enabled" valueReference="196" description="switches on the effect of motor: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_stribeck.T_s" valueReference="172" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_stribeck.T_s" valueReference="197" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_stribeck.w_s" valueReference="173" description="Stribeck speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_stribeck.w_s" valueReference="198" description="Stribeck speed" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_stribeck.w_c" valueReference="174" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_stribeck.w_c" valueReference="199" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_stribeck.T" valueReference="175" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_stribeck.T" valueReference="200" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.enabled" valueReference="176" description="switches on the effect of motor: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure.enabled" valueReference="201" description="switches on the effect of motor: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.c_p" valueReference="177" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure.c_p" valueReference="202" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
       <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.w_c" valueReference="178" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="motor.torque_pressure.w_c" valueReference="203" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_pressure.T" valueReference="179" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.torque_pressure.T" valueReference="204" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_drain.K" valueReference="180" description="leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.leak_table.enabled" valueReference="205" description="switches on the effect of motor: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.K" valueReference="206" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s0" valueReference="207" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s1" valueReference="208" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s2" valueReference="209" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s3" valueReference="210" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s4" valueReference="211" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s5" valueReference="212" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s6" valueReference="213" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.s7" valueReference="214" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.dp_span" valueReference="215" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.leak_table.q" valueReference="216" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.enabled" valueReference="217" description="switches on the effect of motor: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.T_0" valueReference="218" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s0" valueReference="219" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s1" valueReference="220" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s2" valueReference="221" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s3" valueReference="222" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s4" valueReference="223" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s5" valueReference="224" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s6" valueReference="225" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.s7" valueReference="226" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.w_span" valueReference="227" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.w_c" valueReference="228" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor.torque_loss_table.T" valueReference="229" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_drain.K" valueReference="230" description="leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-13" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.J" valueReference="181" description="moment of inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="flywheel.J" valueReference="231" description="moment of inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.1635" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="flywheel.B" valueReference="182" description="viscous loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="flywheel.B" valueReference="232" description="viscous loss" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.D" valueReference="183" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost.D" valueReference="233" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="1.76e-6" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.enabled" valueReference="184" description="switches on the effect of boost: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_laminar.enabled" valueReference="234" description="switches on the effect of boost: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.K" valueReference="185" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_laminar.K" valueReference="235" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.q" valueReference="186" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_laminar.q" valueReference="236" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar.q_visc" valueReference="187" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_laminar.q_visc" valueReference="237" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar_mu.enabled" valueReference="188" description="switches on the effect of boost: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_laminar_mu.enabled" valueReference="238" description="switches on the effect of boost: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar_mu.K_mu" valueReference="189" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_laminar_mu.K_mu" valueReference="239" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_laminar_mu.q" valueReference="190" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_laminar_mu.q" valueReference="240" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_turbulent.enabled" valueReference="191" description="switches on the effect of boost: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_turbulent.enabled" valueReference="241" description="switches on the effect of boost: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_turbulent.K_t" valueReference="192" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_turbulent.K_t" valueReference="242" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_turbulent.dp_s" valueReference="193" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_turbulent.dp_s" valueReference="243" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_turbulent.q" valueReference="194" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_turbulent.q" valueReference="244" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_speed.enabled" valueReference="195" description="switches on the effect of boost: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_speed.enabled" valueReference="245" description="switches on the effect of boost: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_speed.C" valueReference="196" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_speed.C" valueReference="246" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_speed.q" valueReference="197" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_speed.q" valueReference="247" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.enabled" valueReference="198" description="switches on the effect of boost: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.enabled" valueReference="248" description="switches on the effect of boost: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.alpha0" valueReference="199" description="intercept" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.alpha0" valueReference="249" description="intercept" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.beta1" valueReference="200" description="coefficient of |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.beta1" valueReference="250" description="coefficient of |dp|" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.beta2" valueReference="201" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.beta2" valueReference="251" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.beta3" valueReference="202" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.beta3" valueReference="252" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.dp_s" valueReference="203" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_regression.dp_s" valueReference="253" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_regression.q" valueReference="204" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_regression.q" valueReference="254" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_motoring.enabled" valueReference="205" description="switches on the effect of boost: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_motoring.enabled" valueReference="255" description="switches on the effect of boost: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_motoring.K_m" valueReference="206" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_motoring.K_m" valueReference="256" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_motoring.w_c" valueReference="207" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.leak_motoring.w_c" valueReference="257" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.leak_motoring.q" valueReference="208" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.leak_motoring.q" valueReference="258" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous.enabled" valueReference="209" description="switches on the effect of boost: viscous friction torque B w" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_viscous.enabled" valueReference="259" description="switches on the effect of boost: viscous friction torque B w" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous.B" valueReference="210" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_viscous.B" valueReference="260" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous.T" valueReference="211" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_viscous.T" valueReference="261" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous.T_visc" valueReference="212" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_viscous.T_visc" valueReference="262" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous_mu.enabled" valueReference="213" description="switches on the effect of boost: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_viscous_mu.enabled" valueReference="263" description="switches on the effect of boost: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous_mu.K_v" valueReference="214" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_viscous_mu.K_v" valueReference="264" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_viscous_mu.T" valueReference="215" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_viscous_mu.T" valueReference="265" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_coulomb.enabled" valueReference="216" description="switches on the effect of boost: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_coulomb.enabled" valueReference="266" description="switches on the effect of boost: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_coulomb.T_c" valueReference="217" description="Coulomb friction torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_coulomb.T_c" valueReference="267" description="Coulomb friction torque" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_coulomb.w_c" valueReference="218" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_coulomb.w_c" valueReference="268" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_coulomb.T" valueReference="219" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_coulomb.T" valueReference="269" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_stribeck.enabled" valueReference="220" description="switches on the effect of boost: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_stribeck.enabled" valueReference="270" description="switches on the effect of boost: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_stribeck.T_s" valueReference="221" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_stribeck.T_s" valueReference="271" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_stribeck.w_s" valueReference="222" description="Stribeck speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_stribeck.w_s" valueReference="272" description="Stribeck speed" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_stribeck.w_c" valueReference="223" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_stribeck.w_c" valueReference="273" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_stribeck.T" valueReference="224" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_stribeck.T" valueReference="274" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure.enabled" valueReference="225" description="switches on the effect of boost: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure.enabled" valueReference="275" description="switches on the effect of boost: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure.c_p" valueReference="226" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure.c_p" valueReference="276" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
       <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure.w_c" valueReference="227" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure.w_c" valueReference="277" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure.T" valueReference="228" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_pressure.T" valueReference="278" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure_abs.enabled" valueReference="229" description="switches on the effect of boost: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure_abs.enabled" valueReference="279" description="switches on the effect of boost: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure_abs.K_m" valueReference="230" description="torque per pressure difference" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure_abs.K_m" valueReference="280" description="torque per pressure difference" causality="parameter" variability="tunable">
       <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure_abs.w_c" valueReference="231" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_pressure_abs.w_c" valueReference="281" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_pressure_abs.T" valueReference="232" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_pressure_abs.T" valueReference="282" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_hydrodynamic.enabled" valueReference="233" description="switches on the effect of boost: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_hydrodynamic.enabled" valueReference="283" description="switches on the effect of boost: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_hydrodynamic.K_h" valueReference="234" description="torque per speed squared" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost.torque_hydrodynamic.K_h" valueReference="284" description="torque per speed squared" causality="parameter" variability="tunable">
       <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost.torque_hydrodynamic.T" valueReference="235" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost.torque_hydrodynamic.T" valueReference="285" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.p_set" valueReference="236" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost.leak_table.enabled" valueReference="286" description="switches on the effect of boost: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.K" valueReference="287" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s0" valueReference="288" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s1" valueReference="289" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s2" valueReference="290" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s3" valueReference="291" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s4" valueReference="292" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s5" valueReference="293" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s6" valueReference="294" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.s7" valueReference="295" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.dp_span" valueReference="296" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.leak_table.q" valueReference="297" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.enabled" valueReference="298" description="switches on the effect of boost: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.T_0" valueReference="299" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s0" valueReference="300" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s1" valueReference="301" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s2" valueReference="302" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s3" valueReference="303" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s4" valueReference="304" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s5" valueReference="305" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s6" valueReference="306" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.s7" valueReference="307" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.w_span" valueReference="308" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.w_c" valueReference="309" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost.torque_loss_table.T" valueReference="310" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_relief.p_set" valueReference="311" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.gain" valueReference="237" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="boost_relief.gain" valueReference="312" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.leak_laminar.enabled" valueReference="238" description="switches on the effect of boost_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost_relief.leak_laminar.enabled" valueReference="313" description="switches on the effect of boost_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.leak_laminar.K" valueReference="239" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="boost_relief.leak_laminar.K" valueReference="314" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.leak_laminar.q" valueReference="240" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="boost_relief.leak_laminar.q" valueReference="315" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="boost_relief.leak_laminar.q_visc" valueReference="241" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="boost_relief.leak_laminar.q_visc" valueReference="316" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.p_crack" valueReference="242" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.p_crack" valueReference="317" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.gain" valueReference="243" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_1.gain" valueReference="318" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.leak_laminar.enabled" valueReference="244" description="switches on the effect of makeup_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="makeup_1.leak_laminar.enabled" valueReference="319" description="switches on the effect of makeup_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.leak_laminar.K" valueReference="245" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="makeup_1.leak_laminar.K" valueReference="320" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.leak_laminar.q" valueReference="246" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_1.leak_laminar.q" valueReference="321" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_1.leak_laminar.q_visc" valueReference="247" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_1.leak_laminar.q_visc" valueReference="322" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.p_crack" valueReference="248" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.p_crack" valueReference="323" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.gain" valueReference="249" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="makeup_2.gain" valueReference="324" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.leak_laminar.enabled" valueReference="250" description="switches on the effect of makeup_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="makeup_2.leak_laminar.enabled" valueReference="325" description="switches on the effect of makeup_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.leak_laminar.K" valueReference="251" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="makeup_2.leak_laminar.K" valueReference="326" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.leak_laminar.q" valueReference="252" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_2.leak_laminar.q" valueReference="327" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="makeup_2.leak_laminar.q_visc" valueReference="253" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="makeup_2.leak_laminar.q_visc" valueReference="328" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.p_crack" valueReference="254" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.p_crack" valueReference="329" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.gain" valueReference="255" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_1.gain" valueReference="330" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.leak_laminar.enabled" valueReference="256" description="switches on the effect of relief_check_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_check_1.leak_laminar.enabled" valueReference="331" description="switches on the effect of relief_check_1: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.leak_laminar.K" valueReference="257" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_check_1.leak_laminar.K" valueReference="332" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.leak_laminar.q" valueReference="258" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_1.leak_laminar.q" valueReference="333" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_1.leak_laminar.q_visc" valueReference="259" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_1.leak_laminar.q_visc" valueReference="334" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.p_crack" valueReference="260" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.p_crack" valueReference="335" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="34500.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.gain" valueReference="261" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_check_2.gain" valueReference="336" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.leak_laminar.enabled" valueReference="262" description="switches on the effect of relief_check_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_check_2.leak_laminar.enabled" valueReference="337" description="switches on the effect of relief_check_2: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.leak_laminar.K" valueReference="263" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_check_2.leak_laminar.K" valueReference="338" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.leak_laminar.q" valueReference="264" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_2.leak_laminar.q" valueReference="339" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_check_2.leak_laminar.q_visc" valueReference="265" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_check_2.leak_laminar.q_visc" valueReference="340" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.p_set" valueReference="266" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.p_set" valueReference="341" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="7500000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.gain" valueReference="267" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="cross_relief.gain" valueReference="342" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.leak_laminar.enabled" valueReference="268" description="switches on the effect of cross_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="cross_relief.leak_laminar.enabled" valueReference="343" description="switches on the effect of cross_relief: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.leak_laminar.K" valueReference="269" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="cross_relief.leak_laminar.K" valueReference="344" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.leak_laminar.q" valueReference="270" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cross_relief.leak_laminar.q" valueReference="345" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cross_relief.leak_laminar.q_visc" valueReference="271" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="cross_relief.leak_laminar.q_visc" valueReference="346" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="272" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="347" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.p0" valueReference="273" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
+    <ScalarVariable name="P1.p0" valueReference="348" description="initial absolute pressure of node P1" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="P2.p0" valueReference="274" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
+    <ScalarVariable name="P2.p0" valueReference="349" description="initial absolute pressure of node P2" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="charge.p0" valueReference="275" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
+    <ScalarVariable name="charge.p0" valueReference="350" description="initial absolute pressure of node charge" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_line.p0" valueReference="276" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_line.p0" valueReference="351" description="initial absolute pressure of node relief_line" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="277" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="352" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="278" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="353" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="875.2" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="279" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="354" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="280" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="355" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="281" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="356" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="3.2e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="282" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="357" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="283" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="358" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.3e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="284" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="359" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="285" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="360" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="286" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="361" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="287" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="362" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="288" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="363" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="289" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="364" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="290" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="365" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="291" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="366" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="292" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="367" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="293" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="368" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="294" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="369" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="295" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="370" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="296" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="371" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_shaft.w" valueReference="297" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="motor_shaft.w" valueReference="372" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(P1.p)" valueReference="298" description="rate of change of P1.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(P1.p)" valueReference="373" description="rate of change of P1.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(P2.p)" valueReference="299" description="rate of change of P2.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(P2.p)" valueReference="374" description="rate of change of P2.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(charge.p)" valueReference="300" description="rate of change of charge.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(charge.p)" valueReference="375" description="rate of change of charge.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(relief_line.p)" valueReference="301" description="rate of change of relief_line.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(relief_line.p)" valueReference="376" description="rate of change of relief_line.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="7"/>
     </ScalarVariable>
-    <ScalarVariable name="der(motor_shaft.w)" valueReference="302" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="298"/>
+    <ScalarVariable name="der(motor_shaft.w)" valueReference="377" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="373"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="303" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="295"/>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="378" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="370"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="304" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="379" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="69"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="305" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="380" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="70"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="306" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="381" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="71"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="307" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="382" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="72"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="308" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="383" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="73"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1177,63 +1408,69 @@
       <Unknown index="119"/>
       <Unknown index="123"/>
       <Unknown index="126"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="136"/>
-      <Unknown index="140"/>
-      <Unknown index="143"/>
-      <Unknown index="146"/>
-      <Unknown index="149"/>
-      <Unknown index="153"/>
+      <Unknown index="138"/>
+      <Unknown index="151"/>
       <Unknown index="156"/>
-      <Unknown index="163"/>
-      <Unknown index="167"/>
-      <Unknown index="170"/>
+      <Unknown index="157"/>
+      <Unknown index="161"/>
+      <Unknown index="165"/>
+      <Unknown index="168"/>
       <Unknown index="171"/>
-      <Unknown index="176"/>
-      <Unknown index="180"/>
-      <Unknown index="187"/>
+      <Unknown index="174"/>
+      <Unknown index="178"/>
+      <Unknown index="181"/>
       <Unknown index="188"/>
-      <Unknown index="191"/>
+      <Unknown index="192"/>
       <Unknown index="195"/>
-      <Unknown index="198"/>
+      <Unknown index="196"/>
+      <Unknown index="201"/>
       <Unknown index="205"/>
-      <Unknown index="209"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="216"/>
-      <Unknown index="220"/>
-      <Unknown index="225"/>
-      <Unknown index="229"/>
-      <Unknown index="233"/>
-      <Unknown index="236"/>
+      <Unknown index="217"/>
+      <Unknown index="230"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
       <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="247"/>
+      <Unknown index="245"/>
       <Unknown index="248"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
+      <Unknown index="255"/>
       <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="265"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
       <Unknown index="266"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
+      <Unknown index="270"/>
+      <Unknown index="275"/>
+      <Unknown index="279"/>
+      <Unknown index="283"/>
+      <Unknown index="286"/>
+      <Unknown index="298"/>
+      <Unknown index="311"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1320,62 +1557,68 @@
       <Unknown index="119"/>
       <Unknown index="123"/>
       <Unknown index="126"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="136"/>
-      <Unknown index="140"/>
-      <Unknown index="143"/>
-      <Unknown index="146"/>
-      <Unknown index="149"/>
-      <Unknown index="153"/>
+      <Unknown index="138"/>
+      <Unknown index="151"/>
       <Unknown index="156"/>
-      <Unknown index="163"/>
-      <Unknown index="167"/>
-      <Unknown index="170"/>
+      <Unknown index="157"/>
+      <Unknown index="161"/>
+      <Unknown index="165"/>
+      <Unknown index="168"/>
       <Unknown index="171"/>
-      <Unknown index="176"/>
-      <Unknown index="180"/>
-      <Unknown index="187"/>
+      <Unknown index="174"/>
+      <Unknown index="178"/>
+      <Unknown index="181"/>
       <Unknown index="188"/>
-      <Unknown index="191"/>
+      <Unknown index="192"/>
       <Unknown index="195"/>
-      <Unknown index="198"/>
+      <Unknown index="196"/>
+      <Unknown index="201"/>
       <Unknown index="205"/>
-      <Unknown index="209"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="216"/>
-      <Unknown index="220"/>
-      <Unknown index="225"/>
-      <Unknown index="229"/>
-      <Unknown index="233"/>
-      <Unknown index="236"/>
+      <Unknown index="217"/>
+      <Unknown index="230"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
       <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="247"/>
+      <Unknown index="245"/>
       <Unknown index="248"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
+      <Unknown index="255"/>
       <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="265"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
       <Unknown index="266"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
+      <Unknown index="270"/>
+      <Unknown index="275"/>
+      <Unknown index="279"/>
+      <Unknown index="283"/>
+      <Unknown index="286"/>
       <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
+      <Unknown index="311"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

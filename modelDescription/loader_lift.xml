@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{80f7f053-72e1-befd-3ad2-8e1aa530883c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{93dc7033-0b07-98e4-ee66-1daf156d202b}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -171,12 +171,16 @@
         <Effect name="pump.torque_pressure" switch="pump.torque_pressure.enabled" magnitude="pump.torque_pressure.c_p" fit="pump.torque_pressure.c_p"/>
         <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
         <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
+        <Effect name="pump.leak_table" switch="pump.leak_table.enabled" magnitude="pump.leak_table.K" fit="pump.leak_table.K pump.leak_table.s0 pump.leak_table.s1 pump.leak_table.s2 pump.leak_table.s3 pump.leak_table.s4 pump.leak_table.s5 pump.leak_table.s6 pump.leak_table.s7"/>
+        <Effect name="pump.torque_loss_table" switch="pump.torque_loss_table.enabled" magnitude="pump.torque_loss_table.T_0" fit="pump.torque_loss_table.T_0 pump.torque_loss_table.s0 pump.torque_loss_table.s1 pump.torque_loss_table.s2 pump.torque_loss_table.s3 pump.torque_loss_table.s4 pump.torque_loss_table.s5 pump.torque_loss_table.s6 pump.torque_loss_table.s7"/>
         <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
         <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
         <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
         <Effect name="cylinder.friction_coulomb" switch="cylinder.friction_coulomb.enabled" magnitude="cylinder.friction_coulomb.F_c" fit="cylinder.friction_coulomb.F_c"/>
         <Effect name="cylinder.friction_stribeck" switch="cylinder.friction_stribeck.enabled" magnitude="cylinder.friction_stribeck.F_s" fit="cylinder.friction_stribeck.F_s cylinder.friction_stribeck.v_s"/>
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
+        <Effect name="cylinder.friction_table" switch="cylinder.friction_table.enabled" magnitude="cylinder.friction_table.F_0" fit="cylinder.friction_table.F_0 cylinder.friction_table.s0 cylinder.friction_table.s1 cylinder.friction_table.s2 cylinder.friction_table.s3 cylinder.friction_table.s4 cylinder.friction_table.s5 cylinder.friction_table.s6 cylinder.friction_table.s7"/>
+        <Effect name="cylinder.leak_table" switch="cylinder.leak_table.enabled" magnitude="cylinder.leak_table.K" fit="cylinder.leak_table.K cylinder.leak_table.s0 cylinder.leak_table.s1 cylinder.leak_table.s2 cylinder.leak_table.s3 cylinder.leak_table.s4 cylinder.leak_table.s5 cylinder.leak_table.s6 cylinder.leak_table.s7"/>
         <Effect name="lhv_A.leak_laminar" switch="lhv_A.leak_laminar.enabled" magnitude="lhv_A.leak_laminar.K" fit="lhv_A.leak_laminar.K"/>
         <Effect name="lhv_B.leak_laminar" switch="lhv_B.leak_laminar.enabled" magnitude="lhv_B.leak_laminar.K" fit="lhv_B.leak_laminar.K"/>
         <Effect name="pocv_A.leak_laminar" switch="pocv_A.leak_laminar.enabled" magnitude="pocv_A.leak_laminar.K" fit="pocv_A.leak_laminar.K"/>
@@ -695,421 +699,571 @@
     <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="152" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="153" description="piston diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.leak_table.enabled" valueReference="153" description="switches on the effect of pump: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.K" valueReference="154" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s0" valueReference="155" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s1" valueReference="156" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s2" valueReference="157" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s3" valueReference="158" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s4" valueReference="159" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s5" valueReference="160" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s6" valueReference="161" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.s7" valueReference="162" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.dp_span" valueReference="163" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.leak_table.q" valueReference="164" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.enabled" valueReference="165" description="switches on the effect of pump: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T_0" valueReference="166" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s0" valueReference="167" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s1" valueReference="168" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s2" valueReference="169" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s3" valueReference="170" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s4" valueReference="171" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s5" valueReference="172" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s6" valueReference="173" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.s7" valueReference="174" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_span" valueReference="175" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_c" valueReference="176" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T" valueReference="177" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="178" description="piston diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.11311966" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="154" description="rod diameter" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod" valueReference="179" description="rod diameter" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06363098" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="155" description="stroke" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.stroke" valueReference="180" description="stroke" causality="parameter" variability="fixed">
       <Real unit="m" start="0.64" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="156" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_a0" valueReference="181" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="157" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.V_b0" valueReference="182" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="158" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.mass" valueReference="183" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
       <Real unit="kg" start="1000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="159" description="initial rod position" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.x0" valueReference="184" description="initial rod position" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="160" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.k_stop" valueReference="185" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="161" description="end-stop damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_stop" valueReference="186" description="end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="162" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="187" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="163" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="188" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="164" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="189" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="5000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="165" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="190" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="166" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="191" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="167" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="192" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.K" valueReference="168" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="193" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q" valueReference="169" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="194" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="170" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="195" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="171" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="196" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="172" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="197" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="173" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="198" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="174" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="199" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="175" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="200" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="176" description="Coulomb friction force" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="201" description="Coulomb friction force" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="177" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="202" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="178" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="203" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="179" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="204" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="180" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="205" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="181" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="206" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="182" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="207" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="183" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="208" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="184" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="209" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="185" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="210" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
       <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="186" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="211" description="velocity that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="187" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="212" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="188" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.friction_table.enabled" valueReference="213" description="switches on the effect of cylinder: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F_0" valueReference="214" description="force scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s0" valueReference="215" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s1" valueReference="216" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s2" valueReference="217" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s3" valueReference="218" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s4" valueReference="219" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s5" valueReference="220" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s6" valueReference="221" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s7" valueReference="222" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_span" valueReference="223" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_c" valueReference="224" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F" valueReference="225" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.enabled" valueReference="226" description="switches on the effect of cylinder: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.K" valueReference="227" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s0" valueReference="228" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s1" valueReference="229" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s2" valueReference="230" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s3" valueReference="231" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s4" valueReference="232" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s5" valueReference="233" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s6" valueReference="234" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s7" valueReference="235" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.dp_span" valueReference="236" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.q" valueReference="237" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.area" valueReference="238" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="189" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="239" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="190" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="240" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="191" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="241" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="192" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="242" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="193" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.area" valueReference="243" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="194" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="244" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="195" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="245" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="196" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="246" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="197" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="247" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="198" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.area" valueReference="248" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="199" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="249" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="200" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="250" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="201" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="251" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="202" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="203" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.area" valueReference="253" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="204" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="254" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="205" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="255" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="206" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="256" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="207" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="257" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="208" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="258" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="209" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="259" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="210" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="260" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="211" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="261" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="212" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="262" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="213" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="263" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="214" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="264" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="215" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="265" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="216" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="266" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="217" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="267" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="218" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="268" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="219" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="269" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="220" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="270" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="221" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="271" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="222" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="272" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="223" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="273" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="224" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="274" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="225" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="275" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p0" valueReference="226" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p0" valueReference="276" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p0" valueReference="227" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p0" valueReference="277" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p0" valueReference="228" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p0" valueReference="278" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="229" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="279" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="230" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="280" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="231" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="281" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="232" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="282" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="233" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="283" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="234" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="284" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="235" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="285" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="236" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="286" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="237" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="287" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="238" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="288" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="239" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="289" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="240" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="290" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="241" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="291" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="242" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="292" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="243" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="293" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="244" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="294" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="245" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="295" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="246" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="296" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="247" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="297" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="248" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="298" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="249" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="299" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="250" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="300" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="251" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="301" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="252" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="302" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="253" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="303" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="254" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="304" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="255" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="305" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="256" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="306" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="257" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="307" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_d" valueReference="258" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_d" valueReference="308" description="d-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_q" valueReference="259" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_q" valueReference="309" description="q-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_d" valueReference="260" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_d" valueReference="310" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_q" valueReference="261" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_q" valueReference="311" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_w" valueReference="262" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_w" valueReference="312" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.p_f" valueReference="263" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.p_f" valueReference="313" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.state.opening" valueReference="264" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_A.state.opening" valueReference="314" description="opening of lhv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.state.opening" valueReference="265" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_B.state.opening" valueReference="315" description="opening of lhv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.state.opening" valueReference="266" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_A.state.opening" valueReference="316" description="opening of pocv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.state.opening" valueReference="267" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_B.state.opening" valueReference="317" description="opening of pocv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="268" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="318" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="9"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="269" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="319" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="10"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PA.p)" valueReference="270" description="rate of change of PA.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PA.p)" valueReference="320" description="rate of change of PA.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="11"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PB.p)" valueReference="271" description="rate of change of PB.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PB.p)" valueReference="321" description="rate of change of PB.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="12"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ACC.p)" valueReference="272" description="rate of change of ACC.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(ACC.p)" valueReference="322" description="rate of change of ACC.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="13"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="273" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="256"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="323" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="306"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="274" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="257"/>
+    <ScalarVariable name="der(rod.x)" valueReference="324" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="307"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="275" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="258"/>
+    <ScalarVariable name="der(rod.v)" valueReference="325" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="308"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_d)" valueReference="276" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="259"/>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="326" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="309"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_q)" valueReference="277" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="260"/>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="327" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="310"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_d)" valueReference="278" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
-      <Real unit="A" derivative="261"/>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="328" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="311"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_q)" valueReference="279" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
-      <Real unit="A" derivative="262"/>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="329" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="312"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_w)" valueReference="280" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="263"/>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="330" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="313"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.p_f)" valueReference="281" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="264"/>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="331" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="314"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="282" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="265"/>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="332" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="315"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="283" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="266"/>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="333" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="316"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="284" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="267"/>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="334" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="317"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="285" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="268"/>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="335" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="318"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal.T)" valueReference="286" description="rate of change of thermal.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="253"/>
+    <ScalarVariable name="der(thermal.T)" valueReference="336" description="rate of change of thermal.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="303"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="287" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="337" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="73"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="288" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="338" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="74"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="289" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="339" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="290" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="340" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="76"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="291" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="341" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="77"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1198,55 +1352,59 @@
       <Unknown index="146"/>
       <Unknown index="150"/>
       <Unknown index="153"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="179"/>
-      <Unknown index="184"/>
-      <Unknown index="188"/>
+      <Unknown index="165"/>
+      <Unknown index="178"/>
+      <Unknown index="191"/>
       <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="209"/>
       <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
+      <Unknown index="226"/>
+      <Unknown index="238"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="252"/>
       <Unknown index="253"/>
-      <Unknown index="254"/>
-    </Outputs>
-    <Derivatives>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
       <Unknown index="269"/>
       <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -1332,66 +1490,70 @@
       <Unknown index="146"/>
       <Unknown index="150"/>
       <Unknown index="153"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="179"/>
-      <Unknown index="184"/>
-      <Unknown index="188"/>
+      <Unknown index="165"/>
+      <Unknown index="178"/>
+      <Unknown index="191"/>
       <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="204"/>
+      <Unknown index="209"/>
       <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
+      <Unknown index="226"/>
+      <Unknown index="238"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="252"/>
       <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="256"/>
       <Unknown index="257"/>
       <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
       <Unknown index="263"/>
       <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
       <Unknown index="269"/>
       <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -9,8 +9,9 @@ use clap::{Args, Parser, Subcommand};
 use serde_json::{json, Value};
 
 use eha::tools::compare::{compare, Comparison, Detail};
+use eha::tools::curve::{display as curve_display, place_knots, Curve};
 use eha::tools::data::Table;
-use eha::tools::diagnosis::{belongs_to, diagnose, Diagnosis, Options};
+use eha::tools::diagnosis::{belongs_to, diagnose, is_table, Diagnosis, Options};
 use eha::tools::experiment::{parse_pairs, remap, Experiment, Options as BindOptions};
 use eha::tools::fit::fit_named;
 use eha::tools::fmu::{Fmu, InputSeries};
@@ -537,6 +538,45 @@ fn print_diagnosis(d: &Diagnosis) {
         w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
     }
     print_implausible(&d.verdict_implausible, "the verdict", "improve does not apply it");
+    for c in d.candidates.iter().filter(|c| c.curve.is_some()) {
+        print_curve(c.curve.as_ref().expect("filtered"), c.significant, d.verdict == c.name);
+    }
+}
+
+/// The identified curve beside the parametric law, on the positive side (the curve is odd), in
+/// the units engineers read.
+fn print_curve(c: &Curve, significant: bool, verdict: bool) {
+    let (fx, ux) = curve_display(&c.x_unit);
+    let (fy, uy) = curve_display(&c.y_unit);
+    eprintln!(
+        "curve {} over {} ({}; {}):",
+        c.y,
+        c.x,
+        if significant {
+            format!("explains significantly more than {}", c.parametric_law)
+        } else {
+            format!("not significantly better than {}", c.parametric_law)
+        },
+        if verdict { "the verdict" } else { "the verdict stays the parametric law" }
+    );
+    eprintln!(
+        "  {:>12} {:>12} {:>25} {:>12}",
+        format!("[{ux}]"),
+        format!("[{uy}]"),
+        "95 %",
+        c.parametric_law.rsplit('.').next().unwrap_or("")
+    );
+    for p in c.points.iter().filter(|p| p[0] >= 0.0) {
+        let par = c.parametric.iter().find(|q| q[0] == p[0]).map_or(String::from("-"), |q| g(q[1] * fy));
+        eprintln!(
+            "  {:>12} {:>12} {:>12} .. {:<10} {:>12}",
+            g(p[0] * fx),
+            g(p[1] * fy),
+            g(p[2] * fy),
+            g(p[3] * fy),
+            par
+        );
+    }
 }
 
 /// The changes outside their plausible range, and what they most likely mean.
@@ -622,7 +662,12 @@ fn run_fit(
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
-    let f = fit_named(&p, &l.base, &p.instruments, enable, free, &prog)?;
+    // A table's knots go over the range the measurement covers, unless given with --set.
+    let mut start = l.base.clone();
+    for e in enable.iter().filter(|e| is_table(e)) {
+        start = place_knots(&p, &start, e)?;
+    }
+    let f = fit_named(&p, &start, &p.instruments, enable, free, &prog)?;
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(

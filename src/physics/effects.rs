@@ -8,6 +8,7 @@
 
 use super::friction::{smooth_sign, stribeck};
 use super::pump_losses::{leak_motoring, leak_turbulent, LeakageRegression};
+use super::table::{self, KNOTS};
 use crate::meta::params::{Bound, Fit, ParamSpec};
 
 /// Atmospheric pressure, Pa: where oil lost to the outside ends up.
@@ -197,6 +198,41 @@ fn hydrodynamic(p: &[f64], at: &Point) -> f64 {
 /// Seal friction growing with the chamber pressures above the atmosphere.
 fn pressure_friction(p: &[f64], at: &Point) -> f64 {
     p[0] * ((at.p_a - P_ATM) + (at.p_b - P_ATM)) * smooth_sign(at.w, p[1])
+}
+
+/// A curve's level at its knots relative to its magnitude (1: flat, a Coulomb law or a laminar
+/// leak).
+const fn knot_shape(name: &'static str, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit: "1", default: 1.0, bound: Bound::NonNegative, description, fit: Fit::Shape }
+}
+
+/// The curves' shapes: one per knot (`table::KNOTS`).
+macro_rules! knot_shapes {
+    ($what:literal) => {
+        [
+            knot_shape("s0", concat!($what, " at knot 0 (zero)")),
+            knot_shape("s1", concat!($what, " at knot 1 (span / 49)")),
+            knot_shape("s2", concat!($what, " at knot 2 (4 span / 49)")),
+            knot_shape("s3", concat!($what, " at knot 3 (9 span / 49)")),
+            knot_shape("s4", concat!($what, " at knot 4 (16 span / 49)")),
+            knot_shape("s5", concat!($what, " at knot 5 (25 span / 49)")),
+            knot_shape("s6", concat!($what, " at knot 6 (36 span / 49)")),
+            knot_shape("s7", concat!($what, " at knot 7 (the span)")),
+        ]
+    };
+}
+
+const FRICTION_SHAPES: [ParamSpec; KNOTS] = knot_shapes!("level relative to the magnitude");
+const LEAK_SHAPES: [ParamSpec; KNOTS] = knot_shapes!("slope relative to the magnitude, from this knot on");
+
+/// A friction curve: magnitude p[0], levels p[1..=KNOTS], span, sign smoothing.
+fn friction_table(p: &[f64], at: &Point) -> f64 {
+    p[0] * table::friction(&p[1..=KNOTS], p[KNOTS + 1], p[KNOTS + 2], at.w)
+}
+
+/// A leakage curve: magnitude p[0], slopes p[1..=KNOTS], span.
+fn leak_table(p: &[f64], at: &Point) -> f64 {
+    p[0] * table::leak(&p[1..=KNOTS], p[KNOTS + 1], at.dp)
 }
 
 const ROTATING: &[Site] = &[Site::Rotary];
@@ -467,6 +503,90 @@ pub static FRICTION_PRESSURE: Effect = Effect {
     law: pressure_friction,
 };
 
+/// The tables (issue 12): the shape of a law the library lacks, as a piecewise-linear curve of one
+/// port quantity over knots spread across the range the measurement covers (`v_span`, `dp_span`,
+/// `w_span`, which the diagnosis sets). Odd; a leak's also monotone. Each starts as its family's
+/// simplest law (all shapes 1: Coulomb friction, a laminar leak).
+pub static FRICTION_TABLE: Effect = Effect {
+    name: "friction_table",
+    description: "friction force over the rod's speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &{
+        let s = FRICTION_SHAPES;
+        [
+            magnitude("F_0", "N", 0.0, "force scale of the curve"),
+            s[0],
+            s[1],
+            s[2],
+            s[3],
+            s[4],
+            s[5],
+            s[6],
+            s[7],
+            smoothing("v_span", "m/s", 0.1, "speed of the last knot: the range the curve covers"),
+            smoothing("v_c", "m/s", 1e-3, "velocity that smooths the sign"),
+        ]
+    },
+    unit: "N",
+    output: "F",
+    viscous: Viscous::No,
+    law: friction_table,
+};
+
+pub static LEAK_TABLE: Effect = Effect {
+    name: "leak_table",
+    description: "leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2",
+    kind: Kind::Leakage,
+    sites: &[Site::UnitLeak, Site::PistonLeak],
+    params: &{
+        let s = LEAK_SHAPES;
+        [
+            magnitude("K", "m3/(s.Pa)", 0.0, "leakage coefficient the slopes are relative to"),
+            s[0],
+            s[1],
+            s[2],
+            s[3],
+            s[4],
+            s[5],
+            s[6],
+            s[7],
+            smoothing("dp_span", "Pa", 2e7, "pressure difference of the last knot: the range the curve covers"),
+        ]
+    },
+    unit: "m3/s",
+    output: "q",
+    viscous: Viscous::No,
+    law: leak_table,
+};
+
+pub static TORQUE_LOSS_TABLE: Effect = Effect {
+    name: "torque_loss_table",
+    description: "friction torque over the shaft's speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2",
+    kind: Kind::Friction,
+    sites: ROTATING,
+    params: &{
+        let s = FRICTION_SHAPES;
+        [
+            magnitude("T_0", "N.m", 0.0, "torque scale of the curve"),
+            s[0],
+            s[1],
+            s[2],
+            s[3],
+            s[4],
+            s[5],
+            s[6],
+            s[7],
+            smoothing("w_span", "rad/s", 300.0, "speed of the last knot: the range the curve covers"),
+            smoothing("w_c", "rad/s", 1.0, "speed that smooths the sign"),
+        ]
+    },
+    unit: "N.m",
+    output: "T",
+    viscous: Viscous::No,
+    law: friction_table,
+};
+
 /// Every effect, in a fixed order (it orders the FMU's variables of a component's effects).
 /// An elastic hose wall: the bore widens with the pressure, dV/(V dp) = c_wall, on top of the oil's
 /// 1/beta (a thin wall of Young's modulus E and thickness s: c_wall = d / (E s), see
@@ -504,7 +624,17 @@ pub static LIBRARY: &[&Effect] = &[
     &FRICTION_STRIBECK,
     &FRICTION_PRESSURE,
     &WALL_COMPLIANCE,
+    &FRICTION_TABLE,
+    &LEAK_TABLE,
+    &TORQUE_LOSS_TABLE,
 ];
+
+/// The tables of `LIBRARY`: curves, fitted after a verdict of their family (not candidates of
+/// their own, which would stand beside their family's simplest law as look-alikes).
+pub const TABLES: &[&str] = &["friction_table", "leak_table", "torque_loss_table"];
+
+/// The number of shape parameters of a table (its knots).
+pub const TABLE_KNOTS: usize = KNOTS;
 
 /// The effect of that name, by its index in `LIBRARY`.
 pub fn find(name: &str) -> Option<usize> {

@@ -13,6 +13,7 @@ pub mod lugre;
 pub mod orifice;
 pub mod pmsm;
 pub mod pump_losses;
+pub mod table;
 pub mod thermal;
 pub mod valves;
 pub mod viscosity;

@@ -8,7 +8,9 @@
 
 use serde::Serialize;
 
+use super::curve::{fit_table, Curve};
 use super::experiment::Kind;
+pub use super::fit::is_table;
 use super::fit::{fixed_params_of, FitResult, Stop};
 use super::fmu_info::{settings_json, value_of};
 use super::plausible::Implausible;
@@ -32,6 +34,9 @@ pub struct Candidate {
     /// The estimates outside their plausible range (empty when all are plausible): such a change
     /// most likely compensates for something else.
     pub implausible: Vec<Implausible>,
+    /// A table's identified curve (the shape of a law the library lacks).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub curve: Option<Curve>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -224,7 +229,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let base = &problem.base;
     let mut cands: Vec<Cand> = Vec::new();
     for e in &info.effects {
-        if value_of(info, base, &e.switch).unwrap_or(0.0) != 0.0 {
+        if value_of(info, base, &e.switch).unwrap_or(0.0) != 0.0 || is_table(&e.name) {
             continue;
         }
         let on = set(base, &e.switch, 1.0);
@@ -607,6 +612,7 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             confounded_with: Vec::new(),
             refitted,
             implausible,
+            curve: None,
         });
     }
     // Candidate j cannot be told apart from i when j, fitted in i's place, reproduces what i
@@ -639,8 +645,14 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let mut idx: Vec<usize> = (0..candidates.len()).collect();
     idx.sort_by(|&a, &b| candidates[a].cost.total_cmp(&candidates[b].cost));
     let best = idx.iter().copied().find(|&i| candidates[i].significant);
-    let (verdict, verdict_group, kind, verdict_settings, verdict_instruments, verdict_prediction) = match best
-    {
+    let (
+        mut verdict,
+        mut verdict_group,
+        mut kind,
+        mut verdict_settings,
+        mut verdict_instruments,
+        mut verdict_prediction,
+    ) = match best {
         Some(i) => {
             let f = results[i].as_ref().expect("a significant candidate was fitted");
             let group = group_of(&candidates, &sens, i, n);
@@ -661,11 +673,54 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         }
         None => ("none".to_string(), Vec::new(), "none", base.clone(), problem.instruments.clone(), None),
     };
-    let verdict_fitted = best.map_or_else(|| "none".to_string(), |i| cands[i].name.clone());
-    let verdict_implausible = best.map_or_else(Vec::new, |i| candidates[i].implausible.clone());
+    let mut verdict_fitted = best.map_or_else(|| "none".to_string(), |i| cands[i].name.clone());
+    let mut verdict_implausible = best.map_or_else(Vec::new, |i| candidates[i].implausible.clone());
+    let mut sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
+    // An effect that leaves more than noise may follow a law the library lacks: its family's
+    // curve is fitted in its place, and names the verdict when it explains significantly more.
+    if let Some(i) = best.filter(|&i| cands[i].kind == "effect" && candidates[i].cost > AT_FLOOR) {
+        let f = results[i].as_ref().expect("a significant candidate was fitted");
+        match fit_table(problem, &cands[i].name, &f.settings, f.cost, cands[i].free.len(), progress) {
+            Ok(Some(t)) => {
+                runs += t.fit.runs + 1;
+                let estimate: std::collections::BTreeMap<String, f64> =
+                    t.free.iter().zip(&t.fit.values).map(|(f, v)| (f.name.clone(), *v)).collect();
+                let significant = above_floor && t.significant;
+                let c = Candidate {
+                    name: t.name.clone(),
+                    kind: "effect",
+                    implausible: problem.plausible.check(&estimate),
+                    estimate,
+                    cost: t.fit.cost,
+                    explained: if c0 > 1.0 { ((c0 - t.fit.cost) / (c0 - 1.0)).clamp(0.0, 1.0) } else { 0.0 },
+                    significant,
+                    confounded_with: Vec::new(),
+                    refitted: true,
+                    curve: Some(t.curve),
+                };
+                if significant {
+                    progress(&format!(
+                        "diagnose: the curve {} explains significantly more than {}",
+                        t.name, cands[i].name
+                    ));
+                    verdict = t.name.clone();
+                    verdict_group = vec![t.name.clone()];
+                    verdict_fitted = t.name.clone();
+                    kind = "effect";
+                    verdict_settings = t.fit.settings.clone();
+                    verdict_instruments = t.fit.instruments.clone();
+                    verdict_prediction = Some(t.fit.prediction.clone());
+                    verdict_implausible = c.implausible.clone();
+                }
+                let at = sorted.iter().position(|o| o.cost > c.cost).unwrap_or(sorted.len());
+                sorted.insert(at, c);
+            }
+            Ok(None) => {}
+            Err(e) => progress(&format!("diagnose: no curve for {}: {e}", cands[i].name)),
+        }
+    }
     progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();
-    let sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
     Ok(Diagnosis {
         baseline: problem.summary(&baseline),
         noise,

@@ -23,6 +23,13 @@ pub struct FitResult {
     pub runs: usize,
 }
 
+/// Whether an effect is a table (a curve): fitted after a verdict of its family, not a candidate
+/// of its own (with its shapes flat it is its family's simplest law, a look-alike of it).
+pub fn is_table(effect: &str) -> bool {
+    let law = effect.rsplit_once('.').map_or(effect, |(_, l)| l);
+    crate::physics::effects::TABLES.contains(&law)
+}
+
 /// The parameters of `effect` that are not estimated by default (its regularisations).
 pub fn fixed_params_of(info: &FmuInfo, effect: &str, fitted: &[Free]) -> Vec<String> {
     let prefix = format!("{effect}.");
@@ -269,7 +276,10 @@ pub fn fit_named(
             )
         })?;
         s = set(&s, &eff.switch, 1.0);
-        names.extend(eff.fit.iter().cloned());
+        // A table with its magnitude set (by the diagnosis) is fitted by its shapes: with the
+        // magnitude free too, the scale would be had twice.
+        let scaled = is_table(&eff.name) && value_of(info, &s, &eff.magnitude).unwrap_or(0.0) != 0.0;
+        names.extend(eff.fit.iter().filter(|n| !(scaled && **n == eff.magnitude)).cloned());
     }
     names.extend(free.iter().cloned());
     names.dedup();

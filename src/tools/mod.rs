@@ -1,10 +1,11 @@
 //! The measurement tools around the FMU. Imports run one way, from the bottom up:
 //! format, settings, signal -> fmu_info -> settle -> fmu -> pool -> data, units, sensors ->
-//! experiment, plausible -> problem -> fit -> diagnosis -> improve -> compare -> report; metrics, stats and
+//! experiment, plausible -> problem -> fit -> curve -> diagnosis -> improve -> compare -> report; metrics, stats and
 //! the file helpers beside them.
 
 pub mod build_fmu;
 pub mod compare;
+pub mod curve;
 pub mod data;
 pub mod diagnosis;
 pub mod experiment;

@@ -8,6 +8,7 @@ use std::fmt::Write as _;
 use plotters::prelude::*;
 
 use super::compare::{Comparison, Detail, PointError, RegimeError};
+use super::curve::{display, Curve};
 use super::diagnosis::{belongs_to, Candidate};
 use super::experiment::{Experiment, Kind};
 use super::format::{esc, g};
@@ -99,6 +100,89 @@ pub fn line_chart(
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(svg)
+}
+
+/// An identified curve as SVG, in the units engineers read: the curve, its 95 % band (shaded)
+/// and the best parametric law beside it (points).
+pub fn curve_chart(c: &Curve) -> Result<String, String> {
+    let (fx, ux) = display(&c.x_unit);
+    let (fy, uy) = display(&c.y_unit);
+    let xs: Vec<f64> = c.points.iter().map(|p| p[0] * fx).collect();
+    let ys: Vec<f64> = c.points.iter().map(|p| p[1] * fy).collect();
+    let band: Vec<(f64, f64)> = c
+        .points
+        .iter()
+        .filter(|p| p[2].is_finite() && p[3].is_finite())
+        .map(|p| (p[2] * fy, p[3] * fy))
+        .collect();
+    let par: Vec<(f64, f64)> = c.parametric.iter().map(|q| (q[0] * fx, q[1] * fy)).collect();
+    let mut all: Vec<f64> = ys.clone();
+    all.extend(band.iter().flat_map(|b| [b.0, b.1]));
+    all.extend(par.iter().map(|q| q.1));
+    let (lo, hi) = range(&[&all]);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 320)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (x0, x1) = (xs[0], xs[xs.len() - 1]);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("{} over {} [{uy}]", c.y, c.x), ("sans-serif", 16))
+            .margin(8)
+            .x_label_area_size(28)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, lo..hi)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("{} [{ux}]", c.x))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        let banded: Vec<(f64, (f64, f64))> = c
+            .points
+            .iter()
+            .filter(|p| p[2].is_finite() && p[3].is_finite())
+            .map(|p| (p[0] * fx, (p[2] * fy, p[3] * fy)))
+            .collect();
+        if banded.len() > 1 {
+            let mut outline: Vec<(f64, f64)> = banded.iter().map(|(x, b)| (*x, b.1)).collect();
+            outline.extend(banded.iter().rev().map(|(x, b)| (*x, b.0)));
+            chart
+                .draw_series(std::iter::once(Polygon::new(
+                    outline,
+                    RGBColor(90, 140, 220).mix(0.25).filled(),
+                )))
+                .map_err(|e| e.to_string())?
+                .label("95 % band")
+                .legend(|(x, y)| {
+                    Rectangle::new([(x, y - 4), (x + 18, y + 4)], RGBColor(90, 140, 220).mix(0.25).filled())
+                });
+        }
+        chart
+            .draw_series(LineSeries::new(
+                xs.iter().copied().zip(ys.iter().copied()),
+                RGBColor(30, 80, 200).stroke_width(2),
+            ))
+            .map_err(|e| e.to_string())?
+            .label("identified curve")
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(30, 80, 200).stroke_width(2))
+            });
+        chart
+            .draw_series(par.iter().map(|p| Circle::new(*p, 3, RGBColor(220, 90, 30).filled())))
+            .map_err(|e| e.to_string())?
+            .label(format!("best parametric law ({})", c.parametric_law))
+            .legend(|(x, y)| Circle::new((x + 9, y), 3, RGBColor(220, 90, 30).filled()));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
             .draw()
             .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())?;
@@ -381,6 +465,23 @@ impl Report {
             candidates.iter().take(15).map(|c| (c.name.clone(), c.explained)).collect();
         t += &bar_chart("share of the residual above the noise each candidate explains", &bars, false)?;
         self.section("Candidate causes, best first", t);
+        for c in candidates.iter().filter(|c| c.curve.is_some()) {
+            let curve = c.curve.as_ref().expect("filtered");
+            let mut h = format!(
+                "<p>The curve <b>{}</b> over {}, fitted in place of {}: cost {} ({}).</p>",
+                esc(&c.name),
+                esc(&curve.x),
+                esc(&curve.parametric_law),
+                g(c.cost),
+                if c.significant {
+                    "it explains significantly more than the parametric law: the missing law is off the library"
+                } else {
+                    "not significantly better than the parametric law"
+                }
+            );
+            h += &curve_chart(curve)?;
+            self.section(&format!("Identified curve: {}", esc(&c.name)), h);
+        }
         Ok(())
     }
 
