@@ -9,16 +9,18 @@ use clap::{Args, Parser, Subcommand};
 use serde_json::{json, Value};
 
 use eha::tools::compare::{compare, Comparison, Detail};
+use eha::tools::curve::{display as curve_display, place_knots, Curve};
 use eha::tools::data::Table;
-use eha::tools::diagnosis::{belongs_to, diagnose, Diagnosis, Options};
+use eha::tools::diagnosis::{belongs_to, diagnose, is_table, Diagnosis, Options};
 use eha::tools::experiment::{parse_pairs, remap, Experiment, Options as BindOptions};
 use eha::tools::fit::fit_named;
 use eha::tools::fmu::{Fmu, InputSeries};
 use eha::tools::fmu_info::{settings_json, FmuInfo, VarKind};
 use eha::tools::format::{difference, esc, g, quantity};
 use eha::tools::improve::{improve, Setup};
+use eha::tools::plausible::{parse_range, Implausible};
 use eha::tools::pool::default_workers;
-use eha::tools::problem::{Problem, Summary};
+use eha::tools::problem::{stated_ranges, Problem, Summary};
 use eha::tools::report::Report;
 use eha::tools::sensors::SensorName;
 use eha::tools::settings::{set, set_all, Settings};
@@ -69,6 +71,10 @@ struct Common {
     /// One instrument for every data file (default: each file has its own sensors).
     #[arg(long)]
     shared_sensors: bool,
+    /// The plausible range of a plant parameter, NAME=LO:HI in SI (repeatable; either side may
+    /// be empty; over the data's `# plausible:` lines and the range by kind, docs/diagnosis.md).
+    #[arg(long = "plausible", value_name = "NAME=LO:HI")]
+    plausible: Vec<String>,
     /// A data column under its own name, FMU_NAME=COLUMN (repeatable; over `# columns:`).
     #[arg(long = "column", value_name = "FMU_NAME=COLUMN")]
     column: Vec<String>,
@@ -298,6 +304,9 @@ fn no_sensors(common: &Common, command: &str) -> Result<(), String> {
             "{command}: --sensor and --shared-sensors apply to compare, diagnose, fit and improve"
         ));
     }
+    if !common.plausible.is_empty() {
+        return Err(format!("{command}: --plausible applies to compare, diagnose, fit and improve"));
+    }
     Ok(())
 }
 
@@ -404,6 +413,17 @@ fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
             .ok_or_else(|| format!("--sensor {name}={value}: not a number"))?;
         given_sensors.push((s, v));
     }
+    let mut plausible = stated_ranges(&l.info, &l.base, &l.experiments);
+    for (name, value) in option_pairs(&common.plausible, "--plausible")? {
+        match l.info.var(&name) {
+            Some(v) if v.causality == "parameter" && v.kind == VarKind::Real => {}
+            _ => {
+                return Err(format!("--plausible {name}={value}: the FMU has no real parameter of that name"))
+            }
+        }
+        let (lo, hi) = parse_range(&value).map_err(|m| format!("--plausible {name}={value}: {m}"))?;
+        plausible.state(&l.info, &l.base, &name, lo, hi, "--plausible");
+    }
     Ok(Setup {
         fmu_path: &common.fmu,
         info: &l.info,
@@ -411,6 +431,7 @@ fn setup<'a>(l: &'a Loaded, common: &'a Common) -> Result<Setup<'a>, String> {
         workers: common.workers.unwrap_or_else(default_workers),
         shared_sensors: common.shared_sensors,
         given_sensors,
+        plausible: Some(plausible),
     })
 }
 
@@ -528,6 +549,61 @@ fn print_diagnosis(d: &Diagnosis, unit_of: &dyn Fn(&str) -> String) {
         ),
         w => eprintln!("verdict: {} (a finding of the {w})", d.verdict),
     }
+    print_implausible(&d.verdict_implausible, "the verdict", "improve does not apply it");
+    for c in d.candidates.iter().filter(|c| c.curve.is_some()) {
+        print_curve(c.curve.as_ref().expect("filtered"), c.significant, d.verdict == c.name);
+    }
+}
+
+/// The identified curve beside the parametric law, on the positive side (the curve is odd), in
+/// the units engineers read.
+fn print_curve(c: &Curve, significant: bool, verdict: bool) {
+    let (fx, ux) = curve_display(&c.x_unit);
+    let (fy, uy) = curve_display(&c.y_unit);
+    eprintln!(
+        "curve {} over {} ({}; {}):",
+        c.y,
+        c.x,
+        if significant {
+            format!("explains significantly more than {}", c.parametric_law)
+        } else {
+            format!("not significantly better than {}", c.parametric_law)
+        },
+        if verdict { "the verdict" } else { "the verdict stays the parametric law" }
+    );
+    eprintln!(
+        "  {:>12} {:>12} {:>25} {:>12}",
+        format!("[{ux}]"),
+        format!("[{uy}]"),
+        "95 %",
+        c.parametric_law.rsplit('.').next().unwrap_or("")
+    );
+    for p in c.points.iter().filter(|p| p[0] >= 0.0) {
+        let par = c.parametric.iter().find(|q| q[0] == p[0]).map_or(String::from("-"), |q| g(q[1] * fy));
+        eprintln!(
+            "  {:>12} {:>12} {:>12} .. {:<10} {:>12}",
+            g(p[0] * fx),
+            g(p[1] * fy),
+            g(p[2] * fy),
+            g(p[3] * fy),
+            par
+        );
+    }
+}
+
+/// The changes outside their plausible range, and what they most likely mean.
+fn print_implausible(items: &[Implausible], what: &str, then: &str) {
+    if items.is_empty() {
+        return;
+    }
+    eprintln!(
+        "implausible: {what} moves {} outside its plausible range, most likely compensating for \
+         something else (a law the library lacks, another cause); {then}:",
+        if items.len() == 1 { "a parameter" } else { "parameters" }
+    );
+    for i in items {
+        eprintln!("  {}", i.text());
+    }
 }
 
 fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
@@ -598,7 +674,12 @@ fn run_fit(
     let l = load(common, data)?;
     let p = problem(&l, common)?;
     let prog = progress();
-    let f = fit_named(&p, &l.base, &p.instruments, enable, free, &prog)?;
+    // A table's knots go over the range the measurement covers, unless given with --set.
+    let mut start = l.base.clone();
+    for e in enable.iter().filter(|e| is_table(e)) {
+        start = place_knots(&p, &start, e)?;
+    }
+    let f = fit_named(&p, &start, &p.instruments, enable, free, &prog)?;
     let mut pending = Pending::new();
     if let Some(o) = out {
         pending.stage(
@@ -621,6 +702,8 @@ fn run_fit(
         pending.stage(r, rep.html().as_bytes())?;
     }
     pending.commit()?;
+    // What the user asked to fit is fitted; a change outside its plausible range is said.
+    let implausible = p.plausible.check(f.parameters.iter().map(|q| (&q.name, &q.value)));
     let value = json!({
         "before": summary_json(&f.before),
         "after": summary_json(&f.after),
@@ -629,6 +712,7 @@ fn run_fit(
         "parameters": f.parameters,
         "start_values": settings_json(&l.info, &f.settings),
         "sensors": p.sensors_json(&f.instruments),
+        "implausible": implausible,
     });
     emit(common.json, &value);
     if !common.json {
@@ -646,6 +730,7 @@ fn run_fit(
                 quantity(v["ci95"][1].as_f64().unwrap_or(f64::NAN), &unit)
             );
         }
+        print_implausible(&implausible, "the fit", "fitted as asked, check it");
     }
     Ok(())
 }
@@ -694,6 +779,7 @@ fn run_improve(
     let value = json!({
         "steps": r.steps,
         "verdicts": found,
+        "implausible": r.implausible,
         "start_values": settings_json(&l.info, &r.settings),
         "sensors": r.sensors_json,
     });
@@ -711,6 +797,14 @@ fn run_improve(
             "found in the instruments: {}",
             if r.sensors.is_empty() { "nothing".into() } else { r.sensors.join(", ") }
         );
+        if let Some(last) = r.steps.last().filter(|s| !s.implausible.is_empty()) {
+            print_implausible(
+                &last.implausible,
+                &format!("round {}'s verdict {}", last.round, last.verdict),
+                "not applied",
+            );
+            eprintln!("improve stopped there");
+        }
     }
     Ok(())
 }
