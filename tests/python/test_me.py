@@ -37,15 +37,18 @@ SOLVER_RTOL = {"effect_cylinder_stribeck": 1e-10}
 # at 2 us, proportional to the step: 1 us leaves a margin.
 EULER_STEP = {"effect_cylinder_stribeck": 1e-6}
 PRESET_FMUS = sorted(p for p in helpers.FMU_DIR.glob("*.fmu"))
-STOP_S = 2.0  # of the default experiments compared in ME and CS
+STOP_S = 2.0  # of the default experiments run through the kinks with CVODE
 
 # Both integrators' rtol in the ME vs CS comparison (see its test). The loader at 1e-13: its
 # open pilot check valve passes between two 15 bar volumes a flow whose whole range, 2.8e-9
 # m3/s, is 0.14 Pa of their difference, 1e-7 of the pressures, so that 1e-4 of it asks the
 # pressures to 1e-11 (measured, the runs' difference: 2.9e-10 m3/s at 1e-9, 6.5e-12 at 1e-11,
-# 1.5e-12 at 1e-12, 8.7e-14 at 1e-13). The others at 1e-11: at 1e-13 the Co-Simulation
+# 1.5e-12 at 1e-12, 8.7e-14 at 1e-13). hst at 1e-13 too: over its whole 10 s at rest its units'
+# flows are round-off small (pump.q's range is the floor, 1e-13 m3/s), and at 1e-11 the two
+# runs' pressures, 1e-5 Pa apart, give flows 6.5e-16 m3/s apart through the leak coefficients
+# (6.5e-3 of that range; 6e-5 at 1e-13). The others at 1e-11: at 1e-13 the Co-Simulation
 # integrator gives up at eha_vane's end stop (its step falls to 1e-14 s).
-ME_CS_RTOL = {"loader_lift": 1e-13}
+ME_CS_RTOL = {"loader_lift": 1e-13, "hst": 1e-13}
 
 
 def _cvode(name, *argtypes):
@@ -413,7 +416,7 @@ def test_default_experiment_in_me_agrees_with_cs(fmu, tmp_path_factory):
     loader's PMSM currents, which move by 1e-5 of their magnitude at rest, differ by 1e-3 of that
     span. A channel's range is its span, but at least 1e-6 of the largest value of its unit among
     the outputs and the start values (a span at round-off, as of a loss that is zero, is no
-    range). The first STOP_S seconds of the experiment.
+    range). The whole experiment, to its stopTime.
 
     The ME run is CVODE (fmpy's CVodeSolver) stopped at every output point, as an importer with
     a communication grid runs it, not fmpy's simulate_fmu: that lets CVODE step up to 1/50 of
@@ -424,7 +427,7 @@ def test_default_experiment_in_me_agrees_with_cs(fmu, tmp_path_factory):
     outputs = _real_outputs(md)
     units = {v.name: v.unit for v in md.modelVariables}
     interval = float(md.defaultExperiment.stepSize)
-    stop = min(float(md.defaultExperiment.stopTime), STOP_S)
+    stop = float(md.defaultExperiment.stopTime)
     rtol = ME_CS_RTOL.get(fmu.stem, 1e-11)
     cs = simulate_fmu(str(fmu), fmi_type="CoSimulation", output=outputs, output_interval=interval,
                       stop_time=stop, relative_tolerance=rtol)
