@@ -168,15 +168,16 @@ pub static PMSM_DRIVE: ComponentType = ComponentType {
         s.copy_from_slice(&[0.0, i_q, 0.0, m.r_s * i_q / current.k_i, i_q / speed.k_i, p[21]]);
     },
     eval,
-    indicators: 5,
+    indicators: 7,
     indicator: pmsm_indicators,
     ..ComponentType::DEFAULT
 };
 
 /// The switches of the drive's laws (each 1 where its law has no such switch in the chosen
-/// control): the speed loop's current limit (both signs), the voltage limit, and (control =
+/// control): the speed loop's current limit (both signs), the voltage limit, (control =
 /// position) the sign of the load pressure, which picks the metered area, and the load-holding
-/// rule's 1 mm error, which zeroes the speed set point.
+/// rule's 1 mm error, which zeroes the speed set point, and the current loops' conditional
+/// integration while the voltage saturates (d and q).
 fn pmsm_indicators(c: &Ctx, out: &mut [f64]) {
     let (m, current, speed, _, _, position) = parts(c.p);
     let (w, s, mode) = (c.ports[0].w, c.s, c.options[0]);
@@ -186,13 +187,20 @@ fn pmsm_indicators(c: &Ctx, out: &mut [f64]) {
     } else {
         (speed.output(s[4], w_ref, w), Some(speed.unlimited(s[4], w_ref, w)))
     };
-    let u = current.unlimited(&m, [s[2], s[3]], [speed.d_current_ref(), i_q_ref], [s[0], s[1]], w);
+    let i_ref = [speed.d_current_ref(), i_q_ref];
+    let u = current.unlimited(&m, [s[2], s[3]], i_ref, [s[0], s[1]], w);
     let error = LoadHoldingValve::WHEEL_LOADER.error_threshold;
+    // While the voltage saturates, each current integrator holds when its error pushes its own
+    // voltage further out (`CurrentLoop::rates`): the sign of e_k u_k switches it.
+    let saturated = u[0].hypot_(u[1]) > current.u_max;
+    let windup = |k: usize| if saturated { (i_ref[k] - s[k]) * u[k] } else { 1.0 };
     out.copy_from_slice(&[
         i_unlimited.map_or(1.0, |i| speed.i_max - i),
         i_unlimited.map_or(1.0, |i| speed.i_max + i),
         current.u_max - u[0].hypot_(u[1]),
         if mode == 2 { p_load } else { 1.0 },
         if mode == 2 { (c.u[2] - c.ports[3].x).abs() - error } else { 1.0 },
+        windup(0),
+        windup(1),
     ]);
 }
