@@ -400,15 +400,11 @@ pub fn place_knots(problem: &Problem, settings: &Settings, table: &str) -> Resul
     Ok(if span > 0.0 && span.is_finite() { set(settings, &span_name, span) } else { settings.clone() })
 }
 
-/// The factor from SI to the unit engineers read, and its name, for a curve's axes.
-pub fn display(si: &str) -> (f64, &str) {
-    match si {
-        "m/s" => (1e3, "mm/s"),
-        "rad/s" => (60.0 / (2.0 * std::f64::consts::PI), "rpm"),
-        "Pa" => (1e-5, "bar"),
-        "m3/s" => (6e4, "l/min"),
-        u => (1.0, u),
-    }
+/// The factor from SI to the unit engineers read, and its name, for a curve's axes (no curve's
+/// axis has an offset: speeds, pressures, flows, forces and torques).
+pub fn display(si: &str) -> (f64, &'static str) {
+    let s = crate::meta::units::shown(si);
+    (s.per_si, s.unit)
 }
 
 #[cfg(test)]

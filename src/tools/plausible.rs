@@ -108,7 +108,8 @@ pub struct Implausible {
 impl Implausible {
     /// One line for the text output, in the units engineers read.
     pub fn text(&self) -> String {
-        let (f, u) = display_unit(&self.unit);
+        let shown = crate::meta::units::shown(&self.unit);
+        let u = shown.unit;
         let change = if self.nominal != 0.0 {
             format!(", {:+.1} %", 100.0 * (self.value / self.nominal - 1.0))
         } else {
@@ -117,26 +118,13 @@ impl Implausible {
         format!(
             "{} = {} {u} (stated {} {u}{change}) is outside its plausible range {} .. {} {u} ({}, {})",
             self.name,
-            g(self.value * f),
-            g(self.nominal * f),
-            g(self.lo * f),
-            g(self.hi * f),
+            g(shown.value(self.value)),
+            g(shown.value(self.nominal)),
+            g(shown.value(self.lo)),
+            g(shown.value(self.hi)),
             self.kind,
             self.basis
         )
-    }
-}
-
-/// The factor from SI to the unit engineers read, and its name.
-pub fn display_unit(si: &str) -> (f64, &str) {
-    match si {
-        "Pa" => (1e-5, "bar"),
-        "m" => (1e3, "mm"),
-        "m3" => (1e3, "l"),
-        "m3/rev" => (1e6, "cm3/rev"),
-        "m3/(s.Pa)" => (6e4 * 1e5, "l/min/bar"),
-        "" => (1.0, ""),
-        u => (1.0, u),
     }
 }
 
