@@ -188,6 +188,9 @@ fn hoses(n: usize) -> (Config, String) {
 struct Run {
     wall: f64,
     rhs_per_step: f64,
+    /// The solver's counters over the run and the state count.
+    stats: eha::solver::Stats,
+    states: usize,
     outputs: Vec<Vec<f64>>,
 }
 
@@ -210,7 +213,7 @@ fn run_fmi(c: &Cycle, dir: &Path) -> Run {
     let mut rows = Vec::with_capacity(c.rows.len());
     let ok = sys::fmi2Status_fmi2OK;
     let start = Instant::now();
-    let rhs;
+    let (stats, states);
     unsafe {
         let location = if c.resource.is_some() { uri.as_ptr() } else { std::ptr::null() };
         let inst = fmi2Instantiate(
@@ -238,13 +241,16 @@ fn run_fmi(c: &Cycle, dir: &Path) -> Run {
             rows.push(y.clone());
         }
         let model = &*(inst as *const eha::fmi::instance::Instance<Model>);
-        rhs = model.model().simulation().solver_stats().rhs_evals;
+        stats = model.model().simulation().solver_stats().clone();
+        states = model.model().simulation().layout().n_states;
         fmi2Terminate(inst);
         fmi2FreeInstance(inst);
     }
     Run {
         wall: start.elapsed().as_secs_f64(),
-        rhs_per_step: rhs as f64 / (c.rows.len() - 1) as f64,
+        rhs_per_step: stats.rhs_evals as f64 / (c.rows.len() - 1) as f64,
+        stats,
+        states,
         outputs: rows,
     }
 }
@@ -310,6 +316,15 @@ fn main() {
             c.horizon() / b,
             m / b,
             r.rhs_per_step
+        );
+        let per = |n: u64| n as f64 / (c.rows.len() - 1) as f64;
+        println!(
+            "      {} states; per 1 ms step: {:.2} solver steps, {:.3} rejected, {:.3} Jacobians, {:.3} LU factorizations",
+            r.states,
+            per(r.stats.steps),
+            per(r.stats.rejected),
+            per(r.stats.jacobians),
+            per(r.stats.factorizations)
         );
         if let Some(reference) = &c.reference {
             let mut worst = Vec::new();
