@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{adcf1bff-af47-eb2c-ef2a-bb05b4245f4e}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{c167e1fc-b16b-d1ab-f15f-488bf5fd9a14}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="eha_crane_boom" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -127,7 +127,7 @@
         <Effect name="pump_A.torque_pressure_abs" switch="pump_A.torque_pressure_abs.enabled" magnitude="pump_A.torque_pressure_abs.K_m" fit="pump_A.torque_pressure_abs.K_m"/>
         <Effect name="pump_A.torque_hydrodynamic" switch="pump_A.torque_hydrodynamic.enabled" magnitude="pump_A.torque_hydrodynamic.K_h" fit="pump_A.torque_hydrodynamic.K_h"/>
         <Effect name="pump_A.leak_table" switch="pump_A.leak_table.enabled" magnitude="pump_A.leak_table.K" fit="pump_A.leak_table.K pump_A.leak_table.s0 pump_A.leak_table.s1 pump_A.leak_table.s2 pump_A.leak_table.s3 pump_A.leak_table.s4 pump_A.leak_table.s5 pump_A.leak_table.s6 pump_A.leak_table.s7"/>
-        <Effect name="pump_A.torque_loss_table" switch="pump_A.torque_loss_table.enabled" magnitude="pump_A.torque_loss_table.T_0" fit="pump_A.torque_loss_table.T_0 pump_A.torque_loss_table.s0 pump_A.torque_loss_table.s1 pump_A.torque_loss_table.s2 pump_A.torque_loss_table.s3 pump_A.torque_loss_table.s4 pump_A.torque_loss_table.s5 pump_A.torque_loss_table.s6 pump_A.torque_loss_table.s7"/>
+        <Effect name="pump_A.torque_loss_table" switch="pump_A.torque_loss_table.enabled" magnitude="pump_A.torque_loss_table.T_0" fit="pump_A.torque_loss_table.T_0 pump_A.torque_loss_table.s0 pump_A.torque_loss_table.s1 pump_A.torque_loss_table.s2 pump_A.torque_loss_table.s3 pump_A.torque_loss_table.s4 pump_A.torque_loss_table.s5 pump_A.torque_loss_table.s6 pump_A.torque_loss_table.s7 pump_A.torque_loss_table.r0 pump_A.torque_loss_table.r1 pump_A.torque_loss_table.r2 pump_A.torque_loss_table.r3 pump_A.torque_loss_table.r4 pump_A.torque_loss_table.r5 pump_A.torque_loss_table.r6 pump_A.torque_loss_table.r7"/>
         <Effect name="pump_B.leak_laminar" switch="pump_B.leak_laminar.enabled" magnitude="pump_B.leak_laminar.K" fit="pump_B.leak_laminar.K"/>
         <Effect name="pump_B.leak_speed" switch="pump_B.leak_speed.enabled" magnitude="pump_B.leak_speed.C" fit="pump_B.leak_speed.C"/>
         <Effect name="pump_B.leak_laminar_mu" switch="pump_B.leak_laminar_mu.enabled" magnitude="pump_B.leak_laminar_mu.K_mu" fit="pump_B.leak_laminar_mu.K_mu"/>
@@ -142,7 +142,7 @@
         <Effect name="pump_B.torque_pressure_abs" switch="pump_B.torque_pressure_abs.enabled" magnitude="pump_B.torque_pressure_abs.K_m" fit="pump_B.torque_pressure_abs.K_m"/>
         <Effect name="pump_B.torque_hydrodynamic" switch="pump_B.torque_hydrodynamic.enabled" magnitude="pump_B.torque_hydrodynamic.K_h" fit="pump_B.torque_hydrodynamic.K_h"/>
         <Effect name="pump_B.leak_table" switch="pump_B.leak_table.enabled" magnitude="pump_B.leak_table.K" fit="pump_B.leak_table.K pump_B.leak_table.s0 pump_B.leak_table.s1 pump_B.leak_table.s2 pump_B.leak_table.s3 pump_B.leak_table.s4 pump_B.leak_table.s5 pump_B.leak_table.s6 pump_B.leak_table.s7"/>
-        <Effect name="pump_B.torque_loss_table" switch="pump_B.torque_loss_table.enabled" magnitude="pump_B.torque_loss_table.T_0" fit="pump_B.torque_loss_table.T_0 pump_B.torque_loss_table.s0 pump_B.torque_loss_table.s1 pump_B.torque_loss_table.s2 pump_B.torque_loss_table.s3 pump_B.torque_loss_table.s4 pump_B.torque_loss_table.s5 pump_B.torque_loss_table.s6 pump_B.torque_loss_table.s7"/>
+        <Effect name="pump_B.torque_loss_table" switch="pump_B.torque_loss_table.enabled" magnitude="pump_B.torque_loss_table.T_0" fit="pump_B.torque_loss_table.T_0 pump_B.torque_loss_table.s0 pump_B.torque_loss_table.s1 pump_B.torque_loss_table.s2 pump_B.torque_loss_table.s3 pump_B.torque_loss_table.s4 pump_B.torque_loss_table.s5 pump_B.torque_loss_table.s6 pump_B.torque_loss_table.s7 pump_B.torque_loss_table.r0 pump_B.torque_loss_table.r1 pump_B.torque_loss_table.r2 pump_B.torque_loss_table.r3 pump_B.torque_loss_table.r4 pump_B.torque_loss_table.r5 pump_B.torque_loss_table.r6 pump_B.torque_loss_table.r7"/>
         <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
         <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
         <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
@@ -264,1046 +264,1106 @@
     <ScalarVariable name="pump_A.P_friction" valueReference="18" description="power lost to the friction torques, their sum times the speed (pump_A)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump_A.P_loss" valueReference="19" description="power dissipated in pump_A" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.q" valueReference="20" description="net flow from a to b (geometric flow minus leakage) (pump_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.q_leak" valueReference="21" description="total leakage from b back to a (pump_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque" valueReference="22" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_B)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.speed" valueReference="23" description="shaft speed (pump_B)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_hyd" valueReference="24" description="hydraulic power q (p_b - p_a) delivered (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_shaft" valueReference="25" description="mechanical power torque * speed taken from the shaft (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_leak" valueReference="26" description="power lost to leakage, q_leak (p_b - p_a) (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_friction" valueReference="27" description="power lost to the friction torques, their sum times the speed (pump_B)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.P_loss" valueReference="28" description="power dissipated in pump_B" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x" valueReference="29" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.v" valueReference="30" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_pressure" valueReference="31" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_friction" valueReference="32" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.F_end" valueReference="33" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.P_cylinder" valueReference="34" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="35" description="power dissipated in cylinder" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F" valueReference="36" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.P_loss" valueReference="37" description="power dissipated in friction" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.theta" valueReference="38" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.F_gravity" valueReference="39" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.P_loss" valueReference="40" description="power dissipated in boom" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="41" description="oil volume inside (accumulator)" causality="output" variability="continuous">
-      <Real unit="m3"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="42" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.dp" valueReference="19" description="pressure rise p_b - p_a across the unit (its load) (pump_A)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="43" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="pump_A.P_loss" valueReference="20" description="power dissipated in pump_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.q" valueReference="44" description="flow from a to b (check_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.q" valueReference="21" description="net flow from a to b (geometric flow minus leakage) (pump_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.P_loss" valueReference="45" description="power dissipated in check_A" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.q_leak" valueReference="22" description="total leakage from b back to a (pump_B)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque" valueReference="23" description="torque the unit takes from its shaft (negative when it drives the shaft) (pump_B)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.speed" valueReference="24" description="shaft speed (pump_B)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.P_hyd" valueReference="25" description="hydraulic power q (p_b - p_a) delivered (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.q" valueReference="46" description="flow from a to b (check_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.P_loss" valueReference="47" description="power dissipated in check_B" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_shaft" valueReference="26" description="mechanical power torque * speed taken from the shaft (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="48" description="flow from a to b (relief_A)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="49" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_leak" valueReference="27" description="power lost to leakage, q_leak (p_b - p_a) (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="50" description="flow from a to b (relief_B)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="51" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_friction" valueReference="28" description="power lost to the friction torques, their sum times the speed (pump_B)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.enabled" valueReference="52" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="pump_B.dp" valueReference="29" description="pressure rise p_b - p_a across the unit (its load) (pump_B)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="53" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="pump_B.P_loss" valueReference="30" description="power dissipated in pump_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="54" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="55" description="power dissipated in all components" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="56" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="57" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="58" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="59" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="60" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="61" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="62" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.D" valueReference="63" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="1.303e-5" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="64" description="switches on the effect of pump_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="65" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="66" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar.q_visc" valueReference="67" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_speed.enabled" valueReference="68" description="switches on the effect of pump_A: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_speed.C" valueReference="69" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_speed.q" valueReference="70" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="71" description="switches on the effect of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="72" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.001" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="73" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous.T_visc" valueReference="74" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar_mu.enabled" valueReference="75" description="switches on the effect of pump_A: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar_mu.K_mu" valueReference="76" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
-      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_laminar_mu.q" valueReference="77" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_turbulent.enabled" valueReference="78" description="switches on the effect of pump_A: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_turbulent.K_t" valueReference="79" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_turbulent.dp_s" valueReference="80" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_turbulent.q" valueReference="81" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="82" description="switches on the effect of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="83" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="84" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="85" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="86" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="87" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_regression.q" valueReference="88" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_motoring.enabled" valueReference="89" description="switches on the effect of pump_A: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_motoring.K_m" valueReference="90" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_motoring.w_c" valueReference="91" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_motoring.q" valueReference="92" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous_mu.enabled" valueReference="93" description="switches on the effect of pump_A: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous_mu.K_v" valueReference="94" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
-      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_viscous_mu.T" valueReference="95" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_coulomb.enabled" valueReference="96" description="switches on the effect of pump_A: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_coulomb.T_c" valueReference="97" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_coulomb.w_c" valueReference="98" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_coulomb.T" valueReference="99" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_stribeck.enabled" valueReference="100" description="switches on the effect of pump_A: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_stribeck.T_s" valueReference="101" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_stribeck.w_s" valueReference="102" description="Stribeck speed" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_stribeck.w_c" valueReference="103" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_stribeck.T" valueReference="104" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure.enabled" valueReference="105" description="switches on the effect of pump_A: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure.c_p" valueReference="106" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure.w_c" valueReference="107" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure.T" valueReference="108" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure_abs.enabled" valueReference="109" description="switches on the effect of pump_A: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure_abs.K_m" valueReference="110" description="torque per pressure difference" causality="parameter" variability="tunable">
-      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure_abs.w_c" valueReference="111" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_pressure_abs.T" valueReference="112" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_hydrodynamic.enabled" valueReference="113" description="switches on the effect of pump_A: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_hydrodynamic.K_h" valueReference="114" description="torque per speed squared" causality="parameter" variability="tunable">
-      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_hydrodynamic.T" valueReference="115" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.enabled" valueReference="116" description="switches on the effect of pump_A: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.K" valueReference="117" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s0" valueReference="118" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s1" valueReference="119" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s2" valueReference="120" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s3" valueReference="121" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s4" valueReference="122" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s5" valueReference="123" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s6" valueReference="124" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.s7" valueReference="125" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.dp_span" valueReference="126" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.leak_table.q" valueReference="127" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.enabled" valueReference="128" description="switches on the effect of pump_A: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.T_0" valueReference="129" description="torque scale of the curve" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s0" valueReference="130" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s1" valueReference="131" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s2" valueReference="132" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s3" valueReference="133" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s4" valueReference="134" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s5" valueReference="135" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s6" valueReference="136" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.s7" valueReference="137" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.w_span" valueReference="138" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.w_c" valueReference="139" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_A.torque_loss_table.T" valueReference="140" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.D" valueReference="141" description="geometric displacement per revolution" causality="parameter" variability="fixed">
-      <Real unit="m3/rev" start="9.35e-6" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="142" description="switches on the effect of pump_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="143" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="144" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="145" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="146" description="switches on the effect of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.C" valueReference="147" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_speed.q" valueReference="148" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar_mu.enabled" valueReference="149" description="switches on the effect of pump_B: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar_mu.K_mu" valueReference="150" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
-      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_laminar_mu.q" valueReference="151" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_turbulent.enabled" valueReference="152" description="switches on the effect of pump_B: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_turbulent.K_t" valueReference="153" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_turbulent.dp_s" valueReference="154" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_turbulent.q" valueReference="155" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="156" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="157" description="intercept" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="158" description="coefficient of |dp|" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="159" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="160" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
-      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="161" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_regression.q" valueReference="162" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_motoring.enabled" valueReference="163" description="switches on the effect of pump_B: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_motoring.K_m" valueReference="164" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_motoring.w_c" valueReference="165" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_motoring.q" valueReference="166" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous.enabled" valueReference="167" description="switches on the effect of pump_B: viscous friction torque B w" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous.B" valueReference="168" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous.T" valueReference="169" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous.T_visc" valueReference="170" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous_mu.enabled" valueReference="171" description="switches on the effect of pump_B: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous_mu.K_v" valueReference="172" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
-      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_viscous_mu.T" valueReference="173" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_coulomb.enabled" valueReference="174" description="switches on the effect of pump_B: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_coulomb.T_c" valueReference="175" description="Coulomb friction torque" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_coulomb.w_c" valueReference="176" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_coulomb.T" valueReference="177" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_stribeck.enabled" valueReference="178" description="switches on the effect of pump_B: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_stribeck.T_s" valueReference="179" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_stribeck.w_s" valueReference="180" description="Stribeck speed" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_stribeck.w_c" valueReference="181" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_stribeck.T" valueReference="182" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure.enabled" valueReference="183" description="switches on the effect of pump_B: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure.c_p" valueReference="184" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure.w_c" valueReference="185" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure.T" valueReference="186" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure_abs.enabled" valueReference="187" description="switches on the effect of pump_B: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure_abs.K_m" valueReference="188" description="torque per pressure difference" causality="parameter" variability="tunable">
-      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure_abs.w_c" valueReference="189" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_pressure_abs.T" valueReference="190" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_hydrodynamic.enabled" valueReference="191" description="switches on the effect of pump_B: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_hydrodynamic.K_h" valueReference="192" description="torque per speed squared" causality="parameter" variability="tunable">
-      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_hydrodynamic.T" valueReference="193" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.enabled" valueReference="194" description="switches on the effect of pump_B: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.K" valueReference="195" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s0" valueReference="196" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s1" valueReference="197" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s2" valueReference="198" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s3" valueReference="199" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s4" valueReference="200" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s5" valueReference="201" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s6" valueReference="202" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.s7" valueReference="203" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.dp_span" valueReference="204" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.leak_table.q" valueReference="205" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.enabled" valueReference="206" description="switches on the effect of pump_B: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.T_0" valueReference="207" description="torque scale of the curve" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s0" valueReference="208" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s1" valueReference="209" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s2" valueReference="210" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s3" valueReference="211" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s4" valueReference="212" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s5" valueReference="213" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s6" valueReference="214" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.s7" valueReference="215" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.w_span" valueReference="216" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.w_c" valueReference="217" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump_B.torque_loss_table.T" valueReference="218" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="219" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="220" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="221" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="222" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="223" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="224" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="225" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.09952306" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="226" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="227" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="20000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="228" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="229" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.K" valueReference="230" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q" valueReference="231" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="232" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="233" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="234" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="235" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="236" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="237" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="238" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="239" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="240" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="241" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="242" description="Coulomb friction force" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="243" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="244" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="245" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="246" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="247" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="248" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="249" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="250" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="251" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
-      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="252" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="253" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.enabled" valueReference="254" description="switches on the effect of cylinder: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.F_0" valueReference="255" description="force scale of the curve" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s0" valueReference="256" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s1" valueReference="257" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s2" valueReference="258" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s3" valueReference="259" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s4" valueReference="260" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s5" valueReference="261" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s6" valueReference="262" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s7" valueReference="263" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.v_span" valueReference="264" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.v_c" valueReference="265" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.F" valueReference="266" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.enabled" valueReference="267" description="switches on the effect of cylinder: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.K" valueReference="268" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s0" valueReference="269" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s1" valueReference="270" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s2" valueReference="271" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s3" valueReference="272" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s4" valueReference="273" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s5" valueReference="274" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s6" valueReference="275" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s7" valueReference="276" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.dp_span" valueReference="277" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.q" valueReference="278" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="279" description="bristle stiffness" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="280" description="bristle damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="281" description="viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="10000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="282" description="Coulomb force" causality="parameter" variability="fixed">
-      <Real unit="N" start="240.61" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="283" description="static (breakaway) force" causality="parameter" variability="fixed">
-      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="284" description="Stribeck velocity" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="285" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="286" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="287" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.647" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="288" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="289" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.07889627" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="290" description="boom mass (its first link)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="25.11" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="291" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.693" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="292" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="293" description="payload at the tip" causality="parameter" variability="fixed">
-      <Real unit="kg" start="40.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="294" description="distance of the payload from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.674" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="295" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="-0.0606" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="296" description="a second link&apos;s mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="21.4" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="297" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.977" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="298" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="-0.0203" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="299" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="300" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="301" description="absolute precharge pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="400000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="302" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="303" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="304" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="305" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="306" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.K" valueReference="307" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q" valueReference="308" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="309" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="310" description="cracking pressure difference" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="311" description="flow gain above cracking" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="312" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.K" valueReference="313" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q" valueReference="314" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="315" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="316" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="317" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="318" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="319" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="320" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="321" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="322" description="setting (pressure difference)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="323" description="flow gain above the setting" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="324" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="325" description="laminar leakage coefficient" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="326" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="327" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="328" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="1142326.9" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="329" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="R.p0" valueReference="330" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="331" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="466666670.0" min="10000000.0" max="10000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="332" description="oil density at the reference temperature" causality="parameter" variability="tunable">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="333" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
-      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="334" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="335" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="336" description="temperature of nu_1" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="337" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
-      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="338" description="temperature of nu_2" causality="parameter" variability="tunable">
-      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="339" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="340" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="341" description="polytropic exponent of the air" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="342" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
-      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="343" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="344" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
-      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="345" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
-      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="346" description="temperature of the surroundings" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="347" description="initial oil temperature" causality="parameter" variability="tunable">
-      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="348" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="349" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="350" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
-      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="351" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.x" valueReference="31" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="352" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.v" valueReference="32" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.state.z" valueReference="353" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.F_pressure" valueReference="33" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.F_friction" valueReference="34" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.F_end" valueReference="35" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="36" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.P_loss" valueReference="37" description="power dissipated in cylinder" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F" valueReference="38" description="friction force, + opposing extension (friction)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.P_loss" valueReference="39" description="power dissipated in friction" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.theta" valueReference="40" description="boom angle from the horizontal (boom)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.F_gravity" valueReference="41" description="rod force that holds the boom against gravity (boom)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.P_loss" valueReference="42" description="power dissipated in boom" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_oil" valueReference="43" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+      <Real unit="m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.p" valueReference="44" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.P_loss" valueReference="45" description="power dissipated in accumulator" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.q" valueReference="46" description="flow from a to b (check_A)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.P_loss" valueReference="47" description="power dissipated in check_A" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.q" valueReference="48" description="flow from a to b (check_B)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.P_loss" valueReference="49" description="power dissipated in check_B" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.q" valueReference="50" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.P_loss" valueReference="51" description="power dissipated in relief_A" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.q" valueReference="52" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.P_loss" valueReference="53" description="power dissipated in relief_B" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.enabled" valueReference="54" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_supplied" valueReference="55" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_delivered" valueReference="56" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.P_loss" valueReference="57" description="power dissipated in all components" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_stored" valueReference="58" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.eta_cycle" valueReference="59" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_supplied" valueReference="60" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_regenerated" valueReference="61" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_delivered" valueReference="62" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_assisted" valueReference="63" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.E_loss" valueReference="64" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.D" valueReference="65" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="1.303e-5" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.enabled" valueReference="66" description="switches on the effect of pump_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.K" valueReference="67" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.q" valueReference="68" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar.q_visc" valueReference="69" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.enabled" valueReference="70" description="switches on the effect of pump_A: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.C" valueReference="71" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_speed.q" valueReference="72" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.enabled" valueReference="73" description="switches on the effect of pump_A: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.B" valueReference="74" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.001" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.T" valueReference="75" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous.T_visc" valueReference="76" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.enabled" valueReference="77" description="switches on the effect of pump_A: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.K_mu" valueReference="78" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_laminar_mu.q" valueReference="79" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.enabled" valueReference="80" description="switches on the effect of pump_A: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.K_t" valueReference="81" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.dp_s" valueReference="82" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_turbulent.q" valueReference="83" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.enabled" valueReference="84" description="switches on the effect of pump_A: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.alpha0" valueReference="85" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta1" valueReference="86" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta2" valueReference="87" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.beta3" valueReference="88" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.dp_s" valueReference="89" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_regression.q" valueReference="90" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.enabled" valueReference="91" description="switches on the effect of pump_A: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.K_m" valueReference="92" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.w_c" valueReference="93" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_motoring.q" valueReference="94" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.enabled" valueReference="95" description="switches on the effect of pump_A: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.K_v" valueReference="96" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_viscous_mu.T" valueReference="97" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.enabled" valueReference="98" description="switches on the effect of pump_A: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T_c" valueReference="99" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.w_c" valueReference="100" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_coulomb.T" valueReference="101" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.enabled" valueReference="102" description="switches on the effect of pump_A: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T_s" valueReference="103" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_s" valueReference="104" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.w_c" valueReference="105" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_stribeck.T" valueReference="106" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.enabled" valueReference="107" description="switches on the effect of pump_A: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.c_p" valueReference="108" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.w_c" valueReference="109" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure.T" valueReference="110" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.enabled" valueReference="111" description="switches on the effect of pump_A: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.K_m" valueReference="112" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.w_c" valueReference="113" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_pressure_abs.T" valueReference="114" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.enabled" valueReference="115" description="switches on the effect of pump_A: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.K_h" valueReference="116" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_hydrodynamic.T" valueReference="117" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.enabled" valueReference="118" description="switches on the effect of pump_A: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.K" valueReference="119" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s0" valueReference="120" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s1" valueReference="121" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s2" valueReference="122" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s3" valueReference="123" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s4" valueReference="124" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s5" valueReference="125" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s6" valueReference="126" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.s7" valueReference="127" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.dp_span" valueReference="128" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.leak_table.q" valueReference="129" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.enabled" valueReference="130" description="switches on the effect of pump_A: friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.T_0" valueReference="131" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s0" valueReference="132" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s1" valueReference="133" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s2" valueReference="134" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s3" valueReference="135" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s4" valueReference="136" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s5" valueReference="137" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s6" valueReference="138" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.s7" valueReference="139" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r0" valueReference="140" description="excess at the load dp_span relative to the magnitude, at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r1" valueReference="141" description="excess at the load dp_span relative to the magnitude, at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r2" valueReference="142" description="excess at the load dp_span relative to the magnitude, at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r3" valueReference="143" description="excess at the load dp_span relative to the magnitude, at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r4" valueReference="144" description="excess at the load dp_span relative to the magnitude, at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r5" valueReference="145" description="excess at the load dp_span relative to the magnitude, at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r6" valueReference="146" description="excess at the load dp_span relative to the magnitude, at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.r7" valueReference="147" description="excess at the load dp_span relative to the magnitude, at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.w_span" valueReference="148" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.dp_span" valueReference="149" description="pressure load at which the load curve M holds: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.w_c" valueReference="150" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_A.torque_loss_table.T" valueReference="151" description="friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.D" valueReference="152" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+      <Real unit="m3/rev" start="9.35e-6" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.enabled" valueReference="153" description="switches on the effect of pump_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.K" valueReference="154" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.q" valueReference="155" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar.q_visc" valueReference="156" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.enabled" valueReference="157" description="switches on the effect of pump_B: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.C" valueReference="158" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa.rad/s)" start="5e-15" min="0.0" max="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_speed.q" valueReference="159" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.enabled" valueReference="160" description="switches on the effect of pump_B: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.K_mu" valueReference="161" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_laminar_mu.q" valueReference="162" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.enabled" valueReference="163" description="switches on the effect of pump_B: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.K_t" valueReference="164" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.dp_s" valueReference="165" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_turbulent.q" valueReference="166" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.enabled" valueReference="167" description="switches on the effect of pump_B: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.alpha0" valueReference="168" description="intercept" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta1" valueReference="169" description="coefficient of |dp|" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta2" valueReference="170" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.beta3" valueReference="171" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+      <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.dp_s" valueReference="172" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_regression.q" valueReference="173" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.enabled" valueReference="174" description="switches on the effect of pump_B: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.K_m" valueReference="175" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.w_c" valueReference="176" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_motoring.q" valueReference="177" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.enabled" valueReference="178" description="switches on the effect of pump_B: viscous friction torque B w" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.B" valueReference="179" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T" valueReference="180" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous.T_visc" valueReference="181" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.enabled" valueReference="182" description="switches on the effect of pump_B: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.K_v" valueReference="183" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+      <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_viscous_mu.T" valueReference="184" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.enabled" valueReference="185" description="switches on the effect of pump_B: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T_c" valueReference="186" description="Coulomb friction torque" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.w_c" valueReference="187" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_coulomb.T" valueReference="188" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.enabled" valueReference="189" description="switches on the effect of pump_B: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T_s" valueReference="190" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_s" valueReference="191" description="Stribeck speed" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.w_c" valueReference="192" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_stribeck.T" valueReference="193" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.enabled" valueReference="194" description="switches on the effect of pump_B: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.c_p" valueReference="195" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.w_c" valueReference="196" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure.T" valueReference="197" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.enabled" valueReference="198" description="switches on the effect of pump_B: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.K_m" valueReference="199" description="torque per pressure difference" causality="parameter" variability="tunable">
+      <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.w_c" valueReference="200" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_pressure_abs.T" valueReference="201" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.enabled" valueReference="202" description="switches on the effect of pump_B: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.K_h" valueReference="203" description="torque per speed squared" causality="parameter" variability="tunable">
+      <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_hydrodynamic.T" valueReference="204" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.enabled" valueReference="205" description="switches on the effect of pump_B: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.K" valueReference="206" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s0" valueReference="207" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s1" valueReference="208" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s2" valueReference="209" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s3" valueReference="210" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s4" valueReference="211" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s5" valueReference="212" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s6" valueReference="213" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.s7" valueReference="214" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.dp_span" valueReference="215" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.leak_table.q" valueReference="216" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.enabled" valueReference="217" description="switches on the effect of pump_B: friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.T_0" valueReference="218" description="torque scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s0" valueReference="219" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s1" valueReference="220" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s2" valueReference="221" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s3" valueReference="222" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s4" valueReference="223" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s5" valueReference="224" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s6" valueReference="225" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.s7" valueReference="226" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r0" valueReference="227" description="excess at the load dp_span relative to the magnitude, at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r1" valueReference="228" description="excess at the load dp_span relative to the magnitude, at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r2" valueReference="229" description="excess at the load dp_span relative to the magnitude, at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r3" valueReference="230" description="excess at the load dp_span relative to the magnitude, at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r4" valueReference="231" description="excess at the load dp_span relative to the magnitude, at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r5" valueReference="232" description="excess at the load dp_span relative to the magnitude, at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r6" valueReference="233" description="excess at the load dp_span relative to the magnitude, at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.r7" valueReference="234" description="excess at the load dp_span relative to the magnitude, at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.w_span" valueReference="235" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.dp_span" valueReference="236" description="pressure load at which the load curve M holds: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.w_c" valueReference="237" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_B.torque_loss_table.T" valueReference="238" description="friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="239" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod" valueReference="240" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.03" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="241" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_a0" valueReference="242" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="243" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0002" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="244" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="245" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.09952306" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="246" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="247" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="20000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="248" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="249" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="250" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="251" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="253" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="254" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="255" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="256" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="257" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="258" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="259" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="260" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="261" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="262" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="263" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="264" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="265" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="266" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="267" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="268" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="269" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="270" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="271" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="272" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="273" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.enabled" valueReference="274" description="switches on the effect of cylinder: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F_0" valueReference="275" description="force scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s0" valueReference="276" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s1" valueReference="277" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s2" valueReference="278" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s3" valueReference="279" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s4" valueReference="280" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s5" valueReference="281" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s6" valueReference="282" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s7" valueReference="283" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_span" valueReference="284" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_c" valueReference="285" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F" valueReference="286" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.enabled" valueReference="287" description="switches on the effect of cylinder: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.K" valueReference="288" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s0" valueReference="289" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s1" valueReference="290" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s2" valueReference="291" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s3" valueReference="292" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s4" valueReference="293" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s5" valueReference="294" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s6" valueReference="295" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s7" valueReference="296" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.dp_span" valueReference="297" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.q" valueReference="298" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="299" description="bristle stiffness" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma1" valueReference="300" description="bristle damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma2" valueReference="301" description="viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="10000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_c" valueReference="302" description="Coulomb force" causality="parameter" variability="fixed">
+      <Real unit="N" start="240.61" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.F_s" valueReference="303" description="static (breakaway) force" causality="parameter" variability="fixed">
+      <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.v_s" valueReference="304" description="Stribeck velocity" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.x_A" valueReference="305" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.y_A" valueReference="306" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_B" valueReference="307" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.647" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_B" valueReference="308" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.L0" valueReference="309" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.07889627" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_boom" valueReference="310" description="boom mass (its first link)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="25.11" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_boom" valueReference="311" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.693" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.J_boom" valueReference="312" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_load" valueReference="313" description="payload at the tip" causality="parameter" variability="fixed">
+      <Real unit="kg" start="40.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_load" valueReference="314" description="distance of the payload from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.674" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_boom" valueReference="315" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.0606" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.m_2" valueReference="316" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="21.4" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.r_2" valueReference="317" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.977" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_2" valueReference="318" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.0203" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boom.angle_load" valueReference="319" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.V_gas" valueReference="320" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.p_pre" valueReference="321" description="absolute precharge pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="400000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.n" valueReference="322" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="accumulator.margin" valueReference="323" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.p_crack" valueReference="324" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.gain" valueReference="325" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="326" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="327" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="328" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="329" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.p_crack" valueReference="330" description="cracking pressure difference" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.gain" valueReference="331" description="flow gain above cracking" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="332" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="333" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="334" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="335" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.p_set" valueReference="336" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.gain" valueReference="337" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="338" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="339" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="340" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="341" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.p_set" valueReference="342" description="setting (pressure difference)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.gain" valueReference="343" description="flow gain above the setting" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="344" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="345" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="346" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="347" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p0" valueReference="348" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="1142326.9" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p0" valueReference="349" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R.p0" valueReference="350" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.beta_oil" valueReference="351" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="466666670.0" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.density" valueReference="352" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.expansion" valueReference="353" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+      <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.temperature" valueReference="354" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_1" valueReference="355" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_1" valueReference="356" description="temperature of nu_1" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.nu_2" valueReference="357" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+      <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.T_2" valueReference="358" description="temperature of nu_2" causality="parameter" variability="tunable">
+      <Real unit="K" start="373.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="359" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="360" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="361" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.4" min="1.0" max="1.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="362" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.enabled" valueReference="363" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="364" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+      <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.R_th" valueReference="365" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="366" description="temperature of the surroundings" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.T0" valueReference="367" description="initial oil temperature" causality="parameter" variability="tunable">
+      <Real unit="K" start="313.15" min="200.0" max="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.T" valueReference="368" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="369" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="370" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.x" valueReference="371" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="354" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="372" description="speed of rod (a state)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.state.z" valueReference="373" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="374" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="355" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="375" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(R.p)" valueReference="356" description="rate of change of R.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(R.p)" valueReference="376" description="rate of change of R.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="357" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="352"/>
+    <ScalarVariable name="der(rod.x)" valueReference="377" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="372"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="358" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="353"/>
+    <ScalarVariable name="der(rod.v)" valueReference="378" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="373"/>
     </ScalarVariable>
-    <ScalarVariable name="der(friction.state.z)" valueReference="359" description="rate of change of friction.state.z" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="354"/>
+    <ScalarVariable name="der(friction.state.z)" valueReference="379" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="374"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="360" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="349"/>
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="380" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="369"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="361" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
-      <Real unit="W" derivative="59"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="362" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
-      <Real unit="W" derivative="60"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="363" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="381" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="61"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="364" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="382" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="62"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="365" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="383" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="63"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="384" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+      <Real unit="W" derivative="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="385" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="65"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1358,8 +1418,8 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
       <Unknown index="54"/>
-      <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -1368,75 +1428,77 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="71"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="78"/>
-      <Unknown index="82"/>
-      <Unknown index="89"/>
-      <Unknown index="93"/>
-      <Unknown index="96"/>
-      <Unknown index="100"/>
-      <Unknown index="105"/>
-      <Unknown index="109"/>
-      <Unknown index="113"/>
-      <Unknown index="116"/>
-      <Unknown index="128"/>
-      <Unknown index="141"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="149"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="73"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="80"/>
+      <Unknown index="84"/>
+      <Unknown index="91"/>
+      <Unknown index="95"/>
+      <Unknown index="98"/>
+      <Unknown index="102"/>
+      <Unknown index="107"/>
+      <Unknown index="111"/>
+      <Unknown index="115"/>
+      <Unknown index="118"/>
+      <Unknown index="130"/>
       <Unknown index="152"/>
       <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="160"/>
       <Unknown index="163"/>
       <Unknown index="167"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
       <Unknown index="174"/>
       <Unknown index="178"/>
-      <Unknown index="183"/>
-      <Unknown index="187"/>
-      <Unknown index="191"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="185"/>
+      <Unknown index="189"/>
       <Unknown index="194"/>
-      <Unknown index="206"/>
-      <Unknown index="219"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="245"/>
-      <Unknown index="250"/>
-      <Unknown index="254"/>
-      <Unknown index="267"/>
-      <Unknown index="279"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="349"/>
-      <Unknown index="350"/>
+      <Unknown index="198"/>
+      <Unknown index="202"/>
+      <Unknown index="205"/>
+      <Unknown index="217"/>
+      <Unknown index="239"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="265"/>
+      <Unknown index="270"/>
+      <Unknown index="274"/>
+      <Unknown index="287"/>
+      <Unknown index="299"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1489,8 +1551,8 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
       <Unknown index="54"/>
-      <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -1499,76 +1561,78 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="71"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="78"/>
-      <Unknown index="82"/>
-      <Unknown index="89"/>
-      <Unknown index="93"/>
-      <Unknown index="96"/>
-      <Unknown index="100"/>
-      <Unknown index="105"/>
-      <Unknown index="109"/>
-      <Unknown index="113"/>
-      <Unknown index="116"/>
-      <Unknown index="128"/>
-      <Unknown index="141"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="149"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="73"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="80"/>
+      <Unknown index="84"/>
+      <Unknown index="91"/>
+      <Unknown index="95"/>
+      <Unknown index="98"/>
+      <Unknown index="102"/>
+      <Unknown index="107"/>
+      <Unknown index="111"/>
+      <Unknown index="115"/>
+      <Unknown index="118"/>
+      <Unknown index="130"/>
       <Unknown index="152"/>
       <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="160"/>
       <Unknown index="163"/>
       <Unknown index="167"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
       <Unknown index="174"/>
       <Unknown index="178"/>
-      <Unknown index="183"/>
-      <Unknown index="187"/>
-      <Unknown index="191"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="185"/>
+      <Unknown index="189"/>
       <Unknown index="194"/>
-      <Unknown index="206"/>
-      <Unknown index="219"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="245"/>
-      <Unknown index="250"/>
-      <Unknown index="254"/>
-      <Unknown index="267"/>
-      <Unknown index="279"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="349"/>
-      <Unknown index="350"/>
-      <Unknown index="352"/>
-      <Unknown index="353"/>
-      <Unknown index="354"/>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
+      <Unknown index="198"/>
+      <Unknown index="202"/>
+      <Unknown index="205"/>
+      <Unknown index="217"/>
+      <Unknown index="239"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="265"/>
+      <Unknown index="270"/>
+      <Unknown index="274"/>
+      <Unknown index="287"/>
+      <Unknown index="299"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

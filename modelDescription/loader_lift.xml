@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{67fe397a-c447-71eb-bcee-ac0fbac3dab4}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{29e7e81d-18f0-3c00-75b7-e9be04c2fb55}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
   <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -172,7 +172,7 @@
         <Effect name="pump.torque_pressure_abs" switch="pump.torque_pressure_abs.enabled" magnitude="pump.torque_pressure_abs.K_m" fit="pump.torque_pressure_abs.K_m"/>
         <Effect name="pump.torque_hydrodynamic" switch="pump.torque_hydrodynamic.enabled" magnitude="pump.torque_hydrodynamic.K_h" fit="pump.torque_hydrodynamic.K_h"/>
         <Effect name="pump.leak_table" switch="pump.leak_table.enabled" magnitude="pump.leak_table.K" fit="pump.leak_table.K pump.leak_table.s0 pump.leak_table.s1 pump.leak_table.s2 pump.leak_table.s3 pump.leak_table.s4 pump.leak_table.s5 pump.leak_table.s6 pump.leak_table.s7"/>
-        <Effect name="pump.torque_loss_table" switch="pump.torque_loss_table.enabled" magnitude="pump.torque_loss_table.T_0" fit="pump.torque_loss_table.T_0 pump.torque_loss_table.s0 pump.torque_loss_table.s1 pump.torque_loss_table.s2 pump.torque_loss_table.s3 pump.torque_loss_table.s4 pump.torque_loss_table.s5 pump.torque_loss_table.s6 pump.torque_loss_table.s7"/>
+        <Effect name="pump.torque_loss_table" switch="pump.torque_loss_table.enabled" magnitude="pump.torque_loss_table.T_0" fit="pump.torque_loss_table.T_0 pump.torque_loss_table.s0 pump.torque_loss_table.s1 pump.torque_loss_table.s2 pump.torque_loss_table.s3 pump.torque_loss_table.s4 pump.torque_loss_table.s5 pump.torque_loss_table.s6 pump.torque_loss_table.s7 pump.torque_loss_table.r0 pump.torque_loss_table.r1 pump.torque_loss_table.r2 pump.torque_loss_table.r3 pump.torque_loss_table.r4 pump.torque_loss_table.r5 pump.torque_loss_table.r6 pump.torque_loss_table.r7"/>
         <Effect name="cylinder.friction_viscous" switch="cylinder.friction_viscous.enabled" magnitude="cylinder.friction_viscous.b" fit="cylinder.friction_viscous.b"/>
         <Effect name="cylinder.leak_internal" switch="cylinder.leak_internal.enabled" magnitude="cylinder.leak_internal.K" fit="cylinder.leak_internal.K"/>
         <Effect name="cylinder.leak_rod_seal" switch="cylinder.leak_rod_seal.enabled" magnitude="cylinder.leak_rod_seal.K" fit="cylinder.leak_rod_seal.K"/>
@@ -351,920 +351,950 @@
     <ScalarVariable name="pump.P_friction" valueReference="36" description="power lost to the friction torques, their sum times the speed (pump)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.P_loss" valueReference="37" description="power dissipated in pump" causality="output" variability="continuous">
+    <ScalarVariable name="pump.dp" valueReference="37" description="pressure rise p_b - p_a across the unit (its load) (pump)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.P_loss" valueReference="38" description="power dissipated in pump" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.x" valueReference="38" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.x" valueReference="39" description="rod position from the retracted stop (cylinder)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.v" valueReference="39" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.v" valueReference="40" description="rod velocity, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_pressure" valueReference="40" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_pressure" valueReference="41" description="pressure force on the piston, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_friction" valueReference="41" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_friction" valueReference="42" description="friction force of the enabled terms, + opposing extension (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.F_end" valueReference="42" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.F_end" valueReference="43" description="end-stop force, + extending (cylinder)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_cylinder" valueReference="43" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_cylinder" valueReference="44" description="power of the chamber pressures on the piston, F_pressure v (cylinder)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.P_loss" valueReference="44" description="power dissipated in cylinder" causality="output" variability="continuous">
+    <ScalarVariable name="cylinder.P_loss" valueReference="45" description="power dissipated in cylinder" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.q" valueReference="45" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.q" valueReference="46" description="flow from a to b (lhv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.opening" valueReference="46" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.opening" valueReference="47" description="opening, 0 .. 1 (lhv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.dp" valueReference="47" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.dp" valueReference="48" description="pressure difference a - b it holds (lhv_A)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.P_loss" valueReference="48" description="power dissipated in lhv_A" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.P_loss" valueReference="49" description="power dissipated in lhv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.q" valueReference="49" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.q" valueReference="50" description="flow from a to b (lhv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.opening" valueReference="50" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.opening" valueReference="51" description="opening, 0 .. 1 (lhv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.dp" valueReference="51" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.dp" valueReference="52" description="pressure difference a - b it holds (lhv_B)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.P_loss" valueReference="52" description="power dissipated in lhv_B" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.P_loss" valueReference="53" description="power dissipated in lhv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.q" valueReference="53" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.q" valueReference="54" description="flow from a to b (pocv_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.opening" valueReference="54" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.opening" valueReference="55" description="opening, 0 .. 1 (pocv_A)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.P_loss" valueReference="55" description="power dissipated in pocv_A" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.P_loss" valueReference="56" description="power dissipated in pocv_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.q" valueReference="56" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.q" valueReference="57" description="flow from a to b (pocv_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.opening" valueReference="57" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.opening" valueReference="58" description="opening, 0 .. 1 (pocv_B)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.P_loss" valueReference="58" description="power dissipated in pocv_B" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.P_loss" valueReference="59" description="power dissipated in pocv_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.q" valueReference="59" description="flow from a to b (relief_A)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.q" valueReference="60" description="flow from a to b (relief_A)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.P_loss" valueReference="60" description="power dissipated in relief_A" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.P_loss" valueReference="61" description="power dissipated in relief_A" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.q" valueReference="61" description="flow from a to b (relief_B)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.q" valueReference="62" description="flow from a to b (relief_B)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.P_loss" valueReference="62" description="power dissipated in relief_B" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.P_loss" valueReference="63" description="power dissipated in relief_B" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_oil" valueReference="63" description="oil volume inside (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.V_oil" valueReference="64" description="oil volume inside (accumulator)" causality="output" variability="continuous">
       <Real unit="m3"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p" valueReference="64" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.p" valueReference="65" description="oil (and gas) pressure (accumulator)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.P_loss" valueReference="65" description="power dissipated in accumulator" causality="output" variability="continuous">
+    <ScalarVariable name="accumulator.P_loss" valueReference="66" description="power dissipated in accumulator" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.enabled" valueReference="66" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
+    <ScalarVariable name="energy.enabled" valueReference="67" description="integrates the energy counters energy.E_* (and so E_stored and eta_cycle); the powers and losses are outputs either way" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_supplied" valueReference="67" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_supplied" valueReference="68" description="power the drives supply (negative: regenerating)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_delivered" valueReference="68" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_delivered" valueReference="69" description="power delivered to external loads (negative: the loads drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.P_loss" valueReference="69" description="power dissipated in all components" causality="output" variability="continuous">
+    <ScalarVariable name="energy.P_loss" valueReference="70" description="power dissipated in all components" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_stored" valueReference="70" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_stored" valueReference="71" description="energy stored since the start (kinetic, height, gas, oil): supplied - regenerated - delivered + assisted - loss (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.eta_cycle" valueReference="71" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.eta_cycle" valueReference="72" description="cycle efficiency: (E_delivered + E_regenerated) / (E_supplied + E_assisted), useful out over in for resistive and assistive phases (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_supplied" valueReference="72" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_supplied" valueReference="73" description="energy the drives supplied while motoring (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_regenerated" valueReference="73" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_regenerated" valueReference="74" description="energy the drives took back while regenerating (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_delivered" valueReference="74" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_delivered" valueReference="75" description="energy delivered to external loads (resistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_assisted" valueReference="75" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_assisted" valueReference="76" description="energy external loads gave to the plant (assistive phases) (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.E_loss" valueReference="76" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
+    <ScalarVariable name="energy.E_loss" valueReference="77" description="energy dissipated in the components (0 unless energy.enabled)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.R_s" valueReference="77" description="stator phase resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.R_s" valueReference="78" description="stator phase resistance" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.08435211983870454" min="0.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.L_s" valueReference="78" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.L_s" valueReference="79" description="stator inductance (surface magnets, L_d = L_q)" causality="parameter" variability="fixed">
       <Real unit="H" start="0.002506690353697352" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.pole_pairs" valueReference="79" description="pole pairs" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.pole_pairs" valueReference="80" description="pole pairs" causality="parameter" variability="fixed">
       <Real unit="1" start="3.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.psi" valueReference="80" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.psi" valueReference="81" description="magnet flux linkage (peak)" causality="parameter" variability="fixed">
       <Real unit="Wb" start="0.08573547202779162" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.J" valueReference="81" description="rotor inertia J_PM" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.J" valueReference="82" description="rotor inertia J_PM" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0035" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_pc" valueReference="82" description="current loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_pc" valueReference="83" description="current loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="V/A" start="3.15" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ic" valueReference="83" description="current loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ic" valueReference="84" description="current loop integral gain" causality="parameter" variability="fixed">
       <Real unit="V/(A.s)" start="106.0" min="0.0" max="10000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ps" valueReference="84" description="speed loop proportional gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ps" valueReference="85" description="speed loop proportional gain" causality="parameter" variability="fixed">
       <Real unit="A.s/rad" start="2.28" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_is" valueReference="85" description="speed loop integral gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_is" valueReference="86" description="speed loop integral gain" causality="parameter" variability="fixed">
       <Real unit="A/rad" start="115.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.U_dc" valueReference="86" description="DC-link voltage" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.U_dc" valueReference="87" description="DC-link voltage" causality="parameter" variability="fixed">
       <Real unit="V" start="650.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.eta_inv" valueReference="87" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.eta_inv" valueReference="88" description="inverter efficiency, one way motoring, the other regenerating" causality="parameter" variability="fixed">
       <Real unit="1" start="0.97" min="0.5" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.i_max" valueReference="88" description="current limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.i_max" valueReference="89" description="current limit" causality="parameter" variability="fixed">
       <Real unit="A" start="300.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.m_Fe" valueReference="89" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.m_Fe" valueReference="90" description="machine mass in the iron-loss law" causality="parameter" variability="fixed">
       <Real unit="kg" start="25.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.eps_Fe" valueReference="90" description="iron fraction of that mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.eps_Fe" valueReference="91" description="iron fraction of that mass" causality="parameter" variability="fixed">
       <Real unit="1" start="0.5" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_p" valueReference="91" description="position loop gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_p" valueReference="92" description="position loop gain" causality="parameter" variability="fixed">
       <Real unit="1/s" start="2.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_ff" valueReference="92" description="velocity feedforward gain" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_ff" valueReference="93" description="velocity feedforward gain" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.w_pf" valueReference="93" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.w_pf" valueReference="94" description="corner of the high-pass load-pressure feedback" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="6.6" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.K_pf" valueReference="94" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.K_pf" valueReference="95" description="load-pressure feedback gain (1.5e-4 m/(s bar))" causality="parameter" variability="fixed">
       <Real unit="m/(s.Pa)" start="1.5e-9" min="0.0" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.D_pump" valueReference="95" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.D_pump" valueReference="96" description="pump displacement (rod velocity to motor speed)" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="5.07e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.A_a" valueReference="96" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.A_a" valueReference="97" description="piston area (rod velocity to motor speed, load pressure)" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.01005" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.A_b" valueReference="97" description="annulus area (load pressure)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.A_b" valueReference="98" description="annulus area (load pressure)" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.00687" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.p_load0" valueReference="98" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.p_load0" valueReference="99" description="initial state of the pressure filter: the load pressure at the start" causality="parameter" variability="fixed">
       <Real unit="Pa" start="4975124.4" min="-100000000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.T0" valueReference="99" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
+    <ScalarVariable name="drive.T0" valueReference="100" description="torque the loops hold at the start (their integrators preset to it)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="36.571" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.D" valueReference="100" description="geometric displacement per revolution" causality="parameter" variability="fixed">
+    <ScalarVariable name="pump.D" valueReference="101" description="geometric displacement per revolution" causality="parameter" variability="fixed">
       <Real unit="m3/rev" start="5.07e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="101" description="switches on the effect of pump: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.enabled" valueReference="102" description="switches on the effect of pump: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.K" valueReference="102" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar.K" valueReference="103" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="1e-12" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q" valueReference="103" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q" valueReference="104" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="104" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar.q_visc" valueReference="105" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar_mu.enabled" valueReference="105" description="switches on the effect of pump: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar_mu.enabled" valueReference="106" description="switches on the effect of pump: laminar leakage K_mu dp / mu, growing as the oil thins with temperature" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar_mu.K_mu" valueReference="106" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_laminar_mu.K_mu" valueReference="107" description="leakage coefficient times the dynamic viscosity" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_laminar_mu.q" valueReference="107" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_laminar_mu.q" valueReference="108" description="laminar leakage K_mu dp / mu, growing as the oil thins with temperature (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_turbulent.enabled" valueReference="108" description="switches on the effect of pump: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_turbulent.enabled" valueReference="109" description="switches on the effect of pump: turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_turbulent.K_t" valueReference="109" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_turbulent.K_t" valueReference="110" description="turbulent leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_turbulent.dp_s" valueReference="110" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_turbulent.dp_s" valueReference="111" description="pressure below which the square root becomes linear" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_turbulent.q" valueReference="111" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_turbulent.q" valueReference="112" description="turbulent (square-root) leakage K_t dp / sqrt(|dp| + dp_s) across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.enabled" valueReference="112" description="switches on the effect of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_speed.enabled" valueReference="113" description="switches on the effect of pump: speed-dependent leakage C |w| dp across the unit" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.C" valueReference="113" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_speed.C" valueReference="114" description="leakage coefficient per unit of shaft speed" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa.rad/s)" start="0.0" min="0.0" max="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_speed.q" valueReference="114" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_speed.q" valueReference="115" description="speed-dependent leakage C |w| dp across the unit (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.enabled" valueReference="115" description="switches on the effect of pump: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.enabled" valueReference="116" description="switches on the effect of pump: the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.alpha0" valueReference="116" description="intercept" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.alpha0" valueReference="117" description="intercept" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.beta1" valueReference="117" description="coefficient of |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.beta1" valueReference="118" description="coefficient of |dp|" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="-1e-6" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.beta2" valueReference="118" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.beta2" valueReference="119" description="coefficient of sqrt(|dp|)" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa0.5)" start="0.0" min="-0.001" max="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.beta3" valueReference="119" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.beta3" valueReference="120" description="coefficient of ln(T / 1 K)" causality="parameter" variability="tunable">
       <Real unit="m3/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.dp_s" valueReference="120" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_regression.dp_s" valueReference="121" description="pressure over which the leakage changes direction" causality="parameter" variability="tunable">
       <Real unit="Pa" start="10000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_regression.q" valueReference="121" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_regression.q" valueReference="122" description="the thesis&apos;s regression alpha0 + beta1 |dp| + beta2 sqrt|dp| + beta3 ln T, clipped at 0, from the high port to the low one (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="122" description="switches on the effect of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_motoring.enabled" valueReference="123" description="switches on the effect of pump: two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="123" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_motoring.K_m" valueReference="124" description="bypass coefficient of the unit driven as a motor" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="124" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_motoring.w_c" valueReference="125" description="motoring speed over which the bypass opens" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="2.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_motoring.q" valueReference="125" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_motoring.q" valueReference="126" description="two-quadrant pumping: where the pressure would drive the unit as a motor (w dp &lt; 0) it bypasses K_m dp, opening over the motoring speed w_c (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="126" description="switches on the effect of pump: viscous friction torque B w" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_viscous.enabled" valueReference="127" description="switches on the effect of pump: viscous friction torque B w" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.B" valueReference="127" description="viscous friction coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_viscous.B" valueReference="128" description="viscous friction coefficient" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.T" valueReference="128" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_viscous.T" valueReference="129" description="viscous friction torque B w (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous.T_visc" valueReference="129" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_viscous.T_visc" valueReference="130" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous_mu.enabled" valueReference="130" description="switches on the effect of pump: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_viscous_mu.enabled" valueReference="131" description="switches on the effect of pump: viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous_mu.K_v" valueReference="131" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_viscous_mu.K_v" valueReference="132" description="viscous loss per viscosity (torque / (mu w))" causality="parameter" variability="tunable">
       <Real unit="m3" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_viscous_mu.T" valueReference="132" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_viscous_mu.T" valueReference="133" description="viscous friction torque K_v mu w, proportional to the oil&apos;s dynamic viscosity (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="133" description="switches on the effect of pump: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_coulomb.enabled" valueReference="134" description="switches on the effect of pump: Coulomb friction torque T_c tanh(w / w_c)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="134" description="Coulomb friction torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_coulomb.T_c" valueReference="135" description="Coulomb friction torque" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="135" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_coulomb.w_c" valueReference="136" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_coulomb.T" valueReference="136" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_coulomb.T" valueReference="137" description="Coulomb friction torque T_c tanh(w / w_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_stribeck.enabled" valueReference="137" description="switches on the effect of pump: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_stribeck.enabled" valueReference="138" description="switches on the effect of pump: Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_stribeck.T_s" valueReference="138" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_stribeck.T_s" valueReference="139" description="breakaway torque above Coulomb" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_stribeck.w_s" valueReference="139" description="Stribeck speed" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_stribeck.w_s" valueReference="140" description="Stribeck speed" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="5.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_stribeck.w_c" valueReference="140" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_stribeck.w_c" valueReference="141" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="0.5" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_stribeck.T" valueReference="141" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_stribeck.T" valueReference="142" description="Stribeck breakaway torque T_s exp(-(w/w_s)^2) tanh(w / w_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="142" description="switches on the effect of pump: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure.enabled" valueReference="143" description="switches on the effect of pump: friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.c_p" valueReference="143" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure.c_p" valueReference="144" description="friction torque as a fraction of the ideal torque D |dp|" causality="parameter" variability="tunable">
       <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="144" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure.w_c" valueReference="145" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure.T" valueReference="145" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_pressure.T" valueReference="146" description="friction torque proportional to the pressure load, c_p D |dp| tanh(w / w_c): a fraction of the unit&apos;s ideal torque (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure_abs.enabled" valueReference="146" description="switches on the effect of pump: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure_abs.enabled" valueReference="147" description="switches on the effect of pump: friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure_abs.K_m" valueReference="147" description="torque per pressure difference" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure_abs.K_m" valueReference="148" description="torque per pressure difference" causality="parameter" variability="tunable">
       <Real unit="m3/rad" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure_abs.w_c" valueReference="148" description="speed that smooths the sign" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_pressure_abs.w_c" valueReference="149" description="speed that smooths the sign" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_pressure_abs.T" valueReference="149" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_pressure_abs.T" valueReference="150" description="friction torque proportional to the pressure difference, K_m |dp| tanh(w / w_c) (K_m = c_p D) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_hydrodynamic.enabled" valueReference="150" description="switches on the effect of pump: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_hydrodynamic.enabled" valueReference="151" description="switches on the effect of pump: hydrodynamic (churning) torque K_h w |w|" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_hydrodynamic.K_h" valueReference="151" description="torque per speed squared" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_hydrodynamic.K_h" valueReference="152" description="torque per speed squared" causality="parameter" variability="tunable">
       <Real unit="N.m.s2/rad2" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="152" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_hydrodynamic.T" valueReference="153" description="hydrodynamic (churning) torque K_h w |w| (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.enabled" valueReference="153" description="switches on the effect of pump: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.enabled" valueReference="154" description="switches on the effect of pump: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.K" valueReference="154" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.K" valueReference="155" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s0" valueReference="155" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s0" valueReference="156" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s1" valueReference="156" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s1" valueReference="157" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s2" valueReference="157" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s2" valueReference="158" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s3" valueReference="158" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s3" valueReference="159" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s4" valueReference="159" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s4" valueReference="160" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s5" valueReference="160" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s5" valueReference="161" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s6" valueReference="161" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s6" valueReference="162" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.s7" valueReference="162" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.s7" valueReference="163" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.dp_span" valueReference="163" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.leak_table.dp_span" valueReference="164" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.leak_table.q" valueReference="164" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.leak_table.q" valueReference="165" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.enabled" valueReference="165" description="switches on the effect of pump: friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.enabled" valueReference="166" description="switches on the effect of pump: friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.T_0" valueReference="166" description="torque scale of the curve" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.T_0" valueReference="167" description="torque scale of the curve" causality="parameter" variability="tunable">
       <Real unit="N.m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s0" valueReference="167" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s0" valueReference="168" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s1" valueReference="168" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s1" valueReference="169" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s2" valueReference="169" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s2" valueReference="170" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s3" valueReference="170" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s3" valueReference="171" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s4" valueReference="171" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s4" valueReference="172" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s5" valueReference="172" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s5" valueReference="173" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s6" valueReference="173" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s6" valueReference="174" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.s7" valueReference="174" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.s7" valueReference="175" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
       <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.w_span" valueReference="175" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.r0" valueReference="176" description="excess at the load dp_span relative to the magnitude, at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r1" valueReference="177" description="excess at the load dp_span relative to the magnitude, at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r2" valueReference="178" description="excess at the load dp_span relative to the magnitude, at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r3" valueReference="179" description="excess at the load dp_span relative to the magnitude, at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r4" valueReference="180" description="excess at the load dp_span relative to the magnitude, at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r5" valueReference="181" description="excess at the load dp_span relative to the magnitude, at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r6" valueReference="182" description="excess at the load dp_span relative to the magnitude, at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.r7" valueReference="183" description="excess at the load dp_span relative to the magnitude, at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.w_span" valueReference="184" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
       <Real unit="rad/s" start="300.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.w_c" valueReference="176" description="speed that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="pump.torque_loss_table.T" valueReference="177" description="friction torque over the shaft&apos;s speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_piston" valueReference="178" description="piston diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.11311966" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod" valueReference="179" description="rod diameter" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.06363098" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.stroke" valueReference="180" description="stroke" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.64" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_a0" valueReference="181" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.V_b0" valueReference="182" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.mass" valueReference="183" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
-      <Real unit="kg" start="1000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.x0" valueReference="184" description="initial rod position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.2" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.k_stop" valueReference="185" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_stop" valueReference="186" description="end-stop damping" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.d_rod_a" valueReference="187" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="188" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="189" description="viscous friction coefficient" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="5000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="190" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="191" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="192" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.K" valueReference="193" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q" valueReference="194" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="195" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="196" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="197" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="198" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="199" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
-      <Real unit="m3/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="200" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="201" description="Coulomb friction force" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="202" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="203" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="204" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="205" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="206" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="207" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="208" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="209" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="210" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
-      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="211" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="212" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.enabled" valueReference="213" description="switches on the effect of cylinder: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.F_0" valueReference="214" description="force scale of the curve" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s0" valueReference="215" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s1" valueReference="216" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s2" valueReference="217" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s3" valueReference="218" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s4" valueReference="219" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s5" valueReference="220" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s6" valueReference="221" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.s7" valueReference="222" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.v_span" valueReference="223" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.v_c" valueReference="224" description="velocity that smooths the sign" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.friction_table.F" valueReference="225" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.enabled" valueReference="226" description="switches on the effect of cylinder: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.K" valueReference="227" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
-      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s0" valueReference="228" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s1" valueReference="229" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s2" valueReference="230" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s3" valueReference="231" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s4" valueReference="232" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s5" valueReference="233" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s6" valueReference="234" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.s7" valueReference="235" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.dp_span" valueReference="236" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+    <ScalarVariable name="pump.torque_loss_table.dp_span" valueReference="185" description="pressure load at which the load curve M holds: the range the curve covers" causality="parameter" variability="tunable">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder.leak_table.q" valueReference="237" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pump.torque_loss_table.w_c" valueReference="186" description="speed that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="rad/s" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump.torque_loss_table.T" valueReference="187" description="friction torque over the shaft&apos;s speed and the unit&apos;s pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_piston" valueReference="188" description="piston diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.11311966" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod" valueReference="189" description="rod diameter" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.06363098" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="190" description="stroke" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.64" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_a0" valueReference="191" description="dead volume of chamber A at x = 0 (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V_b0" valueReference="192" description="dead volume of chamber B at x = stroke (with its hose)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="0.001" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.mass" valueReference="193" description="moving mass of piston, rod and the load carried by it" causality="parameter" variability="fixed">
+      <Real unit="kg" start="1000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.x0" valueReference="194" description="initial rod position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.2" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.k_stop" valueReference="195" description="end-stop stiffness (0: no stops, or an end_stops part)" causality="parameter" variability="fixed">
+      <Real unit="N/m" start="100000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_stop" valueReference="196" description="end-stop damping" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.d_rod_a" valueReference="197" description="diameter of a second rod through chamber A (0: single-rod cylinder)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.enabled" valueReference="198" description="switches on the effect of cylinder: viscous friction force b v" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.b" valueReference="199" description="viscous friction coefficient" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F" valueReference="200" description="viscous friction force b v (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_viscous.F_visc" valueReference="201" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.enabled" valueReference="202" description="switches on the effect of cylinder: laminar leakage K (p_a - p_b) across the piston" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.K" valueReference="203" description="laminar leakage coefficient across the piston" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_internal.q" valueReference="204" description="laminar leakage K (p_a - p_b) across the piston (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="238" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.leak_internal.q_visc" valueReference="205" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.enabled" valueReference="206" description="switches on the effect of cylinder: laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.K" valueReference="207" description="laminar leakage coefficient of the rod seal" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q" valueReference="208" description="laminar leakage K (p_b - p_atm) past the rod seal, lost to the outside (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_rod_seal.q_visc" valueReference="209" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.enabled" valueReference="210" description="switches on the effect of cylinder: Coulomb friction force F_c tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F_c" valueReference="211" description="Coulomb friction force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.v_c" valueReference="212" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_coulomb.F" valueReference="213" description="Coulomb friction force F_c tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.enabled" valueReference="214" description="switches on the effect of cylinder: Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F_s" valueReference="215" description="breakaway force above Coulomb" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_s" valueReference="216" description="Stribeck velocity, over which the excess decays" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.005" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.v_c" valueReference="217" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_stribeck.F" valueReference="218" description="Stribeck breakaway force F_s exp(-(v/v_s)^2) tanh(v / v_c) on top of Coulomb (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.enabled" valueReference="219" description="switches on the effect of cylinder: seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.k_pf" valueReference="220" description="friction force per pascal of gauge chamber pressure" causality="parameter" variability="tunable">
+      <Real unit="N/Pa" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.v_c" valueReference="221" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_pressure.F" valueReference="222" description="seal friction growing with the chamber pressures, k_pf ((p_a - p_atm) + (p_b - p_atm)) tanh(v / v_c) (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.enabled" valueReference="223" description="switches on the effect of cylinder: friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F_0" valueReference="224" description="force scale of the curve" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s0" valueReference="225" description="level relative to the magnitude at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s1" valueReference="226" description="level relative to the magnitude at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s2" valueReference="227" description="level relative to the magnitude at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s3" valueReference="228" description="level relative to the magnitude at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s4" valueReference="229" description="level relative to the magnitude at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s5" valueReference="230" description="level relative to the magnitude at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s6" valueReference="231" description="level relative to the magnitude at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.s7" valueReference="232" description="level relative to the magnitude at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_span" valueReference="233" description="speed of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.1" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.v_c" valueReference="234" description="velocity that smooths the sign" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_table.F" valueReference="235" description="friction force over the rod&apos;s speed, F_0 tanh(v / v_c) L(|v|), L piecewise linear through s0..s7 at the knots v_span (k/7)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.enabled" valueReference="236" description="switches on the effect of cylinder: leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.K" valueReference="237" description="leakage coefficient the slopes are relative to" causality="parameter" variability="tunable">
+      <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s0" valueReference="238" description="slope relative to the magnitude, from this knot on at knot 0 (zero)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s1" valueReference="239" description="slope relative to the magnitude, from this knot on at knot 1 (span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s2" valueReference="240" description="slope relative to the magnitude, from this knot on at knot 2 (4 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s3" valueReference="241" description="slope relative to the magnitude, from this knot on at knot 3 (9 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s4" valueReference="242" description="slope relative to the magnitude, from this knot on at knot 4 (16 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s5" valueReference="243" description="slope relative to the magnitude, from this knot on at knot 5 (25 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s6" valueReference="244" description="slope relative to the magnitude, from this knot on at knot 6 (36 span / 49)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.s7" valueReference="245" description="slope relative to the magnitude, from this knot on at knot 7 (the span)" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.dp_span" valueReference="246" description="pressure difference of the last knot: the range the curve covers" causality="parameter" variability="tunable">
+      <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.leak_table.q" valueReference="247" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.area" valueReference="248" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="239" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="249" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="240" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="250" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="241" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="251" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="242" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="243" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.area" valueReference="253" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="244" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="254" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="245" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="255" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="246" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="256" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="247" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="257" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="248" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.area" valueReference="258" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="249" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="259" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="250" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="260" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="251" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="261" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="262" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="253" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.area" valueReference="263" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="254" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="264" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="255" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="265" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="256" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="266" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="257" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="267" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="258" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="268" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="259" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="269" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="260" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="270" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="261" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="271" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="262" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="272" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="263" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="273" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="264" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="274" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="265" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="275" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="266" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="276" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="267" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="277" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="268" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="278" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="269" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="279" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="270" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="280" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="271" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="281" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="272" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="282" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="273" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="283" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="274" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="284" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="275" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="285" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p0" valueReference="276" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p0" valueReference="286" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p0" valueReference="277" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p0" valueReference="287" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p0" valueReference="278" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p0" valueReference="288" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="279" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="289" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="280" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="290" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="281" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="291" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="282" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="292" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="283" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="293" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="284" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="294" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="285" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="295" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="286" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="296" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="287" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="297" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="288" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="298" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="289" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="299" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="290" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="300" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="291" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="301" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="292" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="302" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="293" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="303" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="294" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="304" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="295" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="305" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="296" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="306" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="297" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="307" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="298" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="308" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="299" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="309" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="300" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="310" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="301" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="311" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="302" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="312" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="303" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="313" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="304" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="314" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="305" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="315" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="306" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="316" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="307" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="317" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_d" valueReference="308" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_d" valueReference="318" description="d-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_q" valueReference="309" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_q" valueReference="319" description="q-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_d" valueReference="310" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_d" valueReference="320" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_q" valueReference="311" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_q" valueReference="321" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_w" valueReference="312" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_w" valueReference="322" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.p_f" valueReference="313" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.p_f" valueReference="323" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.state.opening" valueReference="314" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_A.state.opening" valueReference="324" description="opening of lhv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.state.opening" valueReference="315" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_B.state.opening" valueReference="325" description="opening of lhv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.state.opening" valueReference="316" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_A.state.opening" valueReference="326" description="opening of pocv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.state.opening" valueReference="317" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_B.state.opening" valueReference="327" description="opening of pocv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="318" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="328" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="9"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="319" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="329" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="10"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PA.p)" valueReference="320" description="rate of change of PA.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PA.p)" valueReference="330" description="rate of change of PA.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="11"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PB.p)" valueReference="321" description="rate of change of PB.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PB.p)" valueReference="331" description="rate of change of PB.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="12"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ACC.p)" valueReference="322" description="rate of change of ACC.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(ACC.p)" valueReference="332" description="rate of change of ACC.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="13"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="323" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="306"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="333" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="316"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="324" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="307"/>
+    <ScalarVariable name="der(rod.x)" valueReference="334" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="317"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="325" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="308"/>
+    <ScalarVariable name="der(rod.v)" valueReference="335" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="318"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_d)" valueReference="326" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="309"/>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="336" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="319"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_q)" valueReference="327" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="310"/>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="337" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="320"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_d)" valueReference="328" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
-      <Real unit="A" derivative="311"/>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="338" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="321"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_q)" valueReference="329" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
-      <Real unit="A" derivative="312"/>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="339" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="322"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_w)" valueReference="330" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="313"/>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="340" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="323"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.p_f)" valueReference="331" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="314"/>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="341" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="324"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="332" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="315"/>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="342" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="325"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="333" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="316"/>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="343" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="326"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="334" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="317"/>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="344" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="327"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="335" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="318"/>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="345" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="328"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal.T)" valueReference="336" description="rate of change of thermal.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="303"/>
+    <ScalarVariable name="der(thermal.T)" valueReference="346" description="rate of change of thermal.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="313"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="337" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
-      <Real unit="W" derivative="73"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="338" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="347" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="74"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="339" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="348" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="340" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="349" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="76"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="341" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="350" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="77"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_loss)" valueReference="351" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+      <Real unit="W" derivative="78"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1327,7 +1357,7 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
-      <Unknown index="68"/>
+      <Unknown index="67"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
@@ -1337,60 +1367,51 @@
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
-      <Unknown index="104"/>
+      <Unknown index="78"/>
       <Unknown index="105"/>
-      <Unknown index="108"/>
-      <Unknown index="112"/>
-      <Unknown index="115"/>
-      <Unknown index="122"/>
-      <Unknown index="126"/>
-      <Unknown index="129"/>
+      <Unknown index="106"/>
+      <Unknown index="109"/>
+      <Unknown index="113"/>
+      <Unknown index="116"/>
+      <Unknown index="123"/>
+      <Unknown index="127"/>
       <Unknown index="130"/>
-      <Unknown index="133"/>
-      <Unknown index="137"/>
-      <Unknown index="142"/>
-      <Unknown index="146"/>
-      <Unknown index="150"/>
-      <Unknown index="153"/>
-      <Unknown index="165"/>
-      <Unknown index="178"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="204"/>
+      <Unknown index="131"/>
+      <Unknown index="134"/>
+      <Unknown index="138"/>
+      <Unknown index="143"/>
+      <Unknown index="147"/>
+      <Unknown index="151"/>
+      <Unknown index="154"/>
+      <Unknown index="166"/>
+      <Unknown index="188"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
       <Unknown index="209"/>
-      <Unknown index="213"/>
-      <Unknown index="226"/>
-      <Unknown index="238"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="247"/>
+      <Unknown index="210"/>
+      <Unknown index="214"/>
+      <Unknown index="219"/>
+      <Unknown index="223"/>
+      <Unknown index="236"/>
       <Unknown index="248"/>
       <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="257"/>
       <Unknown index="258"/>
+      <Unknown index="262"/>
       <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
       <Unknown index="329"/>
       <Unknown index="330"/>
       <Unknown index="331"/>
@@ -1405,6 +1426,16 @@
       <Unknown index="340"/>
       <Unknown index="341"/>
       <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -1465,7 +1496,7 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
-      <Unknown index="68"/>
+      <Unknown index="67"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
@@ -1475,58 +1506,49 @@
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
-      <Unknown index="104"/>
+      <Unknown index="78"/>
       <Unknown index="105"/>
-      <Unknown index="108"/>
-      <Unknown index="112"/>
-      <Unknown index="115"/>
-      <Unknown index="122"/>
-      <Unknown index="126"/>
-      <Unknown index="129"/>
+      <Unknown index="106"/>
+      <Unknown index="109"/>
+      <Unknown index="113"/>
+      <Unknown index="116"/>
+      <Unknown index="123"/>
+      <Unknown index="127"/>
       <Unknown index="130"/>
-      <Unknown index="133"/>
-      <Unknown index="137"/>
-      <Unknown index="142"/>
-      <Unknown index="146"/>
-      <Unknown index="150"/>
-      <Unknown index="153"/>
-      <Unknown index="165"/>
-      <Unknown index="178"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="204"/>
+      <Unknown index="131"/>
+      <Unknown index="134"/>
+      <Unknown index="138"/>
+      <Unknown index="143"/>
+      <Unknown index="147"/>
+      <Unknown index="151"/>
+      <Unknown index="154"/>
+      <Unknown index="166"/>
+      <Unknown index="188"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
       <Unknown index="209"/>
-      <Unknown index="213"/>
-      <Unknown index="226"/>
-      <Unknown index="238"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="247"/>
+      <Unknown index="210"/>
+      <Unknown index="214"/>
+      <Unknown index="219"/>
+      <Unknown index="223"/>
+      <Unknown index="236"/>
       <Unknown index="248"/>
       <Unknown index="252"/>
       <Unknown index="253"/>
       <Unknown index="257"/>
       <Unknown index="258"/>
+      <Unknown index="262"/>
       <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
       <Unknown index="313"/>
       <Unknown index="314"/>
-      <Unknown index="315"/>
       <Unknown index="316"/>
       <Unknown index="317"/>
       <Unknown index="318"/>
@@ -1554,6 +1576,16 @@
       <Unknown index="340"/>
       <Unknown index="341"/>
       <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

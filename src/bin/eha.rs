@@ -578,6 +578,13 @@ fn print_curve(c: &Curve, significant: bool, verdict: bool) {
         "95 %",
         c.parametric_law.rsplit('.').next().unwrap_or("")
     );
+    // A curve of two quantities: one table per load, the parametric law (as it acted over all
+    // loads) beside the first.
+    let (fz, uz) = curve_display(c.z_unit.as_deref().unwrap_or(""));
+    let at = |z: f64| eprintln!("  at {} = {} {uz}:", c.z.as_deref().unwrap_or(""), g(z * fz));
+    if let Some(z) = c.z_value {
+        at(z);
+    }
     for p in c.points.iter().filter(|p| p[0] >= 0.0) {
         let par = c.parametric.iter().find(|q| q[0] == p[0]).map_or(String::from("-"), |q| g(q[1] * fy));
         eprintln!(
@@ -588,6 +595,18 @@ fn print_curve(c: &Curve, significant: bool, verdict: bool) {
             g(p[3] * fy),
             par
         );
+    }
+    for s in &c.slices {
+        at(s.z);
+        for p in s.points.iter().filter(|p| p[0] >= 0.0) {
+            eprintln!(
+                "  {:>12} {:>12} {:>12} .. {:<10}",
+                g(p[0] * fx),
+                g(p[1] * fy),
+                g(p[2] * fy),
+                g(p[3] * fy)
+            );
+        }
     }
 }
 

@@ -225,9 +225,41 @@ macro_rules! knot_shapes {
 const FRICTION_SHAPES: [ParamSpec; KNOTS] = knot_shapes!("level relative to the magnitude");
 const LEAK_SHAPES: [ParamSpec; KNOTS] = knot_shapes!("slope relative to the magnitude, from this knot on");
 
+/// The load part of a unit's torque-loss curve: 0 (no pressure dependence) until fitted.
+const fn load_shape(name: &'static str, description: &'static str) -> ParamSpec {
+    ParamSpec { name, unit: "1", default: 0.0, bound: Bound::NonNegative, description, fit: Fit::Shape }
+}
+
+const LOAD_SHAPES: [ParamSpec; KNOTS] = [
+    load_shape("r0", "excess at the load dp_span relative to the magnitude, at knot 0 (zero)"),
+    load_shape("r1", "excess at the load dp_span relative to the magnitude, at knot 1 (span / 49)"),
+    load_shape("r2", "excess at the load dp_span relative to the magnitude, at knot 2 (4 span / 49)"),
+    load_shape("r3", "excess at the load dp_span relative to the magnitude, at knot 3 (9 span / 49)"),
+    load_shape("r4", "excess at the load dp_span relative to the magnitude, at knot 4 (16 span / 49)"),
+    load_shape("r5", "excess at the load dp_span relative to the magnitude, at knot 5 (25 span / 49)"),
+    load_shape("r6", "excess at the load dp_span relative to the magnitude, at knot 6 (36 span / 49)"),
+    load_shape("r7", "excess at the load dp_span relative to the magnitude, at knot 7 (the span)"),
+];
+
 /// A friction curve: magnitude p[0], levels p[1..=KNOTS], span, sign smoothing.
 fn friction_table(p: &[f64], at: &Point) -> f64 {
     p[0] * table::friction(&p[1..=KNOTS], p[KNOTS + 1], p[KNOTS + 2], at.w)
+}
+
+/// A torque-loss curve over speed and load: magnitude p[0], levels p[1..=KNOTS], load levels
+/// p[KNOTS+1..=2 KNOTS], speed span, load span, sign smoothing. A shaft's friction away from a
+/// unit sees no load (dp 0): the speed curve alone.
+fn torque_table(p: &[f64], at: &Point) -> f64 {
+    let k = KNOTS;
+    p[0] * table::torque_loss(
+        &p[1..=k],
+        &p[k + 1..=2 * k],
+        p[2 * k + 1],
+        p[2 * k + 2],
+        p[2 * k + 3],
+        at.w,
+        at.dp,
+    )
 }
 
 /// A leakage curve: magnitude p[0], slopes p[1..=KNOTS], span.
@@ -562,11 +594,11 @@ pub static LEAK_TABLE: Effect = Effect {
 
 pub static TORQUE_LOSS_TABLE: Effect = Effect {
     name: "torque_loss_table",
-    description: "friction torque over the shaft's speed, T_0 tanh(w / w_c) L(|w|), L piecewise linear through s0..s7 at the knots w_span (k/7)^2",
+    description: "friction torque over the shaft's speed and the unit's pressure load, T_0 tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through s0..s7 and M through r0..r7 at the knots w_span (k/7)^2 (no load away from a pump or motor)",
     kind: Kind::Friction,
     sites: ROTATING,
     params: &{
-        let s = FRICTION_SHAPES;
+        let (s, r) = (FRICTION_SHAPES, LOAD_SHAPES);
         [
             magnitude("T_0", "N.m", 0.0, "torque scale of the curve"),
             s[0],
@@ -577,14 +609,23 @@ pub static TORQUE_LOSS_TABLE: Effect = Effect {
             s[5],
             s[6],
             s[7],
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[5],
+            r[6],
+            r[7],
             smoothing("w_span", "rad/s", 300.0, "speed of the last knot: the range the curve covers"),
+            smoothing("dp_span", "Pa", 2e7, "pressure load at which the load curve M holds: the range the curve covers"),
             smoothing("w_c", "rad/s", 1.0, "speed that smooths the sign"),
         ]
     },
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: friction_table,
+    law: torque_table,
 };
 
 /// Every effect, in a fixed order (it orders the FMU's variables of a component's effects).

@@ -2,6 +2,8 @@
 //! quantity (a friction force over the rod's speed, a leakage over the pressure difference).
 //! The knots lie over [0, span], closer together near zero where friction and leakage bend most
 //! (at span (k / (N - 1))^2); the physics makes the curves odd, and a leak's also monotone.
+//! A unit's torque loss is a curve of two: its speed and its pressure load, as a speed curve at
+//! no load plus a second speed curve that scales with the load (`torque_loss`).
 
 use crate::meta::math::Portable;
 
@@ -34,6 +36,25 @@ pub fn interpolate(y: &[f64], span: f64, x: f64) -> f64 {
 /// `friction::coulomb`.
 pub fn friction(levels: &[f64], span: f64, v_c: f64, v: f64) -> f64 {
     (v / v_c).tanh_() * interpolate(levels, span, v.abs())
+}
+
+/// A pump's or motor's friction torque over its speed and its pressure load:
+/// tanh(w / w_c) [L(|w|) + |dp| / dp_span M(|w|)], L through `levels` (no load) and M through
+/// `load_levels` (the excess at dp_span), both at the same knots. Linear in the load, as the
+/// torque-loss models of units are (Wilson's C_f D dp; Ivantysyn & Ivantysynova), with a speed
+/// dependence of its own (mixed friction at low speed giving way to a lubricating film); odd in
+/// w, even in dp.
+pub fn torque_loss(
+    levels: &[f64],
+    load_levels: &[f64],
+    span: f64,
+    dp_span: f64,
+    w_c: f64,
+    w: f64,
+    dp: f64,
+) -> f64 {
+    let load = if dp_span > 0.0 { dp.abs() / dp_span } else { 0.0 };
+    (w / w_c).tanh_() * (interpolate(levels, span, w.abs()) + load * interpolate(load_levels, span, w.abs()))
 }
 
 /// A leakage flow over a pressure difference: sign(dp) L(|dp|), with L(0) = 0 and L rising with
@@ -112,6 +133,36 @@ mod tests {
             .collect();
         let e = table_error(&law, &|dp| leak(&slopes, span, dp), span);
         assert!(e < 0.02, "{e}");
+    }
+
+    #[test]
+    fn an_off_library_torque_loss_over_speed_and_load_is_within_ten_percent() {
+        // A unit whose pressure-dependent friction fades as a lubricating film builds up with
+        // speed (not a law of the library, which has c_p D |dp| at every speed): 0.4 N m of
+        // Coulomb torque plus D |dp| 0.06 exp(-w / 60 rad/s), D = 2 cm3/rev, up to 200 bar and
+        // 300 rad/s; the table through the law's own values at its knots.
+        let (d, dp_span, span) = (2e-6 / (2.0 * std::f64::consts::PI), 2e7, 300.0);
+        let excess = |w: f64| d * dp_span * 0.06 * (-w.abs() / 60.0).exp_();
+        let law = |w: f64, dp: f64| (w / 1.0).tanh_() * (0.4 + dp.abs() / dp_span * excess(w));
+        let levels = [0.4; KNOTS];
+        let load: Vec<f64> = (0..KNOTS).map(|i| excess(knot(i, KNOTS, span))).collect();
+        for dp in [0.0, 5e6, 1e7, 2e7] {
+            let e = table_error(
+                &|w| law(w, dp),
+                &|w| torque_loss(&levels, &load, span, dp_span, 1.0, w, dp),
+                span,
+            );
+            assert!(e < 0.10, "{dp}: {e}");
+        }
+        // Odd in the speed, even in the load; no load: the speed curve alone.
+        assert_eq!(
+            torque_loss(&levels, &load, span, dp_span, 1.0, -5.0, -1e7),
+            -torque_loss(&levels, &load, span, dp_span, 1.0, 5.0, 1e7)
+        );
+        assert_eq!(
+            torque_loss(&levels, &load, span, dp_span, 1.0, 5.0, 0.0),
+            torque_loss(&levels, &[0.0; KNOTS], span, dp_span, 1.0, 5.0, 3e7)
+        );
     }
 
     #[test]

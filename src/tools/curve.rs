@@ -5,6 +5,9 @@
 //! the range the measurement covers. The table starts as the best parametric law (a least-squares
 //! fit of the table to that law as it acted in the run), so the fit can only gain; when it gains
 //! significantly, the missing law is off the library and the curve shows its shape.
+//! A pump's or motor's torque loss is a curve of two quantities, its speed and its pressure load
+//! (`<component>.dp`): its table is fitted over both, and shown as curves over speed at several
+//! loads across the range the measurement covers.
 
 use serde::Serialize;
 
@@ -73,6 +76,15 @@ impl Family {
         }
     }
 
+    /// The load's name of a torque table on `component`, when the FMU publishes the unit's
+    /// pressure rise and the table has a load curve.
+    fn load_of<'a>(self, info: &'a FmuInfo, component: &str, table: &str) -> Option<&'a str> {
+        if self != Family::ShaftTorque || info.var(&format!("{component}.{table}.r0")).is_none() {
+            return None;
+        }
+        info.var(&format!("{component}.dp")).map(|v| v.name.as_str())
+    }
+
     /// The curve's value with magnitude 1 and shapes `s` at `x`.
     fn law(self, s: &[f64], span: f64, smoothing: f64, x: f64) -> f64 {
         match self {
@@ -95,6 +107,24 @@ pub struct Curve {
     pub parametric: Vec<[f64; 2]>,
     /// The parametric law the curve was compared with (the verdict).
     pub parametric_law: String,
+    /// A curve of two quantities (a unit's torque loss over its speed and its load): the second
+    /// one, `points` at its value `z_value` (the lowest load the run covers), and the curves at
+    /// higher loads up to the largest the run covers.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z_unit: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z_value: Option<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub slices: Vec<Slice>,
+}
+
+/// The curve at another value `z` of its second quantity: points [x, y, lo95, hi95] in SI.
+#[derive(Clone, Debug, Serialize)]
+pub struct Slice {
+    pub z: f64,
+    pub points: Vec<[f64; 4]>,
 }
 
 /// A fitted table and what it is compared with.
@@ -108,17 +138,25 @@ pub struct TableFit {
     pub significant: bool,
 }
 
-/// The port quantity's name and the pairs (x, y) of a run.
-type Samples = (String, Vec<f64>, Vec<f64>);
+/// A run's samples of a curve: the port quantity's name and values x, the law's output y, and
+/// for a curve of two quantities the second one's name and values.
+struct Samples {
+    x_name: String,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    load: Option<(String, Vec<f64>)>,
+}
 
 /// The pair (x(t), y(t)) of a run under `settings`, every time-series file: the port quantity of
-/// the family and the output of the effect `effect`. None when the FMU does not publish them.
+/// the family and the output of the effect `effect` (with `load`, that variable too). None when
+/// the FMU does not publish them.
 fn samples(
     problem: &Problem,
     settings: &Settings,
     component: &str,
     family: Family,
     effect: &str,
+    load: Option<&str>,
 ) -> Result<Option<Samples>, String> {
     let info = problem.info;
     // The effect's own output: its force, torque or flow (`<effect>.F`, `.T`, `.q`).
@@ -130,6 +168,9 @@ fn samples(
     let fmu = Fmu::load(problem.fmu_path)?;
     let mut vrs: Vec<u32> = xs.iter().map(|n| info.var(n).expect("listed").vr).collect();
     vrs.push(out.vr);
+    if let Some(l) = load {
+        vrs.push(info.var(l).expect("checked by load_of").vr);
+    }
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); vrs.len()];
     for e in problem.experiments {
         if let DataKind::Series(s) = &e.kind {
@@ -140,12 +181,13 @@ fn samples(
             }
         }
     }
+    let load = load.map(|l| (l.to_string(), cols.pop().expect("the load")));
     let y = cols.pop().expect("the effect's output");
     if y.is_empty() {
         return Ok(None);
     }
     if family != Family::Leak {
-        return Ok(Some((xs[0].to_string(), cols.remove(0), y)));
+        return Ok(Some(Samples { x_name: xs[0].to_string(), x: cols.remove(0), y, load }));
     }
     // The pair whose difference the leak follows best (a leak is monotone in its pressure
     // difference), oriented so that the flow rises with it.
@@ -164,7 +206,7 @@ fn samples(
     }
     Ok(best.map(|(_, i, j)| {
         let d = cols[i].iter().zip(&cols[j]).map(|(a, b)| a - b).collect();
-        (format!("{} - {}", xs[i], xs[j]), d, y)
+        Samples { x_name: format!("{} - {}", xs[i], xs[j]), x: d, y, load: None }
     }))
 }
 
@@ -206,25 +248,37 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
     }
 }
 
-/// The table's basis at x: the curve of unit shape k and magnitude 1, k = 0 .. KNOTS - 1.
-fn basis(family: Family, span: f64, smoothing: f64, x: f64) -> [f64; TABLE_KNOTS] {
-    let mut b = [0.0; TABLE_KNOTS];
-    for (k, bk) in b.iter_mut().enumerate() {
+/// The table's basis at x: the curve of unit shape k and magnitude 1, k = 0 .. KNOTS - 1; with
+/// a load (|dp| / dp_span), the load curve's after them (the same times the load).
+fn basis(family: Family, span: f64, smoothing: f64, x: f64, load: Option<f64>) -> Vec<f64> {
+    let mut b = vec![0.0; TABLE_KNOTS * if load.is_some() { 2 } else { 1 }];
+    for k in 0..TABLE_KNOTS {
         let mut e = [0.0; TABLE_KNOTS];
         e[k] = 1.0;
-        *bk = family.law(&e, span, smoothing, x);
+        b[k] = family.law(&e, span, smoothing, x);
+        if let Some(l) = load {
+            b[TABLE_KNOTS + k] = b[k] * l;
+        }
     }
     b
 }
 
-/// Least-squares shapes (times the magnitude) of the table through the samples (x, y); a leak's
-/// slopes at least 0.
-fn least_squares(family: Family, span: f64, smoothing: f64, x: &[f64], y: &[f64]) -> Vec<f64> {
-    let n = TABLE_KNOTS;
+/// Least-squares shapes (times the magnitude) of the table through the samples (x, y) (and the
+/// loads relative to their span, for a curve of two quantities); a leak's slopes and a load
+/// curve at least 0.
+fn least_squares(
+    family: Family,
+    span: f64,
+    smoothing: f64,
+    x: &[f64],
+    y: &[f64],
+    load: Option<&[f64]>,
+) -> Vec<f64> {
+    let n = TABLE_KNOTS * if load.is_some() { 2 } else { 1 };
     let mut a = nalgebra::DMatrix::<f64>::zeros(n, n);
     let mut r = nalgebra::DVector::<f64>::zeros(n);
-    for (xv, yv) in x.iter().zip(y) {
-        let b = basis(family, span, smoothing, *xv);
+    for (i, (xv, yv)) in x.iter().zip(y).enumerate() {
+        let b = basis(family, span, smoothing, *xv, load.map(|l| l[i]));
         for i in 0..n {
             r[i] += b[i] * yv;
             for j in 0..n {
@@ -241,7 +295,11 @@ fn least_squares(family: Family, span: f64, smoothing: f64, x: &[f64], y: &[f64]
     let c = a.lu().solve(&r).map(|c| c.iter().copied().collect()).unwrap_or_else(|| vec![0.0; n]);
     match family {
         Family::Leak => c.into_iter().map(|v: f64| v.max(0.0)).collect(),
-        _ => c,
+        _ => c
+            .into_iter()
+            .enumerate()
+            .map(|(k, v): (usize, f64)| if k < TABLE_KNOTS { v } else { v.max(0.0) })
+            .collect(),
     }
 }
 
@@ -261,7 +319,10 @@ pub fn fit_table(
     let Some((family, table_name)) = Family::of(law) else { return Ok(None) };
     let name = format!("{component}.{table_name}");
     let Some(tab) = info.effects.iter().find(|e| e.name == name) else { return Ok(None) };
-    let Some((x_name, xs, ys)) = samples(problem, verdict_settings, component, family, effect)? else {
+    let load_name = family.load_of(info, component, table_name);
+    let Some(Samples { x_name, x: xs, y: ys, load }) =
+        samples(problem, verdict_settings, component, family, effect, load_name)?
+    else {
         return Ok(None);
     };
     // The knots over the range the run covers: the last at the largest |x|.
@@ -272,7 +333,15 @@ pub fn fit_table(
     let param = |p: &str| format!("{name}.{p}");
     let smoothing =
         family.smoothing_param().map_or(0.0, |p| value_of(info, &problem.base, &param(p)).unwrap_or(0.0));
-    let c = least_squares(family, span, smoothing, &xs, &ys);
+    // A load's range: the loads relative to the largest the run covers, where the load curve
+    // holds (a run at one load cannot tell the two curves apart: then the speed curve alone).
+    let (lo_load, dp_span) = load.as_ref().map_or((0.0, 0.0), |(_, l)| {
+        l.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v.abs()), b.max(v.abs())))
+    });
+    let load = load.filter(|_| dp_span > 0.0 && dp_span.is_finite() && lo_load < 0.8 * dp_span);
+    let rel: Option<Vec<f64>> = load.as_ref().map(|(_, l)| l.iter().map(|v| v.abs() / dp_span).collect());
+    let n_shapes = TABLE_KNOTS * if load.is_some() { 2 } else { 1 };
+    let c = least_squares(family, span, smoothing, &xs, &ys, rel.as_deref());
     let magnitude = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if !(magnitude > 0.0 && magnitude.is_finite()) {
         return Ok(None);
@@ -281,11 +350,21 @@ pub fn fit_table(
     let mut on = set(&problem.base, &tab.switch, 1.0);
     on = set(&on, &param(family.span_param()), span);
     on = set(&on, &param(family.magnitude_param()), magnitude);
+    if load.is_some() {
+        on = set(&on, &param("dp_span"), dp_span);
+    }
     // The magnitude stays at its start: the shapes carry the curve (with it free too, the scale
     // would be had twice).
-    let shape_names: Vec<String> = (0..TABLE_KNOTS).map(|k| param(&format!("s{k}"))).collect();
+    let shape_names: Vec<String> = (0..TABLE_KNOTS)
+        .map(|k| param(&format!("s{k}")))
+        .chain((0..n_shapes - TABLE_KNOTS).map(|k| param(&format!("r{k}"))))
+        .collect();
     let free: Vec<Free> = shape_names.iter().map(|n| problem.free(n)).collect::<Result<_, _>>()?;
-    progress(&format!("diagnose: fitting the curve {name} over {x_name} in place of {effect}"));
+    let over = match &load {
+        Some((l, _)) => format!("{x_name} and {l}"),
+        None => x_name.clone(),
+    };
+    progress(&format!("diagnose: fitting the curve {name} over {over} in place of {effect}"));
     let fit =
         problem.fit(&on, &problem.instruments, &free, &shapes, Stop { max_iter: 40, rel: 1e-6 }, None)?;
 
@@ -293,8 +372,8 @@ pub fn fit_table(
     // freedom there are (n over the residual's correlation time).
     let n = problem.flat_residual(&fit.prediction).len() as f64;
     let tau = problem.correlation_time(&fit.prediction);
-    let k = TABLE_KNOTS.saturating_sub(verdict_k).max(1) as f64;
-    let dof = n / tau - TABLE_KNOTS as f64;
+    let k = n_shapes.saturating_sub(verdict_k).max(1) as f64;
+    let dof = n / tau - n_shapes as f64;
     let significant = fit.cost < verdict_cost
         && (verdict_cost - fit.cost) / verdict_cost > 0.01
         && dof >= 1.0
@@ -303,7 +382,7 @@ pub fn fit_table(
     // The curve with its 95 % band from the shapes' Gauss-Newton covariance (as
     // `Problem::intervals`): y is linear in the shapes, so var y = g' C g with g the basis.
     let cov = fit.jtj.as_ref().filter(|_| dof >= 1.0).and_then(|j| j.clone().try_inverse()).map(|inv| {
-        let s2 = fit.cost / (n - TABLE_KNOTS as f64) * tau;
+        let s2 = fit.cost / (n - n_shapes as f64) * tau;
         inv * s2
     });
     let t = if dof >= 1.0 { f_quantile(0.95, 1.0, dof).sqrt() } else { f64::NAN };
@@ -325,18 +404,27 @@ pub fn fit_table(
     }
     grid.sort_by(f64::total_cmp);
     let x_all: Vec<f64> = grid.iter().rev().map(|x| -x).chain(grid.iter().copied().skip(1)).collect();
-    let points = x_all
-        .iter()
-        .map(|&x| {
-            let b = basis(family, span, smoothing, x);
-            let y: f64 = magnitude * b.iter().zip(&fit.values).map(|(b, s)| b * s).sum::<f64>();
-            let half = cov.as_ref().map_or(f64::NAN, |c| {
-                let g = nalgebra::DVector::from_iterator(TABLE_KNOTS, b.iter().map(|v| v * magnitude));
-                t * (g.transpose() * c * &g)[(0, 0)].max(0.0).sqrt()
-            });
-            [x, y, y - half, y + half]
-        })
-        .collect();
+    let points_at = |l: Option<f64>| -> Vec<[f64; 4]> {
+        x_all
+            .iter()
+            .map(|&x| {
+                let b = basis(family, span, smoothing, x, l);
+                let y: f64 = magnitude * b.iter().zip(&fit.values).map(|(b, s)| b * s).sum::<f64>();
+                let half = cov.as_ref().map_or(f64::NAN, |c| {
+                    let g = nalgebra::DVector::from_iterator(n_shapes, b.iter().map(|v| v * magnitude));
+                    t * (g.transpose() * c * &g)[(0, 0)].max(0.0).sqrt()
+                });
+                [x, y, y - half, y + half]
+            })
+            .collect()
+    };
+    // Over two quantities: at four loads across the covered range, the lowest in `points`.
+    let loads: Vec<f64> = match &load {
+        Some(_) => (0..4).map(|i| lo_load + (dp_span - lo_load) * i as f64 / 3.0).collect(),
+        None => Vec::new(),
+    };
+    let points = points_at(loads.first().map(|l| l / dp_span));
+    let slices = loads.iter().skip(1).map(|&z| Slice { z, points: points_at(Some(z / dp_span)) }).collect();
     // The parametric law beside it: its mean output over the samples near each x.
     let width = 0.02 * span;
     let parametric = x_all
@@ -361,6 +449,10 @@ pub fn fit_table(
         points,
         parametric,
         parametric_law: effect.to_string(),
+        z: load.as_ref().map(|(l, _)| l.clone()),
+        z_unit: load.as_ref().map(|_| "Pa".to_string()),
+        z_value: loads.first().copied(),
+        slices,
     };
     Ok(Some(TableFit { name, fit, free, curve, significant }))
 }
@@ -386,18 +478,34 @@ pub fn place_knots(problem: &Problem, settings: &Settings, table: &str) -> Resul
     if vrs.is_empty() {
         return Ok(settings.clone());
     }
+    // A torque table's load curve holds at the largest load (a unit's pressure rise) too.
+    let load_span = format!("{table}.dp_span");
+    let load = family
+        .load_of(info, component, law)
+        .filter(|_| !settings.iter().any(|(n, _)| *n == load_span))
+        .and_then(|l| info.var(l))
+        .map(|v| v.vr);
     let fmu = Fmu::load(problem.fmu_path)?;
-    let mut span = 0.0f64;
+    let (mut span, mut dp_span) = (0.0f64, 0.0f64);
     for e in problem.experiments {
         if let DataKind::Series(s) = &e.kind {
-            for row in fmu.run(settings, &s.grid, &vrs)? {
+            let all: Vec<u32> = vrs.iter().copied().chain(load).collect();
+            for mut row in fmu.run(settings, &s.grid, &all)? {
+                if load.is_some() {
+                    dp_span = dp_span.max(row.pop().expect("the load").abs());
+                }
                 let (lo, hi) =
                     row.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
                 span = span.max(if family == Family::Leak { hi - lo } else { lo.abs().max(hi.abs()) });
             }
         }
     }
-    Ok(if span > 0.0 && span.is_finite() { set(settings, &span_name, span) } else { settings.clone() })
+    let mut out =
+        if span > 0.0 && span.is_finite() { set(settings, &span_name, span) } else { settings.clone() };
+    if dp_span > 0.0 && dp_span.is_finite() {
+        out = set(&out, &load_span, dp_span);
+    }
+    Ok(out)
 }
 
 /// The factor from SI to the unit engineers read, and its name, for a curve's axes (no curve's
@@ -432,14 +540,29 @@ mod tests {
         let span = 0.05;
         let x: Vec<f64> = (-500..=500).map(|i| span * i as f64 / 500.0).collect();
         let y: Vec<f64> = x.iter().map(|v| 300.0 * (v / 1e-3).tanh()).collect();
-        let c = least_squares(Family::RodFriction, span, 1e-3, &x, &y);
+        let c = least_squares(Family::RodFriction, span, 1e-3, &x, &y, None);
         // Within 2e-3 of the law: the light ridge of `least_squares` pulls a little (most at the
         // first knot, whose basis covers the fewest samples).
         assert!(c.iter().all(|v| (v - 300.0).abs() < 2e-3 * 300.0), "{c:?}");
         // A laminar leak is the table of equal slopes.
         let dp: Vec<f64> = (-200..=200).map(|i| 2e7 * i as f64 / 200.0).collect();
         let q: Vec<f64> = dp.iter().map(|p| 2e-12 * p).collect();
-        let c = least_squares(Family::Leak, 2e7, 0.0, &dp, &q);
+        let c = least_squares(Family::Leak, 2e7, 0.0, &dp, &q, None);
         assert!(c.iter().all(|v| (v - 2e-12).abs() < 2e-3 * 2e-12), "{c:?}");
+        // A torque of 0.5 N m plus 0.02 N m per MPa of load at every speed: the speed curve flat
+        // at 0.5, the load curve flat at 0.02 x 20 (its value at the 20 MPa span).
+        let (mut w, mut load, mut t) = (Vec::new(), Vec::new(), Vec::new());
+        for i in -100..=100 {
+            for j in 0..=10 {
+                let (wi, l) = (3.0 * i as f64, j as f64 / 10.0);
+                w.push(wi);
+                load.push(l);
+                t.push((wi / 1.0).tanh() * (0.5 + 0.4 * l));
+            }
+        }
+        let c = least_squares(Family::ShaftTorque, 300.0, 1.0, &w, &t, Some(&load));
+        assert_eq!(c.len(), 2 * TABLE_KNOTS);
+        assert!(c[..TABLE_KNOTS].iter().all(|v| (v - 0.5).abs() < 5e-3), "{c:?}");
+        assert!(c[TABLE_KNOTS..].iter().all(|v| (v - 0.4).abs() < 5e-3), "{c:?}");
     }
 }

@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use super::curve::{fit_table, Curve};
+use super::curve::{fit_table, Curve, TableFit};
 use super::experiment::Kind;
 pub use super::fit::is_table;
 use super::fit::{fixed_params_of, FitResult, Stop};
@@ -680,46 +680,62 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     let mut sorted: Vec<Candidate> = idx.into_iter().map(|i| candidates[i].clone()).collect();
     // An effect that leaves more than noise may follow a law the library lacks: its family's
     // curve is fitted in its place, and names the verdict when it explains significantly more.
+    // A verdict confounded with others (the speed laws of two pumps on one shaft) has a curve per
+    // member: a curve of two quantities may tell them apart (by their loads); the best one counts.
+    let mut table = None;
     if let Some(i) = best.filter(|&i| cands[i].kind == "effect" && candidates[i].cost > AT_FLOOR) {
-        let f = results[i].as_ref().expect("a significant candidate was fitted");
-        match fit_table(problem, &cands[i].name, &f.settings, f.cost, cands[i].free.len(), progress) {
-            Ok(Some(t)) => {
-                runs += t.fit.runs + 1;
-                let estimate: std::collections::BTreeMap<String, f64> =
-                    t.free.iter().zip(&t.fit.values).map(|(f, v)| (f.name.clone(), *v)).collect();
-                let significant = above_floor && t.significant;
-                let c = Candidate {
-                    name: t.name.clone(),
-                    kind: "effect",
-                    implausible: problem.plausible.check(&estimate),
-                    estimate,
-                    cost: t.fit.cost,
-                    explained: if c0 > 1.0 { ((c0 - t.fit.cost) / (c0 - 1.0)).clamp(0.0, 1.0) } else { 0.0 },
-                    significant,
-                    confounded_with: Vec::new(),
-                    refitted: true,
-                    curve: Some(t.curve),
-                };
-                if significant {
-                    progress(&format!(
-                        "diagnose: the curve {} explains significantly more than {}",
-                        t.name, cands[i].name
-                    ));
-                    verdict = t.name.clone();
-                    verdict_group = vec![t.name.clone()];
-                    verdict_fitted = t.name.clone();
-                    kind = "effect";
-                    verdict_settings = t.fit.settings.clone();
-                    verdict_instruments = t.fit.instruments.clone();
-                    verdict_prediction = Some(t.fit.prediction.clone());
-                    verdict_implausible = c.implausible.clone();
+        let members = std::iter::once(i).chain(
+            verdict_group
+                .iter()
+                .filter_map(|m| cands.iter().position(|c| &c.name == m))
+                .filter(|&j| j != i && cands[j].kind == "effect" && results[j].is_some()),
+        );
+        for j in members {
+            let f = results[j].as_ref().expect("a significant candidate was fitted");
+            match fit_table(problem, &cands[j].name, &f.settings, f.cost, cands[j].free.len(), progress) {
+                Ok(Some(t)) => {
+                    runs += t.fit.runs + 1;
+                    if table.as_ref().is_none_or(|(_, b): &(usize, TableFit)| t.fit.cost < b.fit.cost) {
+                        table = Some((j, t));
+                    }
                 }
-                let at = sorted.iter().position(|o| o.cost > c.cost).unwrap_or(sorted.len());
-                sorted.insert(at, c);
+                Ok(None) => {}
+                Err(e) => progress(&format!("diagnose: no curve for {}: {e}", cands[j].name)),
             }
-            Ok(None) => {}
-            Err(e) => progress(&format!("diagnose: no curve for {}: {e}", cands[i].name)),
         }
+    }
+    if let Some((i, t)) = table {
+        let estimate: std::collections::BTreeMap<String, f64> =
+            t.free.iter().zip(&t.fit.values).map(|(f, v)| (f.name.clone(), *v)).collect();
+        let significant = above_floor && t.significant;
+        let c = Candidate {
+            name: t.name.clone(),
+            kind: "effect",
+            implausible: problem.plausible.check(&estimate),
+            estimate,
+            cost: t.fit.cost,
+            explained: if c0 > 1.0 { ((c0 - t.fit.cost) / (c0 - 1.0)).clamp(0.0, 1.0) } else { 0.0 },
+            significant,
+            confounded_with: Vec::new(),
+            refitted: true,
+            curve: Some(t.curve),
+        };
+        if significant {
+            progress(&format!(
+                "diagnose: the curve {} explains significantly more than {}",
+                t.name, cands[i].name
+            ));
+            verdict = t.name.clone();
+            verdict_group = vec![t.name.clone()];
+            verdict_fitted = t.name.clone();
+            kind = "effect";
+            verdict_settings = t.fit.settings.clone();
+            verdict_instruments = t.fit.instruments.clone();
+            verdict_prediction = Some(t.fit.prediction.clone());
+            verdict_implausible = c.implausible.clone();
+        }
+        let at = sorted.iter().position(|o| o.cost > c.cost).unwrap_or(sorted.len());
+        sorted.insert(at, c);
     }
     progress(&format!("diagnose: {runs} FMU runs"));
     let noise = problem.noise();

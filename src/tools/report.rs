@@ -124,6 +124,7 @@ pub fn line_chart(
 pub fn curve_chart(c: &Curve) -> Result<String, String> {
     let (fx, ux) = display(&c.x_unit);
     let (fy, uy) = display(&c.y_unit);
+    let (fz, uz) = display(c.z_unit.as_deref().unwrap_or(""));
     let xs: Vec<f64> = c.points.iter().map(|p| p[0] * fx).collect();
     let ys: Vec<f64> = c.points.iter().map(|p| p[1] * fy).collect();
     let band: Vec<(f64, f64)> = c
@@ -136,6 +137,7 @@ pub fn curve_chart(c: &Curve) -> Result<String, String> {
     let mut all: Vec<f64> = ys.clone();
     all.extend(band.iter().flat_map(|b| [b.0, b.1]));
     all.extend(par.iter().map(|q| q.1));
+    all.extend(c.slices.iter().flat_map(|s| s.points.iter().map(|p| p[1] * fy)));
     let (lo, hi) = range(&[&all]);
     let mut svg = String::new();
     {
@@ -181,10 +183,32 @@ pub fn curve_chart(c: &Curve) -> Result<String, String> {
                 RGBColor(30, 80, 200).stroke_width(2),
             ))
             .map_err(|e| e.to_string())?
-            .label("identified curve")
+            .label(match (&c.z, c.z_value) {
+                (Some(z), Some(v)) => {
+                    format!("identified curve at {z} = {} {uz}", crate::tools::format::g(v * fz))
+                }
+                _ => "identified curve".to_string(),
+            })
             .legend(|(x, y)| {
                 PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(30, 80, 200).stroke_width(2))
             });
+        // A curve of two quantities: the curves at the higher loads, darker as the load grows.
+        for (i, sl) in c.slices.iter().enumerate() {
+            let shade = (150.0 * (1.0 - (i + 1) as f64 / c.slices.len() as f64)) as u8;
+            let colour = RGBColor(shade, shade, shade);
+            chart
+                .draw_series(LineSeries::new(
+                    sl.points.iter().map(|p| (p[0] * fx, p[1] * fy)),
+                    colour.stroke_width(2),
+                ))
+                .map_err(|e| e.to_string())?
+                .label(format!(
+                    "at {} = {} {uz}",
+                    c.z.as_deref().unwrap_or(""),
+                    crate::tools::format::g(sl.z * fz)
+                ))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2)));
+        }
         chart
             .draw_series(par.iter().map(|p| Circle::new(*p, 3, RGBColor(220, 90, 30).filled())))
             .map_err(|e| e.to_string())?

@@ -13,6 +13,11 @@ of knots of its own (not the diagnosis' knots, which go over the range the run c
   (The issue's example, dp^0.75, is not off the library on this plant: hidden in pump A, at up to
   10 bar, the thesis's regression alpha0 + beta1 |dp| + beta2 sqrt|dp| reproduces it to the
   noise, cost 0.995 with seed 1212; so does it dp^1.5.)
+- a pump's torque loss over its speed and its pressure load whose pressure part fades with speed
+  (a lubricating film building up; the library's torque_pressure is c_p D |dp| at every speed):
+  T = tanh(w / 1 rad/s) 0.15 N m [1 + |dp| / 12 bar 0.8 exp(-|w| / 8 rad/s)] on pump A, at the
+  truth's knots 30 rad/s (k / 7)^2 (4 s at seed 1301, the shaft's torque measured too). The two
+  pumps share the shaft, so their speed laws are confounded; their loads tell them apart.
 The true curve is the truth's table evaluated here (numpy, the same formula as physics/table.rs).
 Each must come out within 10 % of the true curve, relative to its largest value, over the range
 the measurement covers, with no implausible change applied.
@@ -86,6 +91,22 @@ L_TRUTH = {"cylinder.leak_table.enabled": "true", "cylinder.leak_table.K": K_REF
            "cylinder.leak_table.dp_span": L_SPAN, **{f"cylinder.leak_table.s{k}": L_SLOPES[k] for k in range(KNOTS)}}
 
 
+# The hidden torque loss of pump A: speed curve flat at T_MAG, load curve (at T_DP) at the knots.
+T_MAG, T_SPAN, T_DP = 0.15, 30.0, 1.2e6
+T_LOAD = [0.8 * math.exp(-knot(k, KNOTS, T_SPAN) / 8.0) for k in range(KNOTS)]
+T_TRUTH = {"pump_A.torque_loss_table.enabled": "true", "pump_A.torque_loss_table.T_0": T_MAG,
+           "pump_A.torque_loss_table.w_span": T_SPAN, "pump_A.torque_loss_table.dp_span": T_DP,
+           "pump_A.torque_loss_table.w_c": 1.0,
+           **{f"pump_A.torque_loss_table.s{k}": 1.0 for k in range(KNOTS)},
+           **{f"pump_A.torque_loss_table.r{k}": T_LOAD[k] for k in range(KNOTS)}}
+T_SIGMA = {**SIGMA, "drive.torque": 0.01}  # synth's default for N m (docs/diagnosis.md)
+
+
+def torque_table(w, dp):
+    """physics/table.rs `torque_loss` with the truth's shapes."""
+    return T_MAG * math.tanh(w / 1.0) * (1.0 + abs(dp) / T_DP * interpolate(T_LOAD, T_SPAN, abs(w)))
+
+
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     if not FMU.exists():
@@ -94,19 +115,20 @@ def workdir(tmp_path_factory):
 
 
 @functools.lru_cache(maxsize=None)
-def measurement(workdir, name, truth: tuple, seed, excitation=tuple(EXCITATION)):
+def measurement(workdir, name, truth: tuple, seed, excitation=tuple(EXCITATION), sigma=None):
+    """synth's default channels with SIGMA, or exactly the channels of `sigma`."""
     out = workdir / f"{name}.csv"
     args = ["synth", "--fmu", FMU, "--out", out, "--seed", seed, *excitation]
     for k, v in truth:
         args += ["--truth", f"{k}={v}"]
-    for k, v in SIGMA.items():
-        args += ["--sigma", f"{k}={v}"]
+    for k, v in sigma or SIGMA.items():
+        args += (["--measure", k] if sigma else []) + ["--sigma", f"{k}={v}"]
     run_eha_json(*args)
     return out
 
 
-def given():
-    return [a for ch, s in SIGMA.items() for a in ("--sigma", f"{ch}={s}")]
+def given(sigma=SIGMA):
+    return [a for ch, s in sigma.items() for a in ("--sigma", f"{ch}={s}")]
 
 
 def curve_error(curve, truth):
@@ -148,4 +170,26 @@ def test_an_off_library_leak_is_shown_as_its_curve(workdir):
     assert curve["x"] in ("A.p - B.p", "B.p - A.p"), curve["x"]
     e = curve_error(curve, lambda dp: leak_table(K_REF, L_SLOPES, L_SPAN, dp))
     assert e < CURVE_TOL, (e, curve["x"], curve["points"], top)
+    assert d["verdict_implausible"] == []
+
+
+def test_a_pumps_torque_loss_over_speed_and_load_is_shown_as_its_curves(workdir):
+    excitation = ("--duration", "4", *EXCITATION[2:])
+    data = measurement(workdir, "torque", tuple(T_TRUTH.items()), 1301, excitation, tuple(T_SIGMA.items()))
+    d = run_eha_json("diagnose", "--fmu", FMU, "--data", data, *given(T_SIGMA))
+    top = [(x["name"], round(x["cost"], 3), x["significant"]) for x in d["candidates"][:4]]
+    # The right pump: its load, not its speed, tells it from pump B.
+    c = table_candidate(d, "pump_A.torque_loss_table")
+    assert d["verdict"] == "pump_A.torque_loss_table" and c["significant"], top
+    curve = c["curve"]
+    assert (curve["x"], curve["y"], curve["z"], curve["z_unit"]) == (
+        "pump_A.speed", "pump_A.torque_loss_table.T", "pump_A.dp", "Pa"), curve
+    # Curves at four loads across the covered range, each within 10 % of the true curve there.
+    slices = [(curve["z_value"], curve["points"])] + [(s["z"], s["points"]) for s in curve["slices"]]
+    assert len(slices) == 4 and slices[0][0] < slices[-1][0], [z for z, _ in slices]
+    top_value = max(abs(torque_table(p[0], z)) for z, pts in slices for p in pts)
+    for z, pts in slices:
+        e = max(abs(p[1] - torque_table(p[0], z)) for p in pts) / top_value
+        assert e < CURVE_TOL, (z, e, pts)
+        assert all(p[2] <= p[1] <= p[3] for p in pts), pts
     assert d["verdict_implausible"] == []

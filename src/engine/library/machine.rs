@@ -23,6 +23,7 @@ const OUTPUTS: &[SignalDecl] = &[
     signal("P_shaft", "W", "mechanical power torque * speed taken from the shaft"),
     signal("P_leak", "W", "power lost to leakage, q_leak (p_b - p_a)"),
     signal("P_friction", "W", "power lost to the friction torques, their sum times the speed"),
+    signal("dp", "Pa", "pressure rise p_b - p_a across the unit (its load)"),
 ];
 
 /// Where effects act on a pump or motor: its leakage, its pressure-dependent friction and the
@@ -42,7 +43,7 @@ fn eval(c: &Ctx, o: &mut Out) {
     let torque = d * dp + friction;
     through(o, q);
     o.ports[2].effort = -torque;
-    o.y.copy_from_slice(&[q, leak, torque, w, q * dp, torque * w, leak * dp, friction * w]);
+    o.y.copy_from_slice(&[q, leak, torque, w, q * dp, torque * w, leak * dp, friction * w, dp]);
 }
 
 pub static PUMP: ComponentType = ComponentType {
