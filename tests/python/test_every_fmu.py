@@ -232,11 +232,12 @@ def air(x0, **kw):
 NULL = Case("null", {})
 
 VANE_LEAK_XFAIL = (
-    "KNOWN LIMITATION (2026-12-18): on eha_vane the pump sits between A and B of a balanced jack, "
-    "so its leak and a leak across the piston take the same path; the verdict names "
-    "jack.leak_internal alone (cost 0.56) instead of the group with pump.leak_laminar.K, whose "
-    "check left it at cost 3.8 and which the look-alike refit does not reach; and fitting "
-    "pump.leak_laminar.K from the diagnosis' estimate leaves servo.torque at 11.6 sigma"
+    "KNOWN LIMITATION (2026-12-18): the verdict is right (pump.leak_laminar.K, 1.96e-12 against "
+    "the truth's 2e-12, cost 0.60), but the data carry synth's own integration error: at the FMU's "
+    "rtol 1e-6 servo.torque is 0.23 N m RMS (max 3.9 N m, in a torque transient from -2.6 to "
+    "13.9 N m near 2.75 s) off the converged solution (rtol 1e-8 and 1e-9 "
+    "agree), and that error does not follow K smoothly, so fitting K leaves servo.torque at 7 sigma "
+    "(0.05 N m) although K is within 2 %"
 )
 
 
