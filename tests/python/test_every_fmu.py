@@ -233,11 +233,11 @@ NULL = Case("null", {})
 
 VANE_LEAK_XFAIL = (
     "KNOWN LIMITATION (2026-12-18): the verdict is right (pump.leak_laminar.K, 1.96e-12 against "
-    "the truth's 2e-12, cost 0.60), but the data carry synth's own integration error: at the FMU's "
-    "rtol 1e-6 servo.torque is 0.23 N m RMS (max 3.9 N m, in a torque transient from -2.6 to "
-    "13.9 N m near 2.75 s) off the converged solution (rtol 1e-8 and 1e-9 "
-    "agree), and that error does not follow K smoothly, so fitting K leaves servo.torque at 7 sigma "
-    "(0.05 N m) although K is within 2 %"
+    "the truth's 2e-12, cost 0.60), but fitting K leaves servo.torque at 7 sigma (0.05 N m) although "
+    "K is within 2 %: near 2.75 s the shaft reverses and the pump's Coulomb torque (smoothed over "
+    "w_c) breaks away, and the torque spikes there follow any perturbation, not K smoothly: the "
+    "truth itself run at rtol 3e-7 instead of synth's 1e-6 is 2.3 N m off the data there "
+    "(0.14 N m RMS). A needle like stick-slip (issue 12)"
 )
 
 
