@@ -120,3 +120,26 @@ ports = ["drain.b", "tank.a"]
         );
     }
 }
+
+/// An effect's own output is its law's value while it is on, and 0 from the moment it is switched
+/// off (the evaluation stops writing it; what it wrote last must not be read).
+#[test]
+fn a_switched_off_effect_reads_zero_not_its_last_value() {
+    use eha::engine::interface::{describe, quantities, Quantity};
+    let mut sim = Simulation::new(parse("seat.toml", &leaking_valve(1e-12)).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    let c = sim.component("valve").unwrap();
+    let (q, switch) = (Quantity::TermOutput(c, 0), Quantity::TermEnabled(c, 0));
+    assert!(quantities(&sim.network).contains(&q), "{}", describe(&sim.network, q).name);
+    sim.step(1e-3).unwrap();
+    let on = sim.value(q, &sim.evaluation());
+    // K (p_A - p_T) at the pressure reached, to round-off.
+    let expected = 1e-12 * (pressure_a(&sim) - 1e5);
+    assert!((on - expected).abs() < 1e-9 * expected, "{on} vs {expected}");
+    sim.set_switch(switch, false).unwrap();
+    sim.step(1e-3).unwrap();
+    assert_eq!(sim.value(q, &sim.evaluation()), 0.0);
+    sim.set_switch(switch, true).unwrap();
+    sim.step(1e-3).unwrap();
+    assert!(sim.value(q, &sim.evaluation()) > 0.0);
+}

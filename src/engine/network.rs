@@ -209,6 +209,8 @@ pub struct Evaluation {
     pub x: Vec<f64>,
     /// Outputs of all components, at `Layout::component_output`.
     pub y: Vec<f64>,
+    /// The effects' outputs and viscous parts, at `Layout::component_term`; only those of the
+    /// effects that are on are current (read them through `Simulation::value`).
     pub term_y: Vec<f64>,
     pub derivative: Vec<f64>,
     /// Net torque or force on each body, and its inertia or mass.
@@ -638,8 +640,8 @@ impl Network {
             scratch;
         ports_out.fill(PortOut::default());
         node_flow.fill(0.0);
-        // Only the effects that are on write their outputs; those that are off read 0.
-        e.term_y.fill(0.0);
+        // Only the effects that are on write their outputs; those that are off are read as 0
+        // (`Simulation::value`), so their entries are not cleared here.
         for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.derivative] {
             v.fill(0.0);
         }

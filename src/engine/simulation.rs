@@ -235,6 +235,9 @@ impl Simulation {
         let l = &self.layout;
         match q {
             Output(c, k) => e.y[l.component_output[c] + k],
+            // An effect that is off reads 0: the evaluation writes only those that are on, and
+            // leaves what one switched off since wrote (zeroing them all costs every evaluation).
+            TermOutput(c, t) | TermViscous(c, t) if !self.network.components[c].terms[t].enabled => 0.0,
             TermOutput(c, t) => e.term_y[l.component_term[c] + 2 * t],
             TermViscous(c, t) => e.term_y[l.component_term[c] + 2 * t + 1],
             Pressure(n) => e.p[n],

@@ -400,8 +400,8 @@ pub fn across_ports(c: &Ctx) -> Point {
 }
 
 /// The component's effects that are on, at point `at`, summed per site (index `Site as usize`);
-/// each one's output and viscosity share go into `term_y` (those of the effects that are off stay
-/// 0: the evaluation zeroes them).
+/// each one's output and viscosity share go into `term_y` (those of the effects that are off are
+/// not written: `Simulation::value` reads them as 0).
 #[inline]
 pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], at: &Point) -> [f64; effects::SITES] {
     let mut sums = [0.0; effects::SITES];
