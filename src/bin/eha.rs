@@ -713,11 +713,22 @@ fn run_fit(
         "start_values": settings_json(&l.info, &f.settings),
         "sensors": p.sensors_json(&f.instruments),
         "implausible": implausible,
+        "shooting": f.shooting,
     });
     emit(common.json, &value);
     if !common.json {
         print_summary("before", &f.before);
-        print_summary("after", &f.after);
+        if let Some(ms) = &f.shooting {
+            eprintln!(
+                "multiple shooting: the model restarted from the measured states in {} of {} segments \
+                 (the others restart into an oscillation or an event their restart's noise decides); \
+                 the whole record run once from its start has cost {:.4}",
+                ms.compared, ms.segments, ms.single_shooting.cost
+            );
+            print_summary("after, over the compared segments", &f.after);
+        } else {
+            print_summary("after", &f.after);
+        }
         for v in value["parameters"].as_array().into_iter().flatten() {
             let name = v["name"].as_str().unwrap_or("");
             let unit = p.unit_of(name);

@@ -46,6 +46,12 @@ pub enum Quantity {
     BodyPosition(usize),
     BodySpeed(usize),
     ComponentState(usize, usize),
+    /// A restart's initial pressure of a node with a pressure state and initial speed of a body
+    /// with a speed state (`<node>.p_start`, `<body>.v_start`): the states a run may restart from
+    /// when they are measured (multiple shooting). Published at the end of every interface, so
+    /// that no other variable's value reference moves.
+    StartPressure(usize),
+    StartSpeed(usize),
 }
 
 /// How a quantity can be used.
@@ -154,6 +160,17 @@ pub fn quantities(net: &Network) -> Vec<Quantity> {
     }
     q.extend([Temperature, HeatRejected]);
     q.push(Rtol);
+    q.extend(start_quantities(net));
+    q
+}
+
+/// The restart parameters of `net`: a start pressure per node with a pressure state, a start
+/// speed per body with a speed state.
+pub fn start_quantities(net: &Network) -> Vec<Quantity> {
+    let l = net.layout();
+    let mut q: Vec<Quantity> =
+        (0..net.nodes.len()).filter(|&n| l.node_state[n].is_some()).map(Quantity::StartPressure).collect();
+    q.extend((0..net.bodies.len()).filter(|&b| l.body_speed[b].is_some()).map(Quantity::StartSpeed));
     q
 }
 
@@ -208,6 +225,32 @@ pub const INITIAL_PRESSURE: ParamSpec = ParamSpec {
     description: "initial absolute pressure",
     fit: Fit::Shape,
 };
+
+/// A restart's initial pressure (0: none, the description's initial state holds).
+pub const START_PRESSURE: ParamSpec = ParamSpec {
+    name: "p_start",
+    unit: "Pa",
+    default: 0.0,
+    bound: Bound::Within(0.0, 1e8),
+    description: "initial absolute pressure of a restart from a measured state (0: none)",
+    fit: Fit::Fixed,
+};
+
+/// A restart's initial speed of a body (0: at rest), translational or rotational.
+pub fn start_speed(domain: super::library::Domain) -> ParamSpec {
+    let (name, unit) = match domain {
+        super::library::Domain::Translational => ("v_start", "m/s"),
+        _ => ("w_start", "rad/s"),
+    };
+    ParamSpec {
+        name,
+        unit,
+        default: 0.0,
+        bound: Bound::Any,
+        description: "initial speed of a restart from a measured state (0: at rest)",
+        fit: Fit::Fixed,
+    }
+}
 
 /// The RTOL parameter's declaration.
 pub const RTOL: ParamSpec = ParamSpec {
@@ -374,6 +417,28 @@ pub fn describe(net: &Network, q: Quantity) -> Info {
                 s.unit,
                 format!("{} of {} (a state)", s.description, c.name),
             )
+        }
+        StartPressure(n) => {
+            let node = &net.nodes[n];
+            Info {
+                description: format!(
+                    "initial absolute pressure of node {} when a run restarts from a measured state; \
+                     0: none (p0 and the plant at rest decide)",
+                    node.name
+                ),
+                ..param_info(format!("{}.p_start", node.name), false, &START_PRESSURE, node.p_start)
+            }
+        }
+        StartSpeed(b) => {
+            let body = &net.bodies[b];
+            let s = start_speed(body.domain);
+            Info {
+                description: format!(
+                    "initial speed of {} when a run restarts from a measured state (0: at rest)",
+                    body.name
+                ),
+                ..param_info(format!("{}.{}", body.name, s.name), false, &s, body.v_start)
+            }
         }
     }
 }
@@ -565,12 +630,24 @@ pub fn declared(
         }
         variables.push(Published { info, targets });
     }
+    // The restart parameters close every interface (the tools' multiple shooting needs them),
+    // unless the description declares them itself.
+    for q in start_quantities(net) {
+        if !variables.iter().any(|v| v.targets.iter().any(|(_, t)| *t == q)) {
+            let info = describe(net, q);
+            if variables.iter().any(|v| v.info.name == info.name) {
+                continue;
+            }
+            variables.push(Published { info, targets: vec![(1.0, q)] });
+        }
+    }
     let effects = declared_effects(net, &variables);
+    let restart = |q: &Quantity| matches!(q, Quantity::StartPressure(_) | Quantity::StartSpeed(_));
     let plant_parameters = variables
         .iter()
         .filter(|v| {
             v.info.access == Access::Parameter { tunable: false }
-                && !v.targets.iter().any(|(_, q)| *q == Quantity::Rtol)
+                && !v.targets.iter().any(|(_, q)| *q == Quantity::Rtol || restart(q))
         })
         .map(|v| v.info.name.clone())
         .collect();

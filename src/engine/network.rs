@@ -134,6 +134,11 @@ pub struct Node {
     /// Initial absolute pressure, Pa.
     pub p0: f64,
     pub holder: Holder,
+    /// A restart's initial pressure, Pa (`<node>.p_start`): when > 0 it wins over `p0` and over
+    /// the components' settling at rest, so that a run can start from a measured state (multiple
+    /// shooting); 0: none.
+    #[serde(default)]
+    pub p_start: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -145,6 +150,9 @@ pub struct Body {
     /// The component parameter that sets the initial position (component, parameter, the port's
     /// factor): read at each initialization, so a tuned start value takes effect.
     pub x0_from: Option<(usize, usize, f64)>,
+    /// Initial speed (`<body>.v_start` or `.w_start`; 0: at rest), a restart from a measured state.
+    #[serde(default)]
+    pub v_start: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -563,6 +571,12 @@ impl Network {
                 }
             }
         }
+        // A restart's pressures win over the settling at rest.
+        for (i, node) in self.nodes.iter().enumerate() {
+            if node.p_start > 0.0 && node.holder == Holder::State {
+                p0[i] = node.p_start;
+            }
+        }
         for (i, k) in layout.node_state.iter().enumerate() {
             if let Some(k) = k {
                 y[*k] = p0[i];
@@ -571,6 +585,9 @@ impl Network {
         for i in 0..self.bodies.len() {
             if let Some(k) = layout.body_position[i] {
                 y[k] = self.body_x0(i);
+            }
+            if let Some(k) = layout.body_speed[i] {
+                y[k] = self.bodies[i].v_start;
             }
         }
         for (i, c) in self.components.iter().enumerate() {

@@ -134,6 +134,8 @@ fn spec_of(net: &Network, q: Quantity) -> Option<ParamSpec> {
         Thermal(i) => THERMAL[i],
         Rtol => RTOL,
         InitialPressure(_) => super::interface::INITIAL_PRESSURE,
+        StartPressure(_) => super::interface::START_PRESSURE,
+        StartSpeed(b) => super::interface::start_speed(net.bodies[b].domain),
         _ => return None,
     })
 }
@@ -257,6 +259,8 @@ impl Simulation {
             TermEnabled(c, t) => f64::from(u8::from(net.components[c].terms[t].enabled)),
             TermParam(c, t, k) => net.components[c].terms[t].values[k],
             InitialPressure(n) => net.nodes[n].p0,
+            StartPressure(n) => net.nodes[n].p_start,
+            StartSpeed(b) => net.bodies[b].v_start,
             EnergyEnabled => f64::from(u8::from(net.energy)),
             Fluid(i) => net.fluid.params[i],
             FluidEnabled(x) => f64::from(u8::from(net.fluid.effects[x].enabled)),
@@ -398,6 +402,8 @@ impl Simulation {
                 }
             }
             InitialPressure(n) => net.nodes[n].p0 = value,
+            StartPressure(n) => net.nodes[n].p_start = value,
+            StartSpeed(b) => net.bodies[b].v_start = value,
             Rtol => self.rtol = value,
             _ => return Err("cannot be set".into()),
         }

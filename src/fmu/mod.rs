@@ -212,9 +212,10 @@ impl Model {
         use Quantity::*;
         match q {
             Rtol => Some(self.rtol),
-            Input(..) | Param(..) | TermEnabled(..) | TermParam(..) | InitialPressure(_) | EnergyEnabled
-            | Fluid(_) | FluidEnabled(_) | FluidParam(..) | Thermal(_) | Temperature | BodyPosition(_)
-            | BodySpeed(_) | ComponentState(..) => Some(self.sim.value_without_evaluation(q)),
+            Input(..) | Param(..) | TermEnabled(..) | TermParam(..) | InitialPressure(_)
+            | StartPressure(_) | StartSpeed(_) | EnergyEnabled | Fluid(_) | FluidEnabled(_)
+            | FluidParam(..) | Thermal(_) | Temperature | BodyPosition(_) | BodySpeed(_)
+            | ComponentState(..) => Some(self.sim.value_without_evaluation(q)),
             _ => None,
         }
     }

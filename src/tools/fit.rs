@@ -52,6 +52,109 @@ pub struct Stop {
 /// The fits that print their results: to 1e-6 of the cost.
 pub const PRECISE: Stop = Stop { max_iter: 25, rel: 1e-6 };
 
+/// A single-shooting fit that leaves more than this (1 = noise only) has stalled, or the law
+/// does not fit: multiple shooting (`shooting.rs`) then looks for a start in a wider basin.
+pub const STALLED: f64 = 2.0;
+
+/// What multiple shooting found: the values, the segmented fit and its errors over the
+/// compared segments (as `Problem::summary` gives them), and how many segments it compared of how
+/// many it cut, with their scored windows.
+#[derive(Clone, Debug)]
+pub struct ShootingOutcome {
+    pub values: Vec<f64>,
+    /// 95 % intervals of `values` from the segmented fit (NaN for what it did not fit).
+    pub intervals: Vec<(f64, f64)>,
+    pub restarts: Vec<super::shooting::Restart>,
+    pub fit: FitResult,
+    pub summary: Summary,
+    pub compared: usize,
+    pub cut: usize,
+    pub windows: Vec<(f64, f64)>,
+}
+
+/// Multiple shooting's fit: the plant parameters of `free` (but those the restarts set) fitted
+/// over the comparable segments of `p`'s time series (`shooting::prepare`, judged at `start`)
+/// from `start`, on top of `settings` and `instruments` (the sensor parameters of `free` stay at
+/// their start). None when nothing can be restarted, too few segments can be compared, or
+/// nothing of `free` is left to fit.
+pub fn fit_segments(
+    p: &Problem,
+    settings: &Settings,
+    instruments: &[Instrument],
+    free: &[Free],
+    start: &[f64],
+    stop: Stop,
+) -> Result<Option<ShootingOutcome>, String> {
+    let mut ins = instruments.to_vec();
+    let mut s = settings.clone();
+    for (f, v) in free.iter().zip(start) {
+        match &f.sensor {
+            Some(sn) => p.set_sensor(&mut ins, sn, *v),
+            None => s = set(&s, &f.name, *v),
+        }
+    }
+    let Some(sh) = super::shooting::prepare(p, &ins, &s)? else { return Ok(None) };
+    let fitted: Vec<usize> = (0..free.len())
+        .filter(|&i| free[i].sensor.is_none() && !sh.map.iter().any(|r| r.parameter == free[i].name))
+        .collect();
+    if fitted.is_empty() {
+        return Ok(None);
+    }
+    let sp = sh.problem(p);
+    let sub: Vec<Free> = fitted.iter().map(|&i| free[i].clone()).collect();
+    let sub_start: Vec<f64> = fitted.iter().map(|&i| start[i]).collect();
+    let r = sp.fit(&s, &sp.instruments, &sub, &sub_start, stop, None)?;
+    let mut values = start.to_vec();
+    let mut intervals = vec![(f64::NAN, f64::NAN); free.len()];
+    for ((k, &i), ci) in fitted.iter().enumerate().zip(sp.intervals(&r)) {
+        values[i] = r.values[k];
+        intervals[i] = ci;
+    }
+    let summary = sh.summary(p, &sp, &r.prediction);
+    Ok(Some(ShootingOutcome {
+        values,
+        intervals,
+        restarts: sh.map.clone(),
+        summary,
+        compared: sh.experiments.len(),
+        cut: sh.cut,
+        windows: sh.windows(),
+        fit: r,
+    }))
+}
+
+/// When a single-shooting fit from `start` stalled (cost above `STALLED`): multiple shooting
+/// from `start`, then single shooting again from where that led. The refit (when it beats
+/// `stalled`) and what multiple shooting found (None when it could not run).
+#[allow(clippy::too_many_arguments)]
+pub fn refit_by_shooting(
+    p: &Problem,
+    settings: &Settings,
+    instruments: &[Instrument],
+    free: &[Free],
+    start: &[f64],
+    stalled: &FitResult,
+    stop: Stop,
+    prog: &dyn Fn(&str),
+) -> Result<(Option<FitResult>, Option<ShootingOutcome>), String> {
+    prog(&format!("fit: cost {:.3} left: multiple shooting over segments of the record", stalled.cost));
+    let Some(ms) = fit_segments(p, settings, instruments, free, start, stop)? else {
+        return Ok((None, None));
+    };
+    let at: Vec<String> = free.iter().zip(&ms.values).map(|(f, v)| format!("{} = {v:.4e}", f.name)).collect();
+    prog(&format!(
+        "fit: cost {:.3} over {} of {} segments ({} runs) at {}; refitting the whole record from there",
+        ms.fit.cost,
+        ms.compared,
+        ms.cut,
+        ms.fit.runs,
+        at.join(", ")
+    ));
+    let mut g = p.fit(settings, instruments, free, &ms.values, stop, None)?;
+    g.runs += ms.fit.runs;
+    Ok(((g.cost < stalled.cost).then_some(g), Some(ms)))
+}
+
 impl Problem<'_> {
     /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings` and
     /// `instruments`; the finite-difference Jacobian's columns of FMU parameters run in parallel
@@ -248,10 +351,31 @@ pub struct FitOutcome {
     pub settings: Settings,
     pub instruments: Vec<Instrument>,
     pub before: Summary,
+    /// The errors after the fit: over the whole record, or, when the fit is multiple shooting's
+    /// (`shooting`), over the segments it compared.
     pub after: Summary,
     pub parameters: Vec<Fitted>,
     pub before_prediction: Prediction,
+    /// The model at the fitted values over the whole record (single shooting).
     pub after_prediction: Prediction,
+    pub shooting: Option<ShootingReport>,
+}
+
+/// A fit that is multiple shooting's: single shooting stalled above `STALLED`, multiple shooting
+/// reached it.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ShootingReport {
+    /// The cost over the compared segments (1 = noise only).
+    pub cost: f64,
+    /// How many segments were compared of how many the record was cut into.
+    pub compared: usize,
+    pub segments: usize,
+    /// The compared segments' scored windows, s.
+    pub windows: Vec<(f64, f64)>,
+    /// The restarts: (FMU parameter, measured channel, "value" or "slope").
+    pub restarts: Vec<(String, String, &'static str)>,
+    /// The errors of the same values over the whole record, run once from its start.
+    pub single_shooting: Summary,
 }
 
 /// Switches the effects `enable` on and fits their parameters and the parameters `free` (plant
@@ -315,6 +439,57 @@ pub fn fit_named(
     let before_prediction = p.recorded_by(&before_raw, instruments);
     prog(&format!("fit: {} parameters", frees.len()));
     let mut r = p.fit(&s, instruments, &frees, &start, PRECISE, None)?;
+    let mut shooting = None;
+    if r.cost > STALLED {
+        let (refit, ms) = refit_by_shooting(p, &s, instruments, &frees, &start, &r, PRECISE, prog)?;
+        if let Some(g) = refit {
+            r = g;
+        }
+        shooting = ms.filter(|ms| ms.fit.cost <= STALLED);
+    }
+    // Multiple shooting at the noise where single shooting is not (a stick-slip whose events
+    // shift with the last digit of a parameter, so that even the FMU's own tolerance moves
+    // them): the fit is multiple shooting's, and its errors are those over the segments.
+    if let Some(ms) = shooting.filter(|_| r.cost > STALLED) {
+        let mut settings = s.clone();
+        let mut ins = instruments.to_vec();
+        for (f, v) in frees.iter().zip(&ms.values) {
+            match &f.sensor {
+                Some(sn) => p.set_sensor(&mut ins, sn, *v),
+                None => settings = set(&settings, &f.name, *v),
+            }
+        }
+        let raw = p.predict_raw_many(std::slice::from_ref(&settings)).remove(0)?;
+        let after_prediction = p.recorded_by(&raw, &ins);
+        let parameters = frees
+            .iter()
+            .zip(&ms.values)
+            .zip(&ms.intervals)
+            .map(|((f, v), ci)| Fitted { name: f.name.clone(), value: *v, ci95: [ci.0, ci.1] })
+            .collect();
+        let restarts = ms
+            .restarts
+            .iter()
+            .map(|r| (r.parameter.clone(), r.channel.clone(), if r.slope { "slope" } else { "value" }))
+            .collect();
+        return Ok(FitOutcome {
+            settings,
+            instruments: ins,
+            before: p.summary(&before_prediction),
+            after: ms.summary.clone(),
+            parameters,
+            before_prediction,
+            shooting: Some(ShootingReport {
+                cost: ms.fit.cost,
+                compared: ms.compared,
+                segments: ms.cut,
+                windows: ms.windows.clone(),
+                restarts,
+                single_shooting: p.summary(&after_prediction),
+            }),
+            after_prediction,
+        });
+    }
     // As in diagnose: when much is left over, the effects' regularising parameters are freed too.
     let fixed: Vec<String> = enable.iter().flat_map(|e| fixed_params_of(info, e, &frees)).collect();
     if r.cost > 2.0 && !fixed.is_empty() {
@@ -343,5 +518,6 @@ pub fn fit_named(
         parameters,
         before_prediction,
         after_prediction: r.prediction,
+        shooting: None,
     })
 }

@@ -1,6 +1,6 @@
 //! The measurement tools around the FMU. Imports run one way, from the bottom up:
 //! format, settings, signal -> fmu_info -> settle -> fmu -> pool -> data, units, sensors ->
-//! experiment, plausible -> problem -> fit -> curve -> diagnosis -> improve -> compare -> report; metrics, stats and
+//! experiment, plausible -> problem -> shooting -> fit -> curve -> diagnosis -> improve -> compare -> report; metrics, stats and
 //! the file helpers beside them.
 
 pub mod build_fmu;
@@ -23,6 +23,7 @@ pub mod report;
 pub mod sensors;
 pub mod settings;
 pub mod settle;
+pub mod shooting;
 pub mod signal;
 pub mod stats;
 pub mod synth;

@@ -13,7 +13,7 @@ use super::metrics::{channel_stats, correlation_time, noise_model, NoiseModel};
 use super::plausible::Plausible;
 use super::pool::Pool;
 use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
-use super::settings::Settings;
+use super::settings::{set_all, Settings};
 
 /// The tolerance of the reference run that measures the model's numerical error: 100x below the
 /// FMUs' default 1e-6, so the reference's own error adds ~2 % to the estimate (base cycle: 2.4 %
@@ -50,6 +50,9 @@ pub struct Problem<'a> {
     /// (not as a round of `improve` left it).
     pub plausible: Plausible,
     pub workers: usize,
+    /// Start values per file on top of every job's (the states a segment of multiple shooting
+    /// restarts from, `shooting.rs`); empty for a problem over whole files.
+    pub restarts: Vec<Settings>,
     /// Loaded FMUs, one per worker, started at the first run.
     pool: std::sync::OnceLock<Pool<Job>>,
 }
@@ -143,6 +146,7 @@ impl Problem<'_> {
             base_raw: None,
             plausible,
             workers,
+            restarts: vec![Settings::new(); experiments.len()],
             pool: std::sync::OnceLock::new(),
         }
     }
@@ -208,8 +212,10 @@ impl Problem<'_> {
         self.pool.get_or_init(|| {
             let files: Vec<(Vec<u32>, Kind, std::path::PathBuf)> =
                 self.experiments.iter().map(|e| (e.output_vrs(), e.kind.clone(), e.file.clone())).collect();
+            let restarts = self.restarts.clone();
             Pool::new(self.fmu_path, self.workers, move |fmu, (s, tol, f, k): Job| {
                 let (outputs, kind, file) = &files[f];
+                let s = if restarts[f].is_empty() { s } else { set_all(&s, &restarts[f]) };
                 match kind {
                     Kind::Series(series) => fmu.run_with_tolerance(&s, &series.grid, outputs, tol),
                     Kind::Steady(steady) => steady.run_point(fmu, file, k, &s, outputs, tol).map(|y| vec![y]),

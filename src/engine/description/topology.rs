@@ -225,6 +225,7 @@ fn nodes(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec<
             volume: *volume,
             p0: p0.unwrap_or(1e5),
             holder,
+            p_start: 0.0,
         });
     }
     Ok(nodes)
@@ -250,7 +251,7 @@ fn bodies(src: &Source, groups: &[Group], comps: &mut [Component]) -> Result<Vec
             let u = &g.uses[0];
             format!("{}.{}", comps[u.component].name, TYPES[comps[u.component].ty].ports[u.port].name)
         });
-        bodies.push(Body { name: bname, domain: g.domain, speed_source: None, x0_from: None });
+        bodies.push(Body { name: bname, domain: g.domain, speed_source: None, x0_from: None, v_start: 0.0 });
         body_of[start] = Some((b, 1.0));
         let mut stack = vec![start];
         while let Some(s) = stack.pop() {
