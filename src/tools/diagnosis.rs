@@ -11,7 +11,7 @@ use serde::Serialize;
 use super::curve::{fit_table, Curve};
 use super::experiment::Kind;
 pub use super::fit::is_table;
-use super::fit::{fixed_params_of, FitResult, Stop};
+use super::fit::{fit_on_segments, fixed_params_of, FitResult, Stop, STALLED};
 use super::fmu_info::{settings_json, value_of};
 use super::plausible::Implausible;
 use super::problem::{Free, Prediction, Problem, Summary};
@@ -102,6 +102,9 @@ pub struct Options {
     /// How many effects, best first by their linear estimate, have it checked by runs (and their
     /// magnitudes scanned).
     pub check_effects: usize,
+    /// How many effects, best first by multiple shooting's linear estimate, are fitted over
+    /// segments when no refit came near the noise (0: no multiple shooting).
+    pub shooting: usize,
 }
 
 impl Options {
@@ -114,7 +117,7 @@ impl Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { refit: 5, max_iter: 15, check_parameters: 8, check_effects: 12 }
+        Options { refit: 5, max_iter: 15, check_parameters: 8, check_effects: 12, shooting: 2 }
     }
 }
 
@@ -222,6 +225,88 @@ fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
         });
     }
     Ok(cands)
+}
+
+/// The probe of candidate `c`: its effect on at `delta`, or its parameter moved by `delta`.
+fn probe_settings(c: &Cand) -> Settings {
+    let mut s = c.on.clone();
+    for (k, f) in c.free.iter().enumerate() {
+        let v = match (k == c.probe, c.kind) {
+            (true, "effect") => c.delta,
+            (true, _) => c.start[k] + c.delta,
+            _ => c.start[k],
+        };
+        s = set(&s, &f.name, v);
+    }
+    s
+}
+
+/// Multiple shooting's screening of the effect candidates (`shooting.rs`): a probe each over
+/// the comparable segments, a linear estimate from it, and for the `opts.shooting` best a fit
+/// over the segments, then over the whole record from there; a refit that beats the candidate's
+/// own replaces it in `results`. The FMU runs it took.
+fn screen_by_shooting(
+    problem: &Problem,
+    cands: &[Cand],
+    results: &mut [Option<FitResult>],
+    opts: &Options,
+    progress: &dyn Fn(&str),
+) -> Result<usize, String> {
+    let Some(sh) = crate::tools::shooting::prepare(problem, &problem.instruments, &problem.base)? else {
+        return Ok(0);
+    };
+    let sp = sh.problem(problem);
+    let effects: Vec<usize> = (0..cands.len()).filter(|&i| cands[i].kind == "effect").collect();
+    progress(&format!(
+        "diagnose: nothing reached the noise; multiple shooting over {} of {} segments, {} effects",
+        sh.experiments.len(),
+        sh.cut,
+        effects.len()
+    ));
+    let mut jobs = vec![problem.base.clone()];
+    jobs.extend(effects.iter().map(|&i| probe_settings(&cands[i])));
+    let mut preds = sp.predict_raw_many(&jobs).into_iter();
+    let mut runs = jobs.len();
+    let r0 = sp.flat_residual(&sp.recorded(&preds.next().expect("the baseline")?));
+    let c0: f64 = r0.iter().map(|v| v * v).sum();
+    // (candidate, linear estimate of its magnitude, the cost it predicts)
+    let mut linear: Vec<(usize, f64, f64)> = Vec::new();
+    for (&i, p) in effects.iter().zip(preds) {
+        let Ok(p) = p else { continue };
+        let c = &cands[i];
+        let rp = sp.flat_residual(&sp.recorded(&p));
+        let sens: Vec<f64> = r0.iter().zip(&rp).map(|(a, b)| (a - b) / c.delta).collect();
+        let ss: f64 = sens.iter().map(|v| v * v).sum();
+        let sr: f64 = sens.iter().zip(&r0).map(|(a, b)| a * b).sum();
+        let f = &c.free[c.probe];
+        if ss > 0.0 && sr > 0.0 {
+            let est = (sr / ss).clamp(f.lo, f.hi);
+            linear.push((i, est, c0 - 2.0 * est * sr + est * est * ss));
+        }
+    }
+    linear.sort_by(|a, b| a.2.total_cmp(&b.2));
+    for &(i, est, _) in linear.iter().take(opts.shooting) {
+        let c = &cands[i];
+        progress(&format!("diagnose: fitting {} over the segments", c.name));
+        let mut start = c.start.clone();
+        start[c.probe] = est;
+        let Some(ms) = fit_on_segments(problem, &sh, &c.on, &c.free, &start, opts.stop())? else { continue };
+        runs += ms.fit.runs;
+        progress(&format!(
+            "diagnose: {} leaves {:.3} over the segments; refitting the whole record from there",
+            c.name, ms.fit.cost
+        ));
+        match problem.fit(&c.on, &problem.instruments, &c.free, &ms.values, opts.stop(), None) {
+            Ok(f) => {
+                runs += f.runs;
+                if results[i].as_ref().is_none_or(|g| f.cost < g.cost) {
+                    results[i] = Some(f);
+                }
+            }
+            Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
+        }
+    }
+    Ok(runs)
 }
 
 pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
@@ -557,6 +642,14 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                 Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
             }
         }
+    }
+    // Needle-shaped costs: when no refit came near the noise, the effects are screened again by
+    // multiple shooting, whose cost is smooth where a stick-slip or a valve's timing makes the
+    // whole record's a needle; the best by that screening are fitted over the segments, and
+    // refitted over the whole record from there.
+    let best_refit = results.iter().flatten().map(|f| f.cost).fold(f64::INFINITY, f64::min);
+    if best_refit > STALLED && opts.shooting > 0 {
+        runs += screen_by_shooting(problem, &cands[..plant_count], &mut results, opts, progress)?;
     }
     for (i, free, start) in extended {
         cands[i].free = free;

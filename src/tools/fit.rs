@@ -94,16 +94,58 @@ pub fn fit_segments(
         }
     }
     let Some(sh) = super::shooting::prepare(p, &ins, &s)? else { return Ok(None) };
+    fit_on_segments(p, &sh, &s, free, start, stop)
+}
+
+/// `fit_segments` over the segments `sh` (prepared for `p`), on top of `s` with `free` at
+/// `start` (and `sh`'s instruments).
+pub fn fit_on_segments(
+    p: &Problem,
+    sh: &super::shooting::Shooting,
+    s: &Settings,
+    free: &[Free],
+    start: &[f64],
+    stop: Stop,
+) -> Result<Option<ShootingOutcome>, String> {
     let fitted: Vec<usize> = (0..free.len())
         .filter(|&i| free[i].sensor.is_none() && !sh.map.iter().any(|r| r.parameter == free[i].name))
         .collect();
     if fitted.is_empty() {
         return Ok(None);
     }
-    let sp = sh.problem(p);
     let sub: Vec<Free> = fitted.iter().map(|&i| free[i].clone()).collect();
-    let sub_start: Vec<f64> = fitted.iter().map(|&i| start[i]).collect();
-    let r = sp.fit(&s, &sp.instruments, &sub, &sub_start, stop, None)?;
+    let mut sub_start: Vec<f64> = fitted.iter().map(|&i| start[i]).collect();
+    // Which segments can be compared is judged at the start, and once more at the fit, since the
+    // effect fitted may be what makes a segment oscillate (a stick-slip); the fit is then redone
+    // without such segments.
+    let mut sh = sh.clone();
+    let mut runs = 2;
+    let at_start = sub.iter().zip(&sub_start).fold(s.clone(), |acc, (f, v)| set(&acc, &f.name, *v));
+    let keep = sh.comparable(&sh.problem(p), &at_start)?;
+    if keep.iter().filter(|k| **k).count() < 2 {
+        return Ok(None);
+    }
+    sh.retain(&keep);
+    let mut r;
+    let mut judged = 0;
+    loop {
+        let sp = sh.problem(p);
+        r = sp.fit(s, &sp.instruments, &sub, &sub_start, stop, None)?;
+        runs += r.runs;
+        judged += 1;
+        if judged == 2 {
+            break;
+        }
+        let keep = sh.comparable(&sp, &r.settings)?;
+        runs += 2;
+        if keep.iter().all(|k| *k) || keep.iter().filter(|k| **k).count() < 2 {
+            break;
+        }
+        sh.retain(&keep);
+        sub_start = r.values.clone();
+    }
+    r.runs = runs;
+    let sp = sh.problem(p);
     let mut values = start.to_vec();
     let mut intervals = vec![(f64::NAN, f64::NAN); free.len()];
     for ((k, &i), ci) in fitted.iter().enumerate().zip(sp.intervals(&r)) {

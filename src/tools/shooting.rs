@@ -232,6 +232,7 @@ fn shared_prefix(a: &str, b: &str) -> usize {
 }
 
 /// A problem's time series cut into segments, each with the start values that restart it.
+#[derive(Clone)]
 pub struct Shooting {
     pub experiments: Vec<Experiment>,
     pub restarts: Vec<Settings>,
