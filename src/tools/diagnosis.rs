@@ -252,15 +252,41 @@ fn screen_by_shooting(
     opts: &Options,
     progress: &dyn Fn(&str),
 ) -> Result<usize, String> {
-    let Some(sh) = crate::tools::shooting::prepare(problem, &problem.instruments, &problem.base)? else {
-        return Ok(0);
-    };
+    let map = crate::tools::shooting::restart_map(problem)?;
+    let mut runs = 0;
+    for segment in crate::tools::shooting::SEGMENTS {
+        let Some(sh) =
+            crate::tools::shooting::prepare(problem, &map, &problem.instruments, &problem.base, segment)?
+        else {
+            continue;
+        };
+        let (r, at_noise) = screen_segments(problem, &sh, cands, results, opts, progress)?;
+        runs += r;
+        if at_noise {
+            break;
+        }
+    }
+    Ok(runs)
+}
+
+/// `screen_by_shooting` over the segments `sh`: the runs it took, and whether a fit over them
+/// came to `STALLED`.
+fn screen_segments(
+    problem: &Problem,
+    sh: &crate::tools::shooting::Shooting,
+    cands: &[Cand],
+    results: &mut [Option<FitResult>],
+    opts: &Options,
+    progress: &dyn Fn(&str),
+) -> Result<(usize, bool), String> {
     let sp = sh.problem(problem);
+    let mut at_noise = false;
     let effects: Vec<usize> = (0..cands.len()).filter(|&i| cands[i].kind == "effect").collect();
     progress(&format!(
-        "diagnose: nothing reached the noise; multiple shooting over {} of {} segments, {} effects",
+        "diagnose: nothing reached the noise; multiple shooting over {} of {} segments of {} s, {} effects",
         sh.experiments.len(),
         sh.cut,
+        sh.segment,
         effects.len()
     ));
     let mut jobs = vec![problem.base.clone()];
@@ -292,6 +318,7 @@ fn screen_by_shooting(
         start[c.probe] = est;
         let Some(ms) = fit_on_segments(problem, &sh, &c.on, &c.free, &start, opts.stop())? else { continue };
         runs += ms.fit.runs;
+        at_noise |= ms.fit.cost <= STALLED;
         progress(&format!(
             "diagnose: {} leaves {:.3} over the segments; refitting the whole record from there",
             c.name, ms.fit.cost
@@ -306,7 +333,7 @@ fn screen_by_shooting(
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
         }
     }
-    Ok(runs)
+    Ok((runs, at_noise))
 }
 
 pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {

@@ -93,8 +93,21 @@ pub fn fit_segments(
             None => s = set(&s, &f.name, *v),
         }
     }
-    let Some(sh) = super::shooting::prepare(p, &ins, &s)? else { return Ok(None) };
-    fit_on_segments(p, &sh, &s, free, start, stop)
+    let map = super::shooting::restart_map(p)?;
+    let mut best: Option<ShootingOutcome> = None;
+    for segment in super::shooting::SEGMENTS {
+        let Some(sh) = super::shooting::prepare(p, &map, &ins, &s, segment)? else { continue };
+        if let Some(ms) = fit_on_segments(p, &sh, &s, free, start, stop)? {
+            let done = ms.fit.cost <= STALLED;
+            if best.as_ref().is_none_or(|b| ms.fit.cost < b.fit.cost) {
+                best = Some(ms);
+            }
+            if done {
+                break;
+            }
+        }
+    }
+    Ok(best)
 }
 
 /// `fit_segments` over the segments `sh` (prepared for `p`), on top of `s` with `free` at

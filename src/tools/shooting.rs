@@ -23,9 +23,12 @@ use super::problem::{ChannelFit, FileSummary, Prediction, Problem, Summary};
 use super::sensors::{Instrument, Param, Target};
 use super::settings::{set, Settings};
 
-/// The scored length of a segment, s: short enough that an error integrated over it stays
-/// small, long enough to hold a stick-slip cycle or a valve's opening and closing.
-pub const SEGMENT: f64 = 1.0;
+/// The scored lengths of a segment tried in turn, s (the next when the first leaves more than
+/// the fit's `STALLED`): short enough that an error integrated over it stays small, long enough
+/// to hold a stick-slip cycle or a valve's opening and closing. Which suits a record depends on
+/// how long its stick-slip phases last: of the two stick-slip tests, one is fitted to the noise
+/// with 1 s and not with 0.5 s, the other the other way round.
+pub const SEGMENTS: [f64; 2] = [1.0, 0.5];
 /// The run-in of a segment, s: run, not scored, so that the states the FMU cannot restart from
 /// the measurement (speeds, unmeasured pressures) settle from their initial values.
 pub const RUN_IN: f64 = 0.1;
@@ -249,6 +252,8 @@ pub struct Shooting {
     pub map: Vec<Restart>,
     /// How many segments were cut, before those that cannot be compared were left out.
     pub cut: usize,
+    /// The scored length of a segment, s.
+    pub segment: f64,
 }
 
 impl Shooting {
@@ -271,6 +276,7 @@ impl Shooting {
             file_of: Vec::new(),
             map: map.to_vec(),
             cut: 0,
+            segment,
         };
         for (f, e) in p.experiments.iter().enumerate() {
             let Kind::Series(s) = &e.kind else { continue };
@@ -324,8 +330,8 @@ impl Shooting {
     }
 
     /// Which segments' predictions under `settings` move by less than the noise when their
-    /// restarts move by their own uncertainty (the mean squared change over the noise variance,
-    /// averaged over the channels, below 1): the segments that can be compared with the data.
+    /// restarts move by their own uncertainty (the mean squared change over the noise variance
+    /// below 1 in every channel): the segments that can be compared with the data.
     /// A segment that restarts into an oscillation (stick-slip) or onto the edge of a valve's
     /// opening is not: the noise of its restart decides its phase.
     pub fn comparable(&self, sp: &Problem, settings: &Settings) -> Result<Vec<bool>, String> {
@@ -345,7 +351,7 @@ impl Shooting {
                         ya.iter().zip(yb).map(|(x, y)| ((x - y) / s).powi(2)).sum::<f64>() / ya.len() as f64
                     })
                     .collect();
-                (per.iter().sum::<f64>() / per.len() as f64) < 1.0
+                per.iter().cloned().fold(0.0, f64::max) < 1.0
             })
             .collect())
     }
@@ -425,20 +431,21 @@ impl Shooting {
     }
 }
 
-/// The segments of `p`'s time series that multiple shooting compares under `settings`: every
-/// segment whose restart is good enough (`Shooting::comparable`), restarted through the FMU's
-/// initial-value parameters (`restart_map`) from the measured states as `instruments` (one per
-/// file) record them. None when nothing can be restarted, or fewer than two segments are left.
+/// The segments of `segment` s of `p`'s time series that multiple shooting compares under
+/// `settings`: every segment whose restart is good enough (`Shooting::comparable`), restarted
+/// through `map` (`restart_map`) from the measured states as `instruments` (one per file)
+/// record them. None when nothing can be restarted, or fewer than two segments are left.
 pub fn prepare(
     p: &Problem,
+    map: &[Restart],
     instruments: &[Instrument],
     settings: &Settings,
+    segment: f64,
 ) -> Result<Option<Shooting>, String> {
-    let map = restart_map(p)?;
     if map.is_empty() {
         return Ok(None);
     }
-    let mut sh = Shooting::new(p, instruments, &map, SEGMENT, RUN_IN);
+    let mut sh = Shooting::new(p, instruments, map, segment, RUN_IN);
     if sh.experiments.len() < 2 {
         return Ok(None);
     }

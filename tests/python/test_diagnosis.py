@@ -114,18 +114,11 @@ SINGLE = _names_by_count(1)
 NULL = _names_by_count(0)
 DOUBLE = _names_by_count(2)
 
-STRIBECK_XFAIL = (
-    "KNOWN LIMITATION: on cylinder_stribeck the diagnosis does not name cylinder_stribeck (it "
-    "named mass on 2026-12-13), and fitting F_s, v_s from the library's values stalls short of "
-    "the truth: the cost surface has a very narrow valley, because the stick-slip and the relief "
-    "valve events make position errors accumulate"
-)
-
-
 def _single_params():
+    # cylinder_stribeck (stick-slip) was a strict xfail until multiple shooting (docs/diagnosis.md,
+    # "Needle-shaped costs"): it passes like every other single cause now.
     for name in SINGLE:
-        marks = [pytest.mark.xfail(strict=True, reason=STRIBECK_XFAIL)] if name == "cylinder_stribeck" else []
-        yield pytest.param(name, marks=marks, id=name)
+        yield pytest.param(name, id=name)
 
 
 # ----------------------------------------------------------------------------------------------
