@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{5ca41d61-785c-462f-df2d-e1d808743a76}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{d50a567f-3f87-d71e-3923-e72535a50109}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="ddh" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1323,68 +1323,68 @@
     <ScalarVariable name="solver.rtol" valueReference="367" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="368" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="369" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="acc.p_start" valueReference="370" description="initial absolute pressure of node acc when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="371" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="372" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="368" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="373" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="369" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.state.z" valueReference="374" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="friction.state.z" valueReference="370" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.state.opening_state" valueReference="375" description="opening of acc_valve (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="acc_valve.state.opening_state" valueReference="371" description="opening of acc_valve (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="376" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="372" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="377" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="373" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(acc.p)" valueReference="378" description="rate of change of acc.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(acc.p)" valueReference="374" description="rate of change of acc.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="379" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="373"/>
+    <ScalarVariable name="der(rod.x)" valueReference="375" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="369"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="380" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="374"/>
+    <ScalarVariable name="der(rod.v)" valueReference="376" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="370"/>
     </ScalarVariable>
-    <ScalarVariable name="der(friction.state.z)" valueReference="381" description="rate of change of friction.state.z" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="375"/>
+    <ScalarVariable name="der(friction.state.z)" valueReference="377" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="371"/>
     </ScalarVariable>
-    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="382" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="376"/>
+    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="378" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="372"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="383" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="379" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
       <Real unit="K/s" derivative="366"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="384" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="380" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="67"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="385" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="381" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="68"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="386" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="382" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="69"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="387" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="383" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="70"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="388" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="384" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="385" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="386" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc.p_start" valueReference="387" description="initial absolute pressure of node acc when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v_start" valueReference="388" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1515,6 +1515,10 @@
       <Unknown index="367"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
       <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
@@ -1524,10 +1528,6 @@
       <Unknown index="383"/>
       <Unknown index="384"/>
       <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1654,6 +1654,10 @@
       <Unknown index="344"/>
       <Unknown index="366"/>
       <Unknown index="367"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
       <Unknown index="373"/>
       <Unknown index="374"/>
       <Unknown index="375"/>
@@ -1667,10 +1671,6 @@
       <Unknown index="383"/>
       <Unknown index="384"/>
       <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

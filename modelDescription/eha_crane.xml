@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{fed04c7b-a99b-c1e4-bcb0-772795bb3045}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{75b9c0ff-b3eb-eda6-38eb-1dd5e554d611}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_crane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -497,47 +497,47 @@
     <ScalarVariable name="solver.rtol" valueReference="120" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="121" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="122" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.rod.v_start" valueReference="123" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_A)" valueReference="124" description="rate of change of p_A" causality="local" variability="continuous">
+    <ScalarVariable name="der(p_A)" valueReference="121" description="rate of change of p_A" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_B)" valueReference="125" description="rate of change of p_B" causality="local" variability="continuous">
+    <ScalarVariable name="der(p_B)" valueReference="122" description="rate of change of p_B" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(x_rod)" valueReference="126" description="rate of change of x_rod" causality="local" variability="continuous">
+    <ScalarVariable name="der(x_rod)" valueReference="123" description="rate of change of x_rod" causality="local" variability="continuous">
       <Real unit="m/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(v_rod)" valueReference="127" description="rate of change of v_rod" causality="local" variability="continuous">
+    <ScalarVariable name="der(v_rod)" valueReference="124" description="rate of change of v_rod" causality="local" variability="continuous">
       <Real unit="m/s2" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(accumulator.V_oil)" valueReference="128" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
+    <ScalarVariable name="der(accumulator.V_oil)" valueReference="125" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
       <Real unit="m3/s" derivative="18"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="129" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
+    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="126" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
       <Real unit="K/s" derivative="120"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="130" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="127" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="41"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="131" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="128" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="42"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="132" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="129" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="43"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="133" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="130" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="44"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="134" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="131" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="132" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="133" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.rod.v_start" valueReference="134" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -604,6 +604,9 @@
       <Unknown index="120"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
@@ -612,9 +615,6 @@
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -677,6 +677,9 @@
       <Unknown index="118"/>
       <Unknown index="119"/>
       <Unknown index="120"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
@@ -685,9 +688,6 @@
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

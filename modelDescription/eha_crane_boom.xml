@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{73a07eb6-5ad8-13d6-f34e-c51624e255a0}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{47e100a5-df20-bdda-ee16-500797c84bda}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="eha_crane_boom" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1260,62 +1260,62 @@
     <ScalarVariable name="solver.rtol" valueReference="350" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="351" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="352" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="R.p_start" valueReference="353" description="initial absolute pressure of node R when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="354" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="355" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="351" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="356" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="352" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.state.z" valueReference="357" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="friction.state.z" valueReference="353" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="358" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="354" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="359" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="355" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(R.p)" valueReference="360" description="rate of change of R.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(R.p)" valueReference="356" description="rate of change of R.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="361" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="356"/>
+    <ScalarVariable name="der(rod.x)" valueReference="357" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="352"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="362" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="357"/>
+    <ScalarVariable name="der(rod.v)" valueReference="358" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="353"/>
     </ScalarVariable>
-    <ScalarVariable name="der(friction.state.z)" valueReference="363" description="rate of change of friction.state.z" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="358"/>
+    <ScalarVariable name="der(friction.state.z)" valueReference="359" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="354"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="364" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="360" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
       <Real unit="K/s" derivative="349"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="365" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="361" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="59"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="366" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="362" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="60"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="367" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="363" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="61"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="368" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="364" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="62"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="369" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="365" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="63"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="366" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="367" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R.p_start" valueReference="368" description="initial absolute pressure of node R when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v_start" valueReference="369" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1437,6 +1437,10 @@
       <Unknown index="350"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
       <Unknown index="359"/>
       <Unknown index="360"/>
       <Unknown index="361"/>
@@ -1445,10 +1449,6 @@
       <Unknown index="364"/>
       <Unknown index="365"/>
       <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1566,6 +1566,10 @@
       <Unknown index="328"/>
       <Unknown index="349"/>
       <Unknown index="350"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
       <Unknown index="356"/>
       <Unknown index="357"/>
       <Unknown index="358"/>
@@ -1577,10 +1581,6 @@
       <Unknown index="364"/>
       <Unknown index="365"/>
       <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{2bfe6ee2-29ec-9e39-56e0-49d35668adf1}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{11a152c7-1393-f077-11c6-bc1babd01ef3}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_crane_torque" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane_torque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -507,53 +507,53 @@
     <ScalarVariable name="solver.rtol" valueReference="121" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="122" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="123" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive.shaft.w_start" valueReference="124" description="initial speed of drive.shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="cylinder.rod.v_start" valueReference="125" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_A)" valueReference="126" description="rate of change of p_A" causality="local" variability="continuous">
+    <ScalarVariable name="der(p_A)" valueReference="122" description="rate of change of p_A" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_B)" valueReference="127" description="rate of change of p_B" causality="local" variability="continuous">
+    <ScalarVariable name="der(p_B)" valueReference="123" description="rate of change of p_B" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(motor_speed)" valueReference="128" description="rate of change of motor_speed" causality="local" variability="continuous">
+    <ScalarVariable name="der(motor_speed)" valueReference="124" description="rate of change of motor_speed" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="8"/>
     </ScalarVariable>
-    <ScalarVariable name="der(x_rod)" valueReference="129" description="rate of change of x_rod" causality="local" variability="continuous">
+    <ScalarVariable name="der(x_rod)" valueReference="125" description="rate of change of x_rod" causality="local" variability="continuous">
       <Real unit="m/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(v_rod)" valueReference="130" description="rate of change of v_rod" causality="local" variability="continuous">
+    <ScalarVariable name="der(v_rod)" valueReference="126" description="rate of change of v_rod" causality="local" variability="continuous">
       <Real unit="m/s2" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(accumulator.V_oil)" valueReference="131" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
+    <ScalarVariable name="der(accumulator.V_oil)" valueReference="127" description="rate of change of accumulator.V_oil" causality="local" variability="continuous">
       <Real unit="m3/s" derivative="18"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="132" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
+    <ScalarVariable name="der(thermal_viscosity.T_oil)" valueReference="128" description="rate of change of thermal_viscosity.T_oil" causality="local" variability="continuous">
       <Real unit="K/s" derivative="121"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="133" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="129" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="41"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="134" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="130" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="42"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="135" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="131" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="43"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="136" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="132" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="44"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="137" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="133" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="134" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="135" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.shaft.w_start" valueReference="136" description="initial speed of drive.shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.rod.v_start" valueReference="137" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -620,6 +620,10 @@
       <Unknown index="121"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
@@ -628,10 +632,6 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -694,6 +694,10 @@
       <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
@@ -702,10 +706,6 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{cd7941b9-9a79-a1d5-8bf0-ca97e4016d88}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{856b5f30-e2e7-5232-c1e7-4f17981cc3a5}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_vane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -925,71 +925,71 @@
     <ScalarVariable name="solver.rtol" valueReference="243" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="244" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="245" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="shaft.w_start" valueReference="246" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="247" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="248" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="244" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="249" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="245" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="250" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="246" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_pressure" valueReference="251" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_pressure" valueReference="247" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_speed" valueReference="252" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_speed" valueReference="248" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="253" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="249" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="254" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="250" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="255" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="249"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="251" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="245"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="256" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="250"/>
+    <ScalarVariable name="der(rod.x)" valueReference="252" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="246"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="257" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="251"/>
+    <ScalarVariable name="der(rod.v)" valueReference="253" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="247"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="258" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
-      <Real unit="Pa" derivative="252"/>
+    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="254" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
+      <Real unit="Pa" derivative="248"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_speed)" valueReference="259" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="253"/>
+    <ScalarVariable name="der(servo.state.int_speed)" valueReference="255" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="249"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="260" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="256" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
       <Real unit="K/s" derivative="242"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="261" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="257" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="47"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="262" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="258" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="48"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="263" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="259" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="49"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="264" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="260" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="50"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="265" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="261" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="262" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="263" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft.w_start" valueReference="264" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v_start" valueReference="265" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1082,6 +1082,10 @@
       <Unknown index="243"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
       <Unknown index="254"/>
       <Unknown index="255"/>
       <Unknown index="256"/>
@@ -1091,10 +1095,6 @@
       <Unknown index="260"/>
       <Unknown index="261"/>
       <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1183,6 +1183,10 @@
       <Unknown index="222"/>
       <Unknown index="242"/>
       <Unknown index="243"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
       <Unknown index="249"/>
       <Unknown index="250"/>
       <Unknown index="251"/>
@@ -1197,10 +1201,6 @@
       <Unknown index="260"/>
       <Unknown index="261"/>
       <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

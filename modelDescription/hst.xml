@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{0d854a71-c87c-359e-afaf-41af4eea7f65}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{e3cbca17-f52c-d527-a432-1c91ae06dd98}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="hst" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1285,56 +1285,56 @@
     <ScalarVariable name="solver.rtol" valueReference="371" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="P1.p_start" valueReference="372" description="initial absolute pressure of node P1 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="P2.p_start" valueReference="373" description="initial absolute pressure of node P2 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="charge.p_start" valueReference="374" description="initial absolute pressure of node charge when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="relief_line.p_start" valueReference="375" description="initial absolute pressure of node relief_line when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor_shaft.w_start" valueReference="376" description="initial speed of motor_shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="motor_shaft.w" valueReference="377" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="motor_shaft.w" valueReference="372" description="speed of motor_shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(P1.p)" valueReference="378" description="rate of change of P1.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(P1.p)" valueReference="373" description="rate of change of P1.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(P2.p)" valueReference="379" description="rate of change of P2.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(P2.p)" valueReference="374" description="rate of change of P2.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(charge.p)" valueReference="380" description="rate of change of charge.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(charge.p)" valueReference="375" description="rate of change of charge.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(relief_line.p)" valueReference="381" description="rate of change of relief_line.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(relief_line.p)" valueReference="376" description="rate of change of relief_line.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="7"/>
     </ScalarVariable>
-    <ScalarVariable name="der(motor_shaft.w)" valueReference="382" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="378"/>
+    <ScalarVariable name="der(motor_shaft.w)" valueReference="377" description="rate of change of motor_shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="373"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="383" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="378" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
       <Real unit="K/s" derivative="370"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="384" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="379" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="69"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="385" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="380" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="70"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="386" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="381" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="71"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="387" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="382" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="72"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="388" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="383" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.p_start" valueReference="384" description="initial absolute pressure of node P1 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.p_start" valueReference="385" description="initial absolute pressure of node P2 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="charge.p_start" valueReference="386" description="initial absolute pressure of node charge when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_line.p_start" valueReference="387" description="initial absolute pressure of node relief_line when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_shaft.w_start" valueReference="388" description="initial speed of motor_shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1475,17 +1475,17 @@
       <Unknown index="371"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
       <Unknown index="379"/>
       <Unknown index="380"/>
       <Unknown index="381"/>
       <Unknown index="382"/>
       <Unknown index="383"/>
       <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1622,6 +1622,11 @@
       <Unknown index="347"/>
       <Unknown index="370"/>
       <Unknown index="371"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
       <Unknown index="380"/>
@@ -1629,11 +1634,6 @@
       <Unknown index="382"/>
       <Unknown index="383"/>
       <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

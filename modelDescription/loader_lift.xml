@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{d6d1674f-fd9f-f596-07dd-f395ee070bf6}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{46583a2a-0ffd-9cce-48fd-2e75e8fed30c}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
   <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1155,137 +1155,137 @@
     <ScalarVariable name="solver.rtol" valueReference="304" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="305" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="306" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="PA.p_start" valueReference="307" description="initial absolute pressure of node PA when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="PB.p_start" valueReference="308" description="initial absolute pressure of node PB when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="ACC.p_start" valueReference="309" description="initial absolute pressure of node ACC when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
-      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="shaft.w_start" valueReference="310" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="311" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="312" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="305" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="313" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="306" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="314" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="307" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_d" valueReference="315" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_d" valueReference="308" description="d-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_q" valueReference="316" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_q" valueReference="309" description="q-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_d" valueReference="317" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_d" valueReference="310" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_q" valueReference="318" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_q" valueReference="311" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_w" valueReference="319" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_w" valueReference="312" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.p_f" valueReference="320" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.p_f" valueReference="313" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.state.opening" valueReference="321" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_A.state.opening" valueReference="314" description="opening of lhv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.state.opening" valueReference="322" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_B.state.opening" valueReference="315" description="opening of lhv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.state.opening" valueReference="323" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_A.state.opening" valueReference="316" description="opening of pocv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.state.opening" valueReference="324" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_B.state.opening" valueReference="317" description="opening of pocv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="325" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="318" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="9"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="326" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="319" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="10"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PA.p)" valueReference="327" description="rate of change of PA.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PA.p)" valueReference="320" description="rate of change of PA.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="11"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PB.p)" valueReference="328" description="rate of change of PB.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PB.p)" valueReference="321" description="rate of change of PB.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="12"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ACC.p)" valueReference="329" description="rate of change of ACC.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(ACC.p)" valueReference="322" description="rate of change of ACC.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="13"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="330" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="313"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="323" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="306"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="331" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="314"/>
+    <ScalarVariable name="der(rod.x)" valueReference="324" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="307"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="332" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="315"/>
+    <ScalarVariable name="der(rod.v)" valueReference="325" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="308"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_d)" valueReference="333" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="316"/>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="326" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="309"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_q)" valueReference="334" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="317"/>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="327" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="310"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_d)" valueReference="335" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
-      <Real unit="A" derivative="318"/>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="328" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="311"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_q)" valueReference="336" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
-      <Real unit="A" derivative="319"/>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="329" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="312"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_w)" valueReference="337" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="320"/>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="330" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="313"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.p_f)" valueReference="338" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="321"/>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="331" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="314"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="339" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="322"/>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="332" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="315"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="340" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="323"/>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="333" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="316"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="341" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="324"/>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="334" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="317"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="342" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="325"/>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="335" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="318"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal.T)" valueReference="343" description="rate of change of thermal.T" causality="local" variability="continuous">
+    <ScalarVariable name="der(thermal.T)" valueReference="336" description="rate of change of thermal.T" causality="local" variability="continuous">
       <Real unit="K/s" derivative="303"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="344" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="337" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="73"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="345" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="338" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="74"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="346" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="339" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="347" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="340" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="76"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="348" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="341" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="77"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="342" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="343" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PA.p_start" valueReference="344" description="initial absolute pressure of node PA when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PB.p_start" valueReference="345" description="initial absolute pressure of node PB when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ACC.p_start" valueReference="346" description="initial absolute pressure of node ACC when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft.w_start" valueReference="347" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v_start" valueReference="348" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1402,6 +1402,13 @@
       <Unknown index="304"/>
     </Outputs>
     <Derivatives>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
       <Unknown index="326"/>
       <Unknown index="327"/>
       <Unknown index="328"/>
@@ -1419,13 +1426,6 @@
       <Unknown index="340"/>
       <Unknown index="341"/>
       <Unknown index="342"/>
-      <Unknown index="343"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="347"/>
-      <Unknown index="348"/>
-      <Unknown index="349"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -1538,6 +1538,13 @@
       <Unknown index="270"/>
       <Unknown index="303"/>
       <Unknown index="304"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
       <Unknown index="313"/>
       <Unknown index="314"/>
       <Unknown index="315"/>
@@ -1568,13 +1575,6 @@
       <Unknown index="340"/>
       <Unknown index="341"/>
       <Unknown index="342"/>
-      <Unknown index="343"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="347"/>
-      <Unknown index="348"/>
-      <Unknown index="349"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

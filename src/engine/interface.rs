@@ -48,8 +48,8 @@ pub enum Quantity {
     ComponentState(usize, usize),
     /// A restart's initial pressure of a node with a pressure state and initial speed of a body
     /// with a speed state (`<node>.p_start`, `<body>.v_start`): the states a run may restart from
-    /// when they are measured (multiple shooting). Published at the end of every interface, so
-    /// that no other variable's value reference moves.
+    /// when they are measured (multiple shooting). The FMU publishes them after every other
+    /// variable (src/fmu/mod.rs), so that no other value reference moves.
     StartPressure(usize),
     StartSpeed(usize),
 }
@@ -160,7 +160,6 @@ pub fn quantities(net: &Network) -> Vec<Quantity> {
     }
     q.extend([Temperature, HeatRejected]);
     q.push(Rtol);
-    q.extend(start_quantities(net));
     q
 }
 
@@ -571,6 +570,7 @@ pub fn declared(
 ) -> Result<Interface, (usize, String)> {
     let mut all = quantities(net);
     all.extend(state_quantities(net));
+    all.extend(start_quantities(net));
     let infos: Vec<Info> = all.iter().map(|q| describe(net, *q)).collect();
     let lookup = |name: &str| infos.iter().position(|i| i.name == name);
     let mut variables: Vec<Published> = Vec::new();
@@ -629,17 +629,6 @@ pub fn declared(
             };
         }
         variables.push(Published { info, targets });
-    }
-    // The restart parameters close every interface (the tools' multiple shooting needs them),
-    // unless the description declares them itself.
-    for q in start_quantities(net) {
-        if !variables.iter().any(|v| v.targets.iter().any(|(_, t)| *t == q)) {
-            let info = describe(net, q);
-            if variables.iter().any(|v| v.info.name == info.name) {
-                continue;
-            }
-            variables.push(Published { info, targets: vec![(1.0, q)] });
-        }
     }
     let effects = declared_effects(net, &variables);
     let restart = |q: &Quantity| matches!(q, Quantity::StartPressure(_) | Quantity::StartSpeed(_));

@@ -132,6 +132,19 @@ impl Exchange {
             appended.push((var, b));
             states.push(State { variable: vr, derivative: n + appended.len() - 1 });
         }
+        // The restart parameters (the tools' multiple shooting) last of all, unless the
+        // interface publishes them: no value reference before them moves.
+        for q in published::start_quantities(net) {
+            let info = published::describe(net, q);
+            let taken = i
+                .variables
+                .iter()
+                .any(|v| v.targets.iter().any(|(_, t)| *t == q) || v.info.name == info.name);
+            if !taken {
+                let b = published::Published { info, targets: vec![(1.0, q)] };
+                appended.push((variable(&b), binding(&b)));
+            }
+        }
         Exchange { quantities, appended, states }
     }
 }
