@@ -316,7 +316,7 @@ fn screen_segments(
         progress(&format!("diagnose: fitting {} over the segments", c.name));
         let mut start = c.start.clone();
         start[c.probe] = est;
-        let Some(ms) = fit_on_segments(problem, &sh, &c.on, &c.free, &start, opts.stop())? else { continue };
+        let Some(ms) = fit_on_segments(problem, sh, &c.on, &c.free, &start, opts.stop())? else { continue };
         runs += ms.fit.runs;
         at_noise |= ms.fit.cost <= STALLED;
         progress(&format!(
