@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{9a793bff-9772-bea3-f0d5-ab756a8c0f6a}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (speed-driven)" guid="{75b9c0ff-b3eb-eda6-38eb-1dd5e554d611}" description="Electro-hydrostatic actuator of the energy-recovery test crane: two gear pumps on one speed-controlled shaft, 60/30x400 mm differential cylinder, accumulator, check and relief valves, with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_crane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -529,6 +529,15 @@
     </ScalarVariable>
     <ScalarVariable name="der(energy.E_loss)" valueReference="131" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="132" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="133" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.rod.v_start" valueReference="134" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

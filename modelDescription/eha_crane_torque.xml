@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{d25e519e-173d-1d26-a698-dfa0162dc0d4}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="EHA test crane (torque-driven)" guid="{11a152c7-1393-f077-11c6-bc1babd01ef3}" description="Electro-hydrostatic actuator of the energy-recovery test crane, driven by the motor torque through the shaft inertia (for an external speed controller), with a switchable effect library" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_crane_torque" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane_torque" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -542,6 +542,18 @@
     </ScalarVariable>
     <ScalarVariable name="der(energy.E_loss)" valueReference="133" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="134" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="135" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive.shaft.w_start" valueReference="136" description="initial speed of drive.shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.rod.v_start" valueReference="137" description="initial speed of cylinder.rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

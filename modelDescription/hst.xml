@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{998eb56a-bb6c-17ce-e134-54babbd30666}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="hst" guid="{1f4b207e-aae7-f2d9-91d3-d2470a1d24d3}" description="Hydrostatic transmission: variable pump 10.55 cm3/rev, motor 10.55 cm3/rev with a flywheel, boost pump with relief, four check valves, cross-port relief" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="hst" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="hst" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1410,6 +1410,21 @@
     </ScalarVariable>
     <ScalarVariable name="der(energy.E_loss)" valueReference="413" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1.p_start" valueReference="414" description="initial absolute pressure of node P1 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2.p_start" valueReference="415" description="initial absolute pressure of node P2 when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="charge.p_start" valueReference="416" description="initial absolute pressure of node charge when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_line.p_start" valueReference="417" description="initial absolute pressure of node relief_line when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_shaft.w_start" valueReference="418" description="initial speed of motor_shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

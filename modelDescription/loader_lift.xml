@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{29e7e81d-18f0-3c00-75b7-e9be04c2fb55}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{ec41f1ea-87c4-ef76-a40c-d0ccae31a390}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
   <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1295,6 +1295,27 @@
     </ScalarVariable>
     <ScalarVariable name="der(energy.E_loss)" valueReference="351" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="78"/>
+    </ScalarVariable>
+    <ScalarVariable name="A.p_start" valueReference="352" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B.p_start" valueReference="353" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PA.p_start" valueReference="354" description="initial absolute pressure of node PA when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="PB.p_start" valueReference="355" description="initial absolute pressure of node PB when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ACC.p_start" valueReference="356" description="initial absolute pressure of node ACC when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft.w_start" valueReference="357" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.v_start" valueReference="358" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
