@@ -30,8 +30,13 @@ fn variables_md_lists_every_row_where_eha_crane_torque_differs() {
     let crane: Vec<String> = table("eha_crane").lines().map(String::from).collect();
     let torque = table("eha_crane_torque");
     let differing: Vec<&str> = torque.lines().filter(|l| !crane.iter().any(|c| c == l)).collect();
-    // The shaft speed is a state of the torque variant only: Model Exchange adds its derivative.
-    assert_eq!(differing.len(), 4, "motor_torque, motor_speed, J_motor, der(motor_speed): {differing:?}");
+    // The shaft speed is a state of the torque variant only: Model Exchange adds its derivative,
+    // multiple shooting its restart speed.
+    assert_eq!(
+        differing.len(),
+        5,
+        "motor_torque, motor_speed, J_motor, der(motor_speed), drive.shaft.w_start: {differing:?}"
+    );
     for row in differing {
         assert!(VARIABLES_MD.contains(row), "docs/variables.md lacks the torque variant's row {row}");
     }
