@@ -132,6 +132,12 @@ pub struct Restart {
 /// the channel's span, a speed plus the channel's mean rate over the record). A channel moved
 /// alike by several keeps the closest, then the one whose name it shares most of. Empty when
 /// there is no time series or nothing to restart.
+/// `v` clamped to the range the FMU declares for the parameter `name` (its min and max).
+fn admissible(p: &Problem, name: &str, v: f64) -> f64 {
+    let Some(var) = p.info.var(name) else { return v };
+    v.max(var.min.unwrap_or(f64::NEG_INFINITY)).min(var.max.unwrap_or(f64::INFINITY))
+}
+
 pub fn restart_map(p: &Problem) -> Result<Vec<Restart>, String> {
     let Some(e) = p.experiments.iter().find(|e| matches!(e.kind, Kind::Series(_))) else {
         return Ok(Vec::new());
@@ -294,7 +300,13 @@ impl Shooting {
                     let ins = &instruments[f];
                     let offset = ins.get(&Target::Channel(r.channel.clone(), Param::Offset));
                     let gain = ins.get(&Target::Channel(r.channel.clone(), Param::Gain));
-                    let v = if r.slope { slope / gain } else { (level - offset) / gain };
+                    // Within the parameter's range: noise may put a measured rod at its end stop
+                    // slightly past it (x0 < 0), which the FMU refuses.
+                    let v = admissible(
+                        p,
+                        &r.parameter,
+                        if r.slope { slope / gain } else { (level - offset) / gain },
+                    );
                     restart.push((r.parameter.clone(), v));
                     let (a, b) = (
                         seg.start.saturating_sub(LEVEL_HALF_WINDOW),
@@ -302,7 +314,10 @@ impl Shooting {
                     );
                     let (sd_level, sd_slope) = line_uncertainty(&s.time[a..b], p.sigma[f][c]);
                     let sd = if r.slope { sd_slope } else { sd_level };
-                    moved.push((r.parameter.clone(), v + sd / gain.abs()));
+                    // Moved inwards where the restart sits at a bound.
+                    let up = v + sd / gain.abs();
+                    let m = if admissible(p, &r.parameter, up) == up { up } else { v - sd / gain.abs() };
+                    moved.push((r.parameter.clone(), admissible(p, &r.parameter, m)));
                 }
                 let channels = e
                     .channels

@@ -295,10 +295,15 @@ def test_contract_states_are_the_contract_variables(fmu):
     if fmu == "eha_crane_torque":
         expected.insert(2, "motor_speed")
     assert states[: len(expected)] == expected
-    # What ME adds comes after SPEC's variables: derivatives only (every state is a contract variable).
+    # What ME adds comes after SPEC's variables: derivatives only (every state is a contract
+    # variable); after them only the restart parameters of multiple shooting (docs/diagnosis.md).
     by_vr = sorted(md.modelVariables, key=lambda v: v.valueReference)
     first_added = next(i for i, v in enumerate(by_vr) if v.name.startswith("der("))
-    assert all(v.name.startswith("der(") for v in by_vr[first_added:])
+    ders = [v for v in by_vr[first_added:] if v.name.startswith("der(")]
+    assert by_vr[first_added:first_added + len(ders)] == ders and len(ders) >= len(expected)
+    restarts = by_vr[first_added + len(ders):]
+    assert restarts and all(v.causality == "parameter" and v.name.rsplit(".", 1)[1] in ("p_start", "v_start", "w_start")
+                            for v in restarts), [v.name for v in restarts]
     assert all(v.causality != "local" for v in by_vr[:first_added])
     assert [v.valueReference for v in by_vr] == list(range(len(by_vr)))
 
