@@ -48,6 +48,9 @@ def test_diagnose_names_the_stick_slip(measurement):
     assert d["verdict"] == "cylinder_stribeck", top
     verdict = next(c for c in d["candidates"] if c["name"] == "cylinder_stribeck")
     assert verdict["kind"] == "effect" and verdict["significant"] is True, verdict
+    # Issue 12: no implausible change (an effect's own magnitudes have wide ranges; a plant
+    # parameter moved to absorb the stick-slip would be named here).
+    assert d["verdict_implausible"] == [] and verdict["implausible"] == [], (d["verdict_implausible"], verdict)
 
 
 def test_fit_brings_every_channel_to_the_noise_and_the_law_to_the_truth(measurement):
