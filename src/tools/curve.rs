@@ -487,9 +487,9 @@ pub fn place_knots(problem: &Problem, settings: &Settings, table: &str) -> Resul
         .map(|v| v.vr);
     let fmu = Fmu::load(problem.fmu_path)?;
     let (mut span, mut dp_span) = (0.0f64, 0.0f64);
+    let all: Vec<u32> = vrs.iter().copied().chain(load).collect();
     for e in problem.experiments {
         if let DataKind::Series(s) = &e.kind {
-            let all: Vec<u32> = vrs.iter().copied().chain(load).collect();
             for mut row in fmu.run(settings, &s.grid, &all)? {
                 if load.is_some() {
                     dp_span = dp_span.max(row.pop().expect("the load").abs());

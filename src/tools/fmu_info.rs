@@ -27,6 +27,13 @@ pub struct VarInfo {
     pub max: Option<f64>,
 }
 
+impl VarInfo {
+    /// The range the FMU declares (min, max; unbounded where it declares none).
+    pub fn range(&self) -> (f64, f64) {
+        (self.min.unwrap_or(f64::NEG_INFINITY), self.max.unwrap_or(f64::INFINITY))
+    }
+}
+
 /// An effect as the FMU's vendor annotation describes it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EffectInfo {

@@ -158,8 +158,9 @@ impl Plausible {
             if lo > hi {
                 std::mem::swap(&mut lo, &mut hi);
             }
-            lo = lo.max(var.min.unwrap_or(f64::NEG_INFINITY));
-            hi = hi.min(var.max.unwrap_or(f64::INFINITY));
+            let (min, max) = var.range();
+            lo = lo.max(min);
+            hi = hi.min(max);
             let basis = match kind.spread {
                 Spread::Relative(r) => format!("+/- {} % by kind", g(100.0 * r)),
                 Spread::Factor(k) => format!("within a factor {} by kind", g(k)),

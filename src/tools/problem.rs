@@ -442,13 +442,8 @@ impl Problem<'_> {
         } else {
             v.start.map(f64::abs).filter(|s| *s > 0.0).unwrap_or_else(|| zero_scale(&v.unit))
         };
-        Ok(Free {
-            name: name.into(),
-            lo: v.min.unwrap_or(f64::NEG_INFINITY),
-            hi: v.max.unwrap_or(f64::INFINITY),
-            scale,
-            sensor: None,
-        })
+        let (lo, hi) = v.range();
+        Ok(Free { name: name.into(), lo, hi, scale, sensor: None })
     }
 
     /// An effect's regularising parameter (a smoothing velocity, say) freed to fit a law the

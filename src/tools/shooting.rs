@@ -134,8 +134,11 @@ pub struct Restart {
 /// there is no time series or nothing to restart.
 /// `v` clamped to the range the FMU declares for the parameter `name` (its min and max).
 fn admissible(p: &Problem, name: &str, v: f64) -> f64 {
-    let Some(var) = p.info.var(name) else { return v };
-    v.max(var.min.unwrap_or(f64::NEG_INFINITY)).min(var.max.unwrap_or(f64::INFINITY))
+    p.info.var(name).map_or(v, |var| {
+        let (lo, hi) = var.range();
+        // Not `clamp`: it panics on a declared min above max.
+        v.max(lo).min(hi)
+    })
 }
 
 pub fn restart_map(p: &Problem) -> Result<Vec<Restart>, String> {
