@@ -288,6 +288,9 @@ fn main() {
         base_cycle("eha_crane + 32 hoses, 10 s of the base cycle", 200.0, h32, Some(h32_text), 10.0),
     ];
     let dir = std::env::temp_dir().join(format!("eha-bench-{}", std::process::id()));
+    if let Ok(variant) = std::env::var("EHA_BENCH_EFFECTS_OFF_ONCE") {
+        return effects_off_once(&variant, &dir);
+    }
     println!("engine speed through the FMI API at 1 ms steps, rtol 1e-6, median of {REPEATS} runs; baseline: the engine without the FMI layer, run alternately");
     for c in cases.iter().filter(|c| filter.as_ref().is_none_or(|f| c.name.contains(f.as_str()))) {
         std::fs::create_dir_all(dir.join("resources")).unwrap();
@@ -344,11 +347,9 @@ fn main() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Issue 11: an effect costs nothing while it is off. The hst cycle on the preset as shipped
-/// (every applicable effect present, those it does not declare off) against the same plant built
-/// with `effects = "declared"` (only its own), through the FMI API, run alternately.
-fn effects_off(dir: &Path) {
-    let all = hst();
+/// The hst cycle on the preset as shipped (every applicable effect present) and on the same plant
+/// built with `effects = "declared"`.
+fn effects_off_cycles() -> (Cycle, Cycle) {
     let (_, text) = preset("hst");
     let declared_text = text.replacen("[plant]\n", "[plant]\neffects = \"declared\"\n", 1);
     assert_ne!(declared_text, text, "hst.toml has no [plant] line");
@@ -357,6 +358,34 @@ fn effects_off(dir: &Path) {
         resource: Some(declared_text),
         ..hst()
     };
+    (hst(), declared)
+}
+
+/// `EHA_BENCH_EFFECTS_OFF_ONCE=all|declared`: one run of that variant of the effects-off case
+/// through the FMI API, for an instruction count (`scripts/bench_effects_off.sh` runs it under
+/// callgrind, counting inside the FMI calls only); wall-clock ratios on a shared machine scatter
+/// by a few per cent, instruction counts do not.
+fn effects_off_once(variant: &str, dir: &Path) {
+    let (all, declared) = effects_off_cycles();
+    let c = match variant {
+        "all" => all,
+        "declared" => declared,
+        other => panic!("EHA_BENCH_EFFECTS_OFF_ONCE={other}: expected `all` or `declared`"),
+    };
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    std::fs::write(dir.join("resources").join(eha::fmu::PLANT_FILE), c.resource.as_ref().unwrap()).unwrap();
+    let r = run_fmi(&c, dir);
+    let terms: usize = c.config.0.network.components.iter().map(|k| k.terms.len()).sum();
+    // The last outputs and the solver's counters: the two variants must compute the same thing.
+    println!("{variant}: {terms} effects, {:?}, last outputs {:?}", r.stats, r.outputs.last().unwrap());
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Issue 11: an effect costs nothing while it is off. The hst cycle on the preset as shipped
+/// (every applicable effect present, those it does not declare off) against the same plant built
+/// with `effects = "declared"` (only its own), through the FMI API, run alternately.
+fn effects_off(dir: &Path) {
+    let (all, declared) = effects_off_cycles();
     let count = |c: &Cycle| c.config.0.network.components.iter().map(|k| k.terms.len()).sum::<usize>();
     let (mut a, mut d) = (Vec::new(), Vec::new());
     std::fs::create_dir_all(dir.join("resources")).unwrap();
