@@ -195,6 +195,9 @@ pub struct Layout {
     /// The same, split by kind for the hot loops: (port, node) and (port, body, factor).
     pub node_ports: Vec<(usize, usize)>,
     pub body_ports: Vec<(usize, usize, f64)>,
+    /// The admissible magnitude of each component's inputs (the physical limit of their units),
+    /// so that checking an input set at every communication step looks nothing up by name.
+    pub input_limits: Vec<Vec<f64>>,
     /// (node, state) of the nodes whose pressure is a state.
     pub state_nodes: Vec<(usize, usize)>,
     /// For each state, the states whose derivatives it may change (the Jacobian's pattern, by
@@ -348,6 +351,7 @@ impl Network {
             t += 2 * c.terms.len();
             p += ty.ports.len();
             l.port_link.extend_from_slice(&c.links);
+            l.input_limits.push(ty.inputs.iter().map(|i| crate::meta::units::limit(i.unit)).collect());
         }
         if self.has_temperature() {
             l.temperature = Some(n);

@@ -371,7 +371,8 @@ impl Simulation {
         match q {
             Quantity::Input(c, i) => {
                 let s = &TYPES[self.network.components[c].ty].inputs[i];
-                let (lo, hi) = crate::meta::params::range(crate::meta::params::Bound::Any, s.unit);
+                let limit = self.layout.input_limits[c][i];
+                let (lo, hi) = (-limit, limit);
                 if (lo..=hi).contains(&value) {
                     Ok(())
                 } else {

@@ -581,13 +581,21 @@ impl FmuModel for Model {
     }
 
     fn set_real(&mut self, index: usize, value: f64) -> Result<(), String> {
-        self.check_real(index, value)?;
-        let targets = self.bindings[index].targets.clone();
-        for (_, q) in targets {
-            if q == Quantity::Rtol {
-                self.rtol = value;
+        // The importer's values were checked (`check_real`) before any is set; what is checked
+        // again here is only what `Simulation::set` checks itself, at every step's inputs.
+        let Model { bindings, sim, rtol, .. } = self;
+        let b = &bindings[index];
+        if matches!(b.access, Access::Output | Access::Switch { .. }) {
+            return Err(format!("{} cannot be set", b.name));
+        }
+        for (_, q) in &b.targets {
+            if *q == Quantity::Rtol {
+                if !(value > 0.0 && value < 1.0) {
+                    return Err(format!("solver.rtol = {value} must lie in (0, 1)"));
+                }
+                *rtol = value;
             } else {
-                self.sim.set(q, value)?;
+                sim.set(*q, value).map_err(|m| format!("{} = {value}: {m}", b.name))?;
             }
         }
         self.changed();
