@@ -168,6 +168,27 @@ fn group_of(candidates: &[Candidate], sens: &[Option<Vec<f64>>], best: usize, n:
 /// A cost at the noise floor: nothing can be told beyond it.
 const AT_FLOOR: f64 = 1.05;
 
+/// Of the fitted candidates `fitted` (index, cost, free parameters), the one to believe: the
+/// lowest cost, unless a candidate with fewer free parameters leaves a cost that the best one's
+/// extra parameters do not beat significantly (F test at 0.999 with the best's degrees of freedom
+/// `dof`). A flexible law fits a simple one's data too: pump A's four-coefficient leak regression
+/// fits a check valve's laminar seat leak as well as the laminar leak itself does.
+fn parsimonious(fitted: &[(usize, f64, usize)], dof: impl Fn(usize) -> f64) -> Option<usize> {
+    let &(b, cb, kb) = fitted.iter().min_by(|x, y| x.1.total_cmp(&y.1))?;
+    let d = dof(b);
+    let simpler = fitted
+        .iter()
+        .filter(|&&(_, c, k)| {
+            k < kb
+                && c.is_finite()
+                && (c <= cb
+                    || (d >= 1.0
+                        && ((c - cb) / (kb - k) as f64) / (cb / d) <= f_quantile(0.999, (kb - k) as f64, d)))
+        })
+        .min_by(|x, y| x.2.cmp(&y.2).then(x.1.total_cmp(&y.1)));
+    Some(simpler.map_or(b, |s| s.0))
+}
+
 /// The sensor candidates: per measured channel an offset, a gain and (for time series) a lag,
 /// and (for time series) the delay; each with one parameter per file unless the sensors are
 /// shared. A sensor given (`--sensor`, `# sensor:`) or already found is not a candidate.
@@ -594,9 +615,18 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     order.sort_by(|&a, &b| best_point[a].1.total_cmp(&best_point[b].1));
     let mut extended: Vec<(usize, Vec<Free>, Vec<f64>)> = Vec::new();
     let mut best_fitted = results.iter().flatten().map(|f| f.cost).fold(f64::INFINITY, f64::min);
+    // The fewest free parameters of a fit at the floor: once one is there, only candidates with
+    // fewer can still be the better explanation (see `parsimonious`).
+    let mut floor_k = results
+        .iter()
+        .flatten()
+        .filter(|f| f.cost <= AT_FLOOR)
+        .map(|f| f.values.len())
+        .min()
+        .unwrap_or(usize::MAX);
     for &i in order.iter().take(opts.refit) {
         let c = &cands[i];
-        if best_point[i].1 >= c0 || best_fitted <= AT_FLOOR {
+        if best_point[i].1 >= c0 || (best_fitted <= AT_FLOOR && c.free.len() >= floor_k) {
             continue;
         }
         progress(&format!("diagnose: refitting {}", c.name));
@@ -634,21 +664,33 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
                     }
                 }
                 best_fitted = best_fitted.min(f.cost);
+                if f.cost <= AT_FLOOR {
+                    floor_k = floor_k.min(f.values.len());
+                }
                 results[i] = Some(f);
             }
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
         }
     }
+    // Degrees of freedom of candidate i's fit: n / tau independent residuals less its parameters.
+    let n_res = r0.len() as f64;
+    let dof_of = |i: usize| {
+        results[i]
+            .as_ref()
+            .map_or(0.0, |f| n_res / problem.correlation_time(&f.prediction) - f.values.len() as f64)
+    };
+    let fitted_plant = |results: &[Option<FitResult>]| -> Vec<(usize, f64, usize)> {
+        (0..plant_count).filter_map(|i| results[i].as_ref().map(|f| (i, f.cost, f.values.len()))).collect()
+    };
     // Look-alikes of the leading plant candidate: those whose linear sensitivity points nearly
     // the same way (rho^2 > 0.9) may do as well once refitted, even when their linear or checked
     // estimate was poor (a leak far from linear in its coefficient through the valves it opens).
     // Up to eight are refitted, so that the verdict can name their group instead of the first
     // member that reached the noise floor (one leak path can have several: a pump's leak and the
     // seat leaks of the valves across the same two nodes).
-    let lead = (0..plant_count).filter(|&i| results[i].is_some()).min_by(|&a, &b| {
-        let cost = |i: usize| results[i].as_ref().map_or(f64::INFINITY, |f| f.cost);
-        cost(a).total_cmp(&cost(b))
-    });
+    // The lead is the candidate to believe (`parsimonious`), so that a simple law's look-alikes
+    // are refitted rather than those of a flexible law that fits as well.
+    let lead = parsimonious(&fitted_plant(&results), dof_of);
     if let Some(l) = lead {
         let mut alike: Vec<(usize, f64)> = (0..plant_count)
             .filter(|&j| j != l && results[j].is_none() && best_point[j].1 < c0)
@@ -766,7 +808,20 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
     }
     let mut idx: Vec<usize> = (0..candidates.len()).collect();
     idx.sort_by(|&a, &b| candidates[a].cost.total_cmp(&candidates[b].cost));
-    let best = idx.iter().copied().find(|&i| candidates[i].significant);
+    let best = idx.iter().copied().find(|&i| candidates[i].significant).map(|b| {
+        // Of the significant candidates, the one to believe (a simpler one that the best's extra
+        // parameters do not beat significantly).
+        let significant: Vec<(usize, f64, usize)> = (0..candidates.len())
+            .filter(|&i| candidates[i].significant && results[i].is_some())
+            .map(|i| (i, candidates[i].cost, cands[i].free.len()))
+            .collect();
+        let dof = |i: usize| {
+            results[i]
+                .as_ref()
+                .map_or(0.0, |f| n as f64 / problem.correlation_time(&f.prediction) - f.values.len() as f64)
+        };
+        parsimonious(&significant, dof).unwrap_or(b)
+    });
     let (
         mut verdict,
         mut verdict_group,

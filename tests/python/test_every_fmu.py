@@ -291,6 +291,11 @@ PLANTS = [
               effect("cylinder.friction_coulomb", "F_c", 300.0),
               # Pump A's laminar leak three times the preset's 1e-12 m3/(s Pa).
               changed("pump_A.leak_laminar.K", 3e-12),
+              # A seat leak of check valve A, 2e-12 m3/(s Pa): across the same two lines as pump
+              # A's leak and relief valve A's seat, so the verdict is their group. Pump A's
+              # four-coefficient leak regression fits it as well; the simpler laminar law is the
+              # one to believe (the diagnosis once named the regression).
+              effect("check_A.leak_laminar", "K", 2e-12),
               # The case: 1 % entrained air.
               air(0.01),
               NULL,
