@@ -291,6 +291,9 @@ fn main() {
     if let Ok(variant) = std::env::var("EHA_BENCH_EFFECTS_OFF_ONCE") {
         return effects_off_once(&variant, &dir);
     }
+    if let Ok(name) = std::env::var("EHA_BENCH_ONCE") {
+        return once(&cases, &name, &dir);
+    }
     println!("engine speed through the FMI API at 1 ms steps, rtol 1e-6, median of {REPEATS} runs; baseline: the engine without the FMI layer, run alternately");
     for c in cases.iter().filter(|c| filter.as_ref().is_none_or(|f| c.name.contains(f.as_str()))) {
         std::fs::create_dir_all(dir.join("resources")).unwrap();
@@ -347,6 +350,24 @@ fn main() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `EHA_BENCH_ONCE=NAME`: one run through the FMI API of the first case whose name contains NAME,
+/// for an instruction count (`scripts/bench_instructions.sh` runs it under callgrind, counting
+/// inside the FMI calls only).
+fn once(cases: &[Cycle], name: &str, dir: &Path) {
+    let c = cases
+        .iter()
+        .find(|c| c.name.contains(name))
+        .unwrap_or_else(|| panic!("EHA_BENCH_ONCE={name}: no case of that name"));
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    if let Some(text) = &c.resource {
+        std::fs::write(dir.join("resources").join(eha::fmu::PLANT_FILE), text).unwrap();
+    }
+    let r = run_fmi(c, dir);
+    // Tab-separated for scripts/bench_instructions.sh: name, simulated s, states, counters.
+    println!("{}\t{}\t{}\t{:?}", c.name, c.horizon(), r.states, r.stats);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
 /// The hst cycle on the preset as shipped (every applicable effect present) and on the same plant
 /// built with `effects = "declared"`.
 fn effects_off_cycles() -> (Cycle, Cycle) {
@@ -362,7 +383,7 @@ fn effects_off_cycles() -> (Cycle, Cycle) {
 }
 
 /// `EHA_BENCH_EFFECTS_OFF_ONCE=all|declared`: one run of that variant of the effects-off case
-/// through the FMI API, for an instruction count (`scripts/bench_effects_off.sh` runs it under
+/// through the FMI API, for an instruction count (`scripts/bench_instructions.sh` runs it under
 /// callgrind, counting inside the FMI calls only); wall-clock ratios on a shared machine scatter
 /// by a few per cent, instruction counts do not.
 fn effects_off_once(variant: &str, dir: &Path) {
