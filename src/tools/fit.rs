@@ -214,7 +214,8 @@ impl Problem<'_> {
     /// Bounded Levenberg-Marquardt over `free` from `start`, on top of `settings` and
     /// `instruments`; the finite-difference Jacobian's columns of FMU parameters run in parallel
     /// on the FMU, those of sensor parameters need no run. `start_raw`, when given, is the plant's
-    /// output at the start (saves its run).
+    /// output at the start (saves its run). The fit has every worker of the pool to itself
+    /// (`fit_on` for one that shares them).
     pub fn fit(
         &self,
         settings: &Settings,
@@ -223,6 +224,32 @@ impl Problem<'_> {
         start: &[f64],
         stop: Stop,
         start_raw: Option<Prediction>,
+    ) -> Result<FitResult, String> {
+        self.fit_on(settings, instruments, free, start, stop, start_raw, self.workers)
+    }
+
+    /// `fit` with `idle` workers of the pool for this fit (fewer than the pool's when other fits
+    /// run on it at the same time; 0 turns speculation off).
+    ///
+    /// Speculative Jacobian: a trial point is run together with the Jacobian's plant columns at
+    /// that point, when they fit beside it on the idle workers (plant columns + 1 <= idle): then
+    /// they cost no wall time, and an accepted trial (most are) saves the next iteration its
+    /// batch of columns. With more columns than that, the batch would take more rounds of the
+    /// workers than the trial alone, which a rejected trial would pay for, so they run after the
+    /// trial is accepted, as without speculation. The runs are deterministic, so the values, the
+    /// cost and the iterations are those of the fit without speculation, bit for bit; `runs`
+    /// counts the speculative runs too, the wasted ones (a rejected trial's, the last
+    /// iteration's) included.
+    #[allow(clippy::too_many_arguments)]
+    pub fn fit_on(
+        &self,
+        settings: &Settings,
+        instruments: &[Instrument],
+        free: &[Free],
+        start: &[f64],
+        stop: Stop,
+        start_raw: Option<Prediction>,
+        idle: usize,
     ) -> Result<FitResult, String> {
         let with = |x: &[f64]| {
             let mut s = settings.clone();
@@ -267,11 +294,10 @@ impl Problem<'_> {
         let n = free.len();
         // J^T J of the last Jacobian, for the confidence intervals.
         let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
-        for _ in 0..stop.max_iter {
-            // Forward differences in scaled units, stepping inwards at an upper bound.
-            let steps: Vec<f64> = free
-                .iter()
-                .zip(&x)
+        // Forward differences in scaled units, stepping inwards at an upper bound.
+        let steps_at = |x: &[f64]| -> Vec<f64> {
+            free.iter()
+                .zip(x)
                 .map(|(f, v)| {
                     let h = 1e-3 * f.scale.max(v.abs());
                     if v + h > f.hi {
@@ -280,18 +306,35 @@ impl Problem<'_> {
                         h
                     }
                 })
-                .collect();
-            let plant: Vec<usize> = (0..n).filter(|&i| free[i].sensor.is_none()).collect();
-            let jobs: Vec<Settings> = plant
+                .collect()
+        };
+        let plant: Vec<usize> = (0..n).filter(|&i| free[i].sensor.is_none()).collect();
+        // The runs of the Jacobian's plant columns at `x`.
+        let column_jobs = |x: &[f64]| -> Vec<Settings> {
+            let steps = steps_at(x);
+            plant
                 .iter()
                 .map(|&i| {
-                    let mut xi = x.clone();
+                    let mut xi = x.to_vec();
                     xi[i] += steps[i];
                     with(&xi)
                 })
-                .collect();
-            let mut plant_runs = self.predict_raw_many(&jobs).into_iter();
-            runs += jobs.len();
+                .collect()
+        };
+        let speculate = plant_free && plant.len() < idle;
+        // The plant columns at `x`, run beside the trial that led to it.
+        let mut ahead: Option<Vec<Result<Prediction, String>>> = None;
+        for _ in 0..stop.max_iter {
+            let steps = steps_at(&x);
+            let columns = match ahead.take() {
+                Some(c) => c,
+                None => {
+                    let jobs = column_jobs(&x);
+                    runs += jobs.len();
+                    self.predict_raw_many(&jobs)
+                }
+            };
+            let mut plant_runs = columns.into_iter();
             let ins_x = instruments_at(&x);
             let jac: Vec<Vec<f64>> = (0..n)
                 .map(|i| {
@@ -327,11 +370,16 @@ impl Problem<'_> {
                 let Some(d) = a.lu().solve(&(-&jtr)) else { break };
                 let mut trial: Vec<f64> = x.iter().zip(d.iter()).map(|(v, d)| v + d).collect();
                 clamp(&mut trial);
-                let trial_raw = if plant_free {
-                    runs += 1;
-                    self.predict_raw_many(&[with(&trial)]).remove(0)
+                let (trial_raw, trial_columns) = if plant_free {
+                    let mut jobs = vec![with(&trial)];
+                    if speculate {
+                        jobs.extend(column_jobs(&trial));
+                    }
+                    runs += jobs.len();
+                    let mut out = self.predict_raw_many(&jobs).into_iter();
+                    (out.next().expect("the trial's run"), speculate.then(|| out.collect()))
                 } else {
-                    Ok(raw.clone())
+                    (Ok(raw.clone()), None)
                 };
                 let p = trial_raw.map(|tr| {
                     let p = self.recorded_by(&tr, &instruments_at(&trial));
@@ -349,6 +397,7 @@ impl Problem<'_> {
                             .map(|((a, b), f)| (a - b).abs() / f.scale)
                             .fold(0.0, f64::max);
                         x = trial;
+                        ahead = trial_columns;
                         pred = p;
                         raw = tr;
                         r = rt;
