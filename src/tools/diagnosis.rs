@@ -655,18 +655,47 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             .filter_map(|j| rho2(&sens[l], &sens[j]).filter(|r| *r > 0.9).map(|r| (j, r)))
             .collect();
         alike.sort_by(|a, b| b.1.total_cmp(&a.1));
-        for &(j, _) in alike.iter().take(8) {
-            let c = &cands[j];
-            progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
-            let mut start = c.start.clone();
-            start[c.probe] = best_point[j].0;
-            let raw = best_raw[j].take();
-            match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw) {
+        alike.truncate(8);
+        // The look-alikes' refits do not depend on each other: each runs in a thread of its own,
+        // so that every Levenberg-Marquardt chain (a batch of a trial, then one of its columns)
+        // keeps a worker busy while the others wait for theirs. Each has its share of the
+        // workers for speculation (`Problem::fit_on`); the results are those of refits one after
+        // the other.
+        let idle = problem.workers / alike.len().max(1);
+        let refits: Vec<(usize, Vec<f64>, Option<Prediction>)> = alike
+            .iter()
+            .map(|&(j, _)| {
+                let c = &cands[j];
+                progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
+                let mut start = c.start.clone();
+                start[c.probe] = best_point[j].0;
+                (j, start, best_raw[j].take())
+            })
+            .collect();
+        let fitted: Vec<(usize, Result<FitResult, String>)> = std::thread::scope(|scope| {
+            let cands = &cands;
+            let handles: Vec<_> = refits
+                .into_iter()
+                .map(|(j, start, raw)| {
+                    let c = &cands[j];
+                    let h = scope.spawn(move || {
+                        problem.fit_on(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw, idle)
+                    });
+                    (j, h)
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|(j, h)| (j, h.join().unwrap_or_else(|_| Err("the refit panicked".to_string()))))
+                .collect()
+        });
+        for (j, f) in fitted {
+            match f {
                 Ok(f) => {
                     runs += f.runs;
                     results[j] = Some(f);
                 }
-                Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
+                Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", cands[j].name)),
             }
         }
     }

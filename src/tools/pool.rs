@@ -1,6 +1,7 @@
 //! Worker threads that each load the FMU once and then run jobs.
 
 use std::path::Path;
+use std::sync::mpsc::{channel, Sender};
 
 use super::fmu::Fmu;
 
@@ -8,68 +9,86 @@ pub fn default_workers() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
-/// Worker threads that each load the FMU once and then run jobs through `work`: the many runs of
-/// a diagnosis pay for extracting and loading the FMU only once per worker.
-type JobResult = (usize, Result<Vec<Vec<f64>>, String>);
+type RunResult = Result<Vec<Vec<f64>>, String>;
 
+/// A job, its place in its batch, and where its batch's results go.
+type Queued<J> = (usize, J, Sender<(usize, RunResult)>);
+
+/// Worker threads that each load the FMU once and then run jobs through `work`: the many runs of
+/// a diagnosis pay for extracting and loading the FMU only once per worker. Several threads may
+/// run batches at once (independent fits side by side): each batch has its own reply channel, so
+/// each caller gets its own results, in its jobs' order; the jobs of all batches share the
+/// workers first come, first served.
 pub struct Pool<J> {
-    jobs: Option<std::sync::mpsc::Sender<(usize, J)>>,
-    results: std::sync::mpsc::Receiver<JobResult>,
+    jobs: Option<Sender<Queued<J>>>,
     workers: Vec<std::thread::JoinHandle<()>>,
 }
 
 impl<J: Send + 'static> Pool<J> {
     pub fn new<W>(path: &Path, workers: usize, work: W) -> Pool<J>
     where
-        W: Fn(&Fmu, J) -> Result<Vec<Vec<f64>>, String> + Send + Sync + 'static,
+        W: Fn(&Fmu, J) -> RunResult + Send + Sync + 'static,
     {
-        use std::sync::{mpsc, Arc, Mutex};
-        let (job_tx, job_rx) = mpsc::channel::<(usize, J)>();
+        let path = path.to_owned();
+        Pool::with_loader(workers, move || Fmu::load(&path), work)
+    }
+
+    /// Workers that each hold what `load` gives (an FMU; anything in the tests) and run jobs on it.
+    pub fn with_loader<R, L, W>(workers: usize, load: L, work: W) -> Pool<J>
+    where
+        R: 'static,
+        L: Fn() -> Result<R, String> + Send + Sync + 'static,
+        W: Fn(&R, J) -> RunResult + Send + Sync + 'static,
+    {
+        use std::sync::{Arc, Mutex};
+        let (job_tx, job_rx) = channel::<Queued<J>>();
         let job_rx = Arc::new(Mutex::new(job_rx));
-        let (res_tx, res_rx) = mpsc::channel::<JobResult>();
-        let work = Arc::new(work);
+        let (load, work) = (Arc::new(load), Arc::new(work));
         let handles = (0..workers.max(1))
             .map(|_| {
-                let (job_rx, res_tx, work) = (job_rx.clone(), res_tx.clone(), work.clone());
-                let path = path.to_owned();
+                let (job_rx, load, work) = (job_rx.clone(), load.clone(), work.clone());
                 std::thread::spawn(move || {
-                    let fmu = Fmu::load(&path);
+                    let fmu = load();
                     loop {
                         let job = match job_rx.lock() {
                             Ok(rx) => rx.recv(),
                             Err(_) => break,
                         };
-                        let Ok((i, job)) = job else { break };
+                        let Ok((i, job, reply)) = job else { break };
                         // A panic inside a run must not lose the job: it becomes that job's error.
                         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match &fmu {
                             Ok(f) => work(f, job),
                             Err(e) => Err(e.clone()),
                         }))
                         .unwrap_or_else(|_| Err("the FMU run panicked".to_string()));
-                        if res_tx.send((i, r)).is_err() {
-                            break;
-                        }
+                        // A caller that went away (it cannot: `run` waits for all) loses only its own results.
+                        let _ = reply.send((i, r));
                     }
                 })
             })
             .collect();
-        Pool { jobs: Some(job_tx), results: res_rx, workers: handles }
+        Pool { jobs: Some(job_tx), workers: handles }
     }
 
-    /// Runs every job; the results keep the jobs' order.
-    pub fn run(&self, jobs: Vec<J>) -> Vec<Result<Vec<Vec<f64>>, String>> {
+    /// Runs every job; the results keep the jobs' order. Safe to call from several threads at
+    /// once.
+    pub fn run(&self, jobs: Vec<J>) -> Vec<RunResult> {
         let n = jobs.len();
-        let mut out: Vec<Option<Result<Vec<Vec<f64>>, String>>> = (0..n).map(|_| None).collect();
+        let mut out: Vec<Option<RunResult>> = (0..n).map(|_| None).collect();
         let Some(tx) = &self.jobs else {
             return (0..n).map(|_| Err("the pool is closed".into())).collect();
         };
+        let (reply, results) = channel();
         for (i, job) in jobs.into_iter().enumerate() {
-            if tx.send((i, job)).is_err() {
+            if tx.send((i, job, reply.clone())).is_err() {
                 break;
             }
         }
+        // Only the queued jobs hold the reply channel now: when the workers have stopped, their
+        // jobs are dropped with it, and the receiving below ends instead of waiting forever.
+        drop(reply);
         for _ in 0..n {
-            match self.results.recv() {
+            match results.recv() {
                 Ok((i, r)) => out[i] = Some(r),
                 Err(_) => break,
             }
@@ -84,5 +103,53 @@ impl<J> Drop for Pool<J> {
         for h in self.workers.drain(..) {
             let _ = h.join();
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two threads submitting batches at once each get their own results, in their jobs' order.
+    /// The first job of each batch waits at a barrier for the other's: so both batches are in
+    /// flight at once whatever the scheduling, and batch A's first result comes after some of
+    /// B's. The other jobs sleep for differing times, so that later jobs finish before earlier
+    /// ones.
+    #[test]
+    fn concurrent_batches_get_their_own_results_in_order() {
+        let barrier = std::sync::Arc::new(std::sync::Barrier::new(2));
+        let pool: Pool<(u64, f64, bool)> = Pool::with_loader(
+            2,
+            || Ok(()),
+            move |_: &(), (ms, v, wait): (u64, f64, bool)| {
+                if wait {
+                    barrier.wait();
+                }
+                std::thread::sleep(std::time::Duration::from_millis(ms));
+                Ok(vec![vec![v]])
+            },
+        );
+        let batch = |offset: f64| -> Vec<(u64, f64, bool)> {
+            (0..12).map(|k| (((k * 7) % 5) as u64, offset + k as f64, k == 0)).collect()
+        };
+        let (a, b) = std::thread::scope(|s| {
+            let a = s.spawn(|| pool.run(batch(100.0)));
+            let b = s.spawn(|| pool.run(batch(200.0)));
+            (a.join().unwrap(), b.join().unwrap())
+        });
+        for (offset, got) in [(100.0, a), (200.0, b)] {
+            let values: Vec<f64> = got.into_iter().map(|r| r.unwrap()[0][0]).collect();
+            let want: Vec<f64> = (0..12).map(|k| offset + k as f64).collect();
+            assert_eq!(values, want);
+        }
+    }
+
+    /// A worker that cannot load gives every job its error, and the batch still ends.
+    #[test]
+    fn a_failed_load_is_every_jobs_error() {
+        let pool: Pool<u32> =
+            Pool::with_loader(2, || Err::<(), _>("no FMU".to_string()), |_: &(), _| Ok(Vec::new()));
+        let r = pool.run(vec![1, 2, 3]);
+        assert_eq!(r, vec![Err("no FMU".to_string()); 3]);
     }
 }
