@@ -21,6 +21,9 @@ pub struct FitResult {
     pub jtj: Option<nalgebra::DMatrix<f64>>,
     /// Runs of the FMU it took.
     pub runs: usize,
+    /// Levenberg-Marquardt's iterations (Jacobians taken) and trial points (accepted or not).
+    pub iterations: usize,
+    pub trials: usize,
 }
 
 /// Whether an effect is a table (a curve): fitted after a verdict of its family, not a candidate
@@ -51,6 +54,40 @@ pub struct Stop {
 
 /// The fits that print their results: to 1e-6 of the cost.
 pub const PRECISE: Stop = Stop { max_iter: 25, rel: 1e-6 };
+
+/// How many trial points (of ever stronger damping) an iteration of Levenberg-Marquardt tries
+/// before it gives up.
+const TRIALS: usize = 6;
+
+/// A trial point run ahead of its turn: the point, its run, and the Jacobian's plant columns
+/// there when they were run with it.
+type Ran = (Vec<f64>, Result<Prediction, String>, Option<Vec<Result<Prediction, String>>>);
+
+/// What runs beside a trial point, on the workers the trial leaves idle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Speculation {
+    /// The Jacobian's plant columns at the trial point (used when it is accepted).
+    columns: bool,
+    /// The trial points after it (used when it is rejected), at most this many.
+    ladder: usize,
+}
+
+/// The speculation of a trial batch with `idle` workers for this fit, `columns` plant columns
+/// and `left` trial points after this one in the iteration: one run per idle worker, so that the
+/// batch takes one round of the workers, as the trial alone would. After an accepted trial the
+/// next is likely accepted too (the columns at it come first); after a rejected one, likely
+/// rejected again (the trials after it come first): near the minimum an iteration may try all
+/// six.
+fn speculation(idle: usize, columns: usize, left: usize, rejected: bool) -> Speculation {
+    let spare = idle.saturating_sub(1);
+    let fits = columns > 0 && columns <= spare;
+    if rejected {
+        let ladder = left.min(spare);
+        Speculation { ladder, columns: fits && columns <= spare - ladder }
+    } else {
+        Speculation { columns: fits, ladder: left.min(spare - if fits { columns } else { 0 }) }
+    }
+}
 
 /// A single-shooting fit that leaves more than this (1 = noise only) has stalled, or the law
 /// does not fit: multiple shooting (`shooting.rs`) then looks for a start in a wider basin.
@@ -231,15 +268,18 @@ impl Problem<'_> {
     /// `fit` with `idle` workers of the pool for this fit (fewer than the pool's when other fits
     /// run on it at the same time; 0 turns speculation off).
     ///
-    /// Speculative Jacobian: a trial point is run together with the Jacobian's plant columns at
-    /// that point, when they fit beside it on the idle workers (plant columns + 1 <= idle): then
-    /// they cost no wall time, and an accepted trial (most are) saves the next iteration its
-    /// batch of columns. With more columns than that, the batch would take more rounds of the
-    /// workers than the trial alone, which a rejected trial would pay for, so they run after the
-    /// trial is accepted, as without speculation. The runs are deterministic, so the values, the
-    /// cost and the iterations are those of the fit without speculation, bit for bit; `runs`
-    /// counts the speculative runs too, the wasted ones (a rejected trial's, the last
-    /// iteration's) included.
+    /// Speculation: a trial point runs in one pool batch with runs that may be needed next, as
+    /// many as the idle workers leave room for beside it (`speculation`), so that they cost no
+    /// wall time: the Jacobian's plant columns at the trial point (needed when it is accepted:
+    /// the next iteration then runs no batch of columns), or the trial points of stronger
+    /// damping that follow it (needed when it is rejected: near the minimum most are). With
+    /// more columns than idle workers beside the trial they run after it is accepted, as without
+    /// speculation: a batch of them would take more rounds of the workers than the trial alone,
+    /// which a rejected trial would pay for. The runs are deterministic, so the values, the cost,
+    /// the iterations and the trial points are those of the fit without speculation, bit for
+    /// bit; `runs` counts the speculative runs too, the wasted ones included. The start's run,
+    /// when it is to be made, runs in one batch with the first Jacobian's columns, which need
+    /// nothing from it.
     #[allow(clippy::too_many_arguments)]
     pub fn fit_on(
         &self,
@@ -279,21 +319,6 @@ impl Problem<'_> {
         };
         let mut x: Vec<f64> = start.to_vec();
         clamp(&mut x);
-        let mut runs = 0;
-        let mut raw = match start_raw {
-            Some(r) => r,
-            None => {
-                runs += 1;
-                self.predict_raw_many(&[with(&x)]).remove(0)?
-            }
-        };
-        let mut pred = self.recorded_by(&raw, &instruments_at(&x));
-        let mut r = self.flat_residual(&pred);
-        let mut cost: f64 = r.iter().map(|v| v * v).sum();
-        let mut lambda = 1e-3;
-        let n = free.len();
-        // J^T J of the last Jacobian, for the confidence intervals.
-        let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
         // Forward differences in scaled units, stepping inwards at an upper bound.
         let steps_at = |x: &[f64]| -> Vec<f64> {
             free.iter()
@@ -308,7 +333,7 @@ impl Problem<'_> {
                 })
                 .collect()
         };
-        let plant: Vec<usize> = (0..n).filter(|&i| free[i].sensor.is_none()).collect();
+        let plant: Vec<usize> = (0..free.len()).filter(|&i| free[i].sensor.is_none()).collect();
         // The runs of the Jacobian's plant columns at `x`.
         let column_jobs = |x: &[f64]| -> Vec<Settings> {
             let steps = steps_at(x);
@@ -321,10 +346,38 @@ impl Problem<'_> {
                 })
                 .collect()
         };
-        let speculate = plant_free && plant.len() < idle;
+        // Whether the last trial point was rejected (then the next batch runs ahead the trials
+        // that would follow another rejection).
+        let mut rejected = false;
         // The plant columns at `x`, run beside the trial that led to it.
         let mut ahead: Option<Vec<Result<Prediction, String>>> = None;
+        let mut runs = 0;
+        // Without the start's run given, it runs in one batch with the first Jacobian's columns,
+        // which are needed whatever it gives (unless it fails: then the fit fails).
+        let mut raw = match start_raw {
+            Some(r) => r,
+            None => {
+                let mut jobs = vec![with(&x)];
+                if plant_free && stop.max_iter > 0 {
+                    jobs.extend(column_jobs(&x));
+                }
+                runs += jobs.len();
+                let mut out = self.predict_raw_many(&jobs).into_iter();
+                let start_raw = out.next().expect("the start's run")?;
+                ahead = (jobs.len() > 1).then(|| out.collect());
+                start_raw
+            }
+        };
+        let mut pred = self.recorded_by(&raw, &instruments_at(&x));
+        let mut r = self.flat_residual(&pred);
+        let mut cost: f64 = r.iter().map(|v| v * v).sum();
+        let mut lambda = 1e-3;
+        let n = free.len();
+        // J^T J of the last Jacobian, for the confidence intervals.
+        let mut last_jtj: Option<nalgebra::DMatrix<f64>> = None;
+        let (mut iterations, mut trials) = (0, 0);
         for _ in 0..stop.max_iter {
+            iterations += 1;
             let steps = steps_at(&x);
             let columns = match ahead.take() {
                 Some(c) => c,
@@ -361,30 +414,56 @@ impl Problem<'_> {
                 }
             }
             last_jtj = Some(jtj.clone());
-            let mut improved = false;
-            for _ in 0..6 {
+            // The trial point of damping `lambda` (None when its equations are singular).
+            let trial_at = |lambda: f64| -> Option<Vec<f64>> {
                 let mut a = jtj.clone();
                 for i in 0..n {
                     a[(i, i)] += lambda * jtj[(i, i)].max(1e-30);
                 }
-                let Some(d) = a.lu().solve(&(-&jtr)) else { break };
+                let d = a.lu().solve(&(-&jtr))?;
                 let mut trial: Vec<f64> = x.iter().zip(d.iter()).map(|(v, d)| v + d).collect();
                 clamp(&mut trial);
-                let (trial_raw, trial_columns) = if plant_free {
-                    let mut jobs = vec![with(&trial)];
-                    if speculate {
-                        jobs.extend(column_jobs(&trial));
+                Some(trial)
+            };
+            let mut improved = false;
+            // Trial points run ahead of their turn, in order: (point, its run, the Jacobian's
+            // columns there when they were run with it).
+            let mut ready: std::collections::VecDeque<Ran> = std::collections::VecDeque::new();
+            for attempt in 0..TRIALS {
+                if ready.is_empty() {
+                    let Some(trial) = trial_at(lambda) else { break };
+                    if !plant_free {
+                        ready.push_back((trial, Ok(raw.clone()), None));
+                    } else {
+                        let plan = speculation(idle, plant.len(), TRIALS - attempt - 1, rejected);
+                        let mut points = vec![trial];
+                        let mut l = lambda;
+                        for _ in 0..plan.ladder {
+                            // The damping the trials after a rejection take, to the last bit.
+                            l *= 8.0;
+                            let Some(t) = trial_at(l) else { break };
+                            points.push(t);
+                        }
+                        let mut jobs: Vec<Settings> = points.iter().map(|t| with(t)).collect();
+                        if plan.columns {
+                            jobs.extend(column_jobs(&points[0]));
+                        }
+                        runs += jobs.len();
+                        let mut out = self.predict_raw_many(&jobs).into_iter();
+                        let ran: Vec<Result<Prediction, String>> = out.by_ref().take(points.len()).collect();
+                        let mut columns = plan.columns.then(|| out.collect::<Vec<_>>());
+                        for (t, run) in points.into_iter().zip(ran) {
+                            ready.push_back((t, run, columns.take()));
+                        }
                     }
-                    runs += jobs.len();
-                    let mut out = self.predict_raw_many(&jobs).into_iter();
-                    (out.next().expect("the trial's run"), speculate.then(|| out.collect()))
-                } else {
-                    (Ok(raw.clone()), None)
-                };
+                }
+                let (trial, trial_raw, trial_columns) = ready.pop_front().expect("a trial point is ready");
+                trials += 1;
                 let p = trial_raw.map(|tr| {
                     let p = self.recorded_by(&tr, &instruments_at(&trial));
                     (tr, p)
                 });
+                rejected = true;
                 if let Ok((tr, p)) = p {
                     let rt = self.flat_residual(&p);
                     let ct: f64 = rt.iter().map(|v| v * v).sum();
@@ -404,6 +483,7 @@ impl Problem<'_> {
                         cost = ct;
                         lambda = (lambda / 5.0).max(1e-9);
                         improved = rel > stop.rel && moved > 1e-6;
+                        rejected = false;
                         break;
                     }
                 }
@@ -414,7 +494,18 @@ impl Problem<'_> {
             }
         }
         let (settings, instruments) = (with(&x), instruments_at(&x));
-        Ok(FitResult { values: x, cost, prediction: pred, raw, settings, instruments, jtj: last_jtj, runs })
+        Ok(FitResult {
+            values: x,
+            cost,
+            prediction: pred,
+            raw,
+            settings,
+            instruments,
+            jtj: last_jtj,
+            runs,
+            iterations,
+            trials,
+        })
     }
 
     /// 95 % intervals of a fit from the Gauss-Newton covariance, with the residual's own
@@ -543,6 +634,10 @@ pub fn fit_named(
     let before_prediction = p.recorded_by(&before_raw, instruments);
     prog(&format!("fit: {} parameters", frees.len()));
     let mut r = p.fit(&s, instruments, &frees, &start, PRECISE, None)?;
+    prog(&format!(
+        "fit: cost {} after {} iterations, {} trial points ({} FMU runs)",
+        r.cost, r.iterations, r.trials, r.runs
+    ));
     let mut shooting = None;
     if r.cost > STALLED {
         let (refit, ms) = refit_by_shooting(p, &s, instruments, &frees, &start, &r, PRECISE, prog)?;
