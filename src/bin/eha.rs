@@ -627,9 +627,10 @@ fn print_implausible(items: &[Implausible], what: &str, then: &str) {
 
 fn run_diagnose(common: &Common, data: &[PathBuf]) -> Result<(), String> {
     let l = load(common, data)?;
-    let p = problem(&l, common)?;
+    // The numerical error's reference run goes into diagnose's batch of probes.
+    let mut p = setup(&l, common)?.problem_deferred(&l.base, None)?;
     let prog = progress();
-    let d = diagnose(&p, &Options::default(), &prog)?;
+    let d = diagnose(&mut p, &Options::default(), &prog)?;
     let mut pending = Pending::new();
     if let Some(r) = &common.report {
         let c = compare(&p, &l.base, &p.instruments)?;

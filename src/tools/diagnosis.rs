@@ -336,7 +336,9 @@ fn screen_segments(
     Ok((runs, at_noise))
 }
 
-pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
+/// The plant's candidates: every effect that is off (but the tables), every fitted parameter of
+/// an effect that is on, every plant parameter that is not 0.
+fn plant_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
     let info = problem.info;
     let base = &problem.base;
     let mut cands: Vec<Cand> = Vec::new();
@@ -396,41 +398,44 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             zero_start: false,
         });
     }
-    let plant_count = cands.len();
-    cands.extend(sensor_candidates(problem)?);
+    Ok(cands)
+}
 
-    // Baseline (shared with the numerical-error run when there was one) and one probe run per
-    // plant candidate; the sensor candidates act on the baseline's outputs and need no run.
+/// The diagnosis of the model as it stands (`problem`): when its numerical error is still to be
+/// included in the noise floor (`Problem::numerical_error_pending`), that is done first, with the
+/// reference run in the batch of the probes.
+pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
+    let mut cands = plant_candidates(problem)?;
+    let plant_count = cands.len();
+    // Baseline (shared with the numerical-error run) and one probe run per plant candidate; the
+    // sensor candidates act on the baseline's outputs and need no run.
     progress(&format!(
         "diagnose: baseline and {plant_count} sensitivity runs ({} sensor candidates need none)",
-        cands.len() - plant_count
+        sensor_candidates(problem)?.len()
     ));
-    let mut jobs = Vec::new();
-    if problem.base_raw.is_none() {
-        jobs.push(base.clone());
-    }
-    for c in &cands[..plant_count] {
-        let mut s = c.on.clone();
-        for (k, f) in c.free.iter().enumerate() {
-            let v = if k == c.probe {
-                if c.kind == "effect" {
-                    c.delta
-                } else {
-                    c.start[k] + c.delta
-                }
-            } else {
-                c.start[k]
-            };
-            s = set(&s, &f.name, v);
+    let probes: Vec<Settings> = cands.iter().map(probe_settings).collect();
+    let (baseline_raw, preds, mut runs) = if problem.numerical_error_pending {
+        let (baseline_raw, preds) = problem.include_numerical_error_with(&probes)?;
+        (baseline_raw, preds, probes.len() + 2)
+    } else {
+        let mut jobs = Vec::new();
+        if problem.base_raw.is_none() {
+            jobs.push(problem.base.clone());
         }
-        jobs.push(s);
-    }
-    let mut preds = problem.predict_raw_many(&jobs);
-    let mut runs = jobs.len();
-    let baseline_raw = match &problem.base_raw {
-        Some(b) => b.clone(),
-        None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+        jobs.extend(probes);
+        let mut preds = problem.predict_raw_many(&jobs);
+        let baseline_raw = match &problem.base_raw {
+            Some(b) => b.clone(),
+            None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+        };
+        (baseline_raw, preds, jobs.len())
     };
+    let problem: &Problem = problem;
+    let info = problem.info;
+    let base = &problem.base;
+    // The sensors' candidates after the numerical error: their bounds and steps scale with the
+    // noise floor.
+    cands.extend(sensor_candidates(problem)?);
     let baseline = problem.recorded(&baseline_raw);
     let r0 = problem.flat_residual(&baseline);
     let c0: f64 = r0.iter().map(|v| v * v).sum();

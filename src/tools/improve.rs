@@ -88,6 +88,19 @@ impl<'a> Setup<'a> {
         base: &Settings,
         instruments: Option<&[Instrument]>,
     ) -> Result<Problem<'a>, String> {
+        let mut p = self.problem_deferred(base, instruments)?;
+        p.include_numerical_error()?;
+        Ok(p)
+    }
+
+    /// `problem` without the model's numerical error in its noise floor yet
+    /// (`numerical_error_pending`): `diagnose` includes it, running its reference in the batch of
+    /// its probes; anything else is to call `include_numerical_error` first.
+    pub fn problem_deferred(
+        &self,
+        base: &Settings,
+        instruments: Option<&[Instrument]>,
+    ) -> Result<Problem<'a>, String> {
         let mut p = Problem::new(self.fmu_path, self.info, self.experiments, base.clone(), self.workers);
         p.shared_sensors = self.shared_sensors;
         for (s, v) in &self.given_sensors {
@@ -106,7 +119,7 @@ impl<'a> Setup<'a> {
         if let Some(r) = &self.plausible {
             p.plausible = r.clone();
         }
-        p.include_numerical_error()?;
+        p.numerical_error_pending = true;
         Ok(p)
     }
 }
@@ -132,17 +145,17 @@ pub fn improve(
     let mut implausible = Vec::new();
     // Every round judges plausibility against the model as the user stated it, not as the
     // rounds before left it: otherwise small steps could walk a diameter anywhere.
-    let first_problem = setup.problem(base, None)?;
+    let first_problem = setup.problem_deferred(base, None)?;
     let plausible = setup.plausible.clone().unwrap_or_else(|| first_problem.plausible.clone());
     let mut first_problem = Some(first_problem);
     for round in 1..=max_rounds.max(1) {
         let mut p = match first_problem.take() {
             Some(p) => p,
-            None => setup.problem(&settings, instruments.as_deref())?,
+            None => setup.problem_deferred(&settings, instruments.as_deref())?,
         };
         p.plausible = plausible.clone();
         prog(&format!("improve: round {round}"));
-        let d = diagnose(&p, &Options::default(), prog)?;
+        let d = diagnose(&mut p, &Options::default(), prog)?;
         if first.is_none() {
             first = Some((d.baseline.clone(), d.baseline_prediction.clone()));
             costs.push(("model as it stands".into(), d.baseline.cost));

@@ -46,6 +46,9 @@ pub struct Problem<'a> {
     pub fixed_sensors: Vec<SensorName>,
     /// The plant's outputs of the model as it stands, once run.
     pub base_raw: Option<Prediction>,
+    /// Whether the model's numerical error is still to be added to `sigma` by the first to run
+    /// the model as it stands (`Setup::problem_deferred`): diagnose runs it with its probes.
+    pub numerical_error_pending: bool,
     /// The plausible range of every plant parameter, around the model as the user stated it
     /// (not as a round of `improve` left it).
     pub plausible: Plausible,
@@ -144,6 +147,7 @@ impl Problem<'_> {
             noise_models,
             fixed_sensors: experiments.iter().flat_map(|e| e.fixed_sensors.clone()).collect(),
             base_raw: None,
+            numerical_error_pending: false,
             plausible,
             workers,
             restarts: vec![Settings::new(); experiments.len()],
@@ -156,9 +160,23 @@ impl Problem<'_> {
     /// (or none) would make integration error look like a missing effect. Returns the run at the
     /// FMU's tolerance (the plant's outputs, before the instruments).
     pub fn include_numerical_error(&mut self) -> Result<Prediction, String> {
-        let jobs = [(self.base.clone(), None), (self.base.clone(), Some(REFERENCE_RTOL))];
+        Ok(self.include_numerical_error_with(&[])?.0)
+    }
+
+    /// `include_numerical_error`, with the plant's outputs for the settings `extra` run in the
+    /// same batch: the reference run takes about four times as long as one at the FMU's
+    /// tolerance, and other runs fill the workers beside it. Returns the run at the FMU's
+    /// tolerance and those of `extra` (a failed one an Err in its place).
+    pub fn include_numerical_error_with(
+        &mut self,
+        extra: &[Settings],
+    ) -> Result<(Prediction, Vec<Result<Prediction, String>>), String> {
+        // The reference first: the longest run starts first, and the others share the workers.
+        let mut jobs = vec![(self.base.clone(), Some(REFERENCE_RTOL)), (self.base.clone(), None)];
+        jobs.extend(extra.iter().map(|s| (s.clone(), None)));
         let mut runs = self.predict_with(&jobs).into_iter();
-        let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
+        let (b, a) = (runs.next().expect("the reference run"), runs.next().expect("the run"));
+        let (a, b) = (a?, b?);
         self.estimate_noise(&a);
         for ((sig, fa), fb) in self.sigma.iter_mut().zip(&a).zip(&b) {
             for ((s, ya), yb) in sig.iter_mut().zip(fa).zip(fb) {
@@ -168,7 +186,8 @@ impl Problem<'_> {
             }
         }
         self.base_raw = Some(a.clone());
-        Ok(a)
+        self.numerical_error_pending = false;
+        Ok((a, runs.collect()))
     }
 
     /// The noise of every channel whose sigma is estimated (a time series without a given one),
