@@ -502,8 +502,11 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
         cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
     let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
     let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
-    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run.
-    for i in plant_count..cands.len() {
+    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run,
+    // and independently of the others: on as many threads as the pool has workers (idle now).
+    let sensors: Vec<usize> = (plant_count..cands.len()).collect();
+    let threads = problem.workers.clamp(1, sensors.len().max(1));
+    let fit_sensor = |i: usize| -> Result<(FitResult, Vec<f64>), String> {
         let c = &cands[i];
         let f = problem.fit(
             base,
@@ -515,7 +518,28 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
         )?;
         // What it changes, in residual units: the change of the outputs, along its fitted step.
         let rf = problem.flat_residual(&f.prediction);
-        sens[i] = Some(r0.iter().zip(&rf).map(|(a, b)| a - b).collect());
+        let s = r0.iter().zip(&rf).map(|(a, b)| a - b).collect();
+        Ok((f, s))
+    };
+    let mut fitted: Vec<(usize, Result<(FitResult, Vec<f64>), String>)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let (sensors, fit_sensor) = (&sensors, &fit_sensor);
+                scope.spawn(move || {
+                    sensors.iter().skip(t).step_by(threads).map(|&i| (i, fit_sensor(i))).collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
+    });
+    fitted.sort_by_key(|(i, _)| *i);
+    if fitted.len() != sensors.len() {
+        return Err("a sensor candidate's fit panicked".into());
+    }
+    // In the candidates' order, so that the first error is the one fitting them in turn gives.
+    for (i, r) in fitted {
+        let (f, s) = r?;
+        sens[i] = Some(s);
         linear_step[i] = 1.0;
         best_point[i] = (f.values[0], f.cost);
         linear[i] = best_point[i];

@@ -196,34 +196,65 @@ impl Problem<'_> {
     /// bends fast. White or coloured (AR(1)), see `noise_model`.
     fn estimate_noise(&mut self, raw: &Prediction) {
         let recorded = self.recorded(raw);
+        // The channels' noise models are independent of each other (and each a pass of sorts
+        // over lags 1 to 64): one thread per channel, as many at once as there are workers.
+        let mut estimated: Vec<(usize, usize)> = Vec::new();
         for (f, e) in self.experiments.iter().enumerate() {
             if !matches!(e.kind, Kind::Series(_)) {
                 continue;
             }
             for (c, ch) in e.channels.iter().enumerate() {
-                if ch.sigma_basis != ESTIMATED {
-                    continue;
+                if ch.sigma_basis == ESTIMATED {
+                    estimated.push((f, c));
                 }
-                let r: Vec<f64> = ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
-                let n = noise_model(&r);
-                if !(n.sigma > 0.0 && n.sigma.is_finite()) {
-                    continue;
-                }
-                let (lo, hi) = span(&ch.measured);
-                self.sigma[f][c] = n.sigma.max(1e-6 * (hi - lo)).max(1e-300);
-                self.noise_models[f][c] = Some(n);
-                self.basis[f][c] = if n.phi == 0.0 {
-                    "estimated from the residual: white (robust spread of second differences at lags 1 to 64)"
-                        .to_string()
-                } else {
-                    format!(
-                        "estimated from the residual: coloured, AR(1) with {:.3} from one sample to the next \
-                         (correlation time {:.3} samples; robust spread of second differences at lags 1 to 64)",
-                        n.phi,
-                        n.correlation_time()
-                    )
-                };
             }
+        }
+        let threads = self.workers.clamp(1, estimated.len().max(1));
+        let models: Vec<NoiseModel> = std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..threads)
+                .map(|t| {
+                    let (estimated, recorded, experiments) = (&estimated, &recorded, self.experiments);
+                    scope.spawn(move || {
+                        estimated
+                            .iter()
+                            .enumerate()
+                            .skip(t)
+                            .step_by(threads)
+                            .map(|(k, &(f, c))| {
+                                let ch = &experiments[f].channels[c];
+                                let r: Vec<f64> =
+                                    ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
+                                (k, noise_model(&r))
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            let mut all: Vec<(usize, NoiseModel)> = handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                .collect();
+            all.sort_by_key(|(k, _)| *k);
+            all.into_iter().map(|(_, n)| n).collect()
+        });
+        for (&(f, c), n) in estimated.iter().zip(models) {
+            if !(n.sigma > 0.0 && n.sigma.is_finite()) {
+                continue;
+            }
+            let (lo, hi) = span(&self.experiments[f].channels[c].measured);
+            self.sigma[f][c] = n.sigma.max(1e-6 * (hi - lo)).max(1e-300);
+            self.noise_models[f][c] = Some(n);
+            self.basis[f][c] = if n.phi == 0.0 {
+                "estimated from the residual: white (robust spread of second differences at lags 1 to 64)"
+                    .to_string()
+            } else {
+                format!(
+                    "estimated from the residual: coloured, AR(1) with {:.3} from one sample to the next \
+                     (correlation time {:.3} samples; robust spread of second differences at lags 1 to 64)",
+                    n.phi,
+                    n.correlation_time()
+                )
+            };
         }
     }
 
