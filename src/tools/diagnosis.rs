@@ -227,6 +227,9 @@ fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
     Ok(cands)
 }
 
+/// A sensor candidate's fit and what it changes, in residual units.
+type SensorFit = Result<(FitResult, Vec<f64>), String>;
+
 /// The probe of candidate `c`: its effect on at `delta`, or its parameter moved by `delta`.
 fn probe_settings(c: &Cand) -> Settings {
     let mut s = c.on.clone();
@@ -506,7 +509,7 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
     // and independently of the others: on as many threads as the pool has workers (idle now).
     let sensors: Vec<usize> = (plant_count..cands.len()).collect();
     let threads = problem.workers.clamp(1, sensors.len().max(1));
-    let fit_sensor = |i: usize| -> Result<(FitResult, Vec<f64>), String> {
+    let fit_sensor = |i: usize| -> SensorFit {
         let c = &cands[i];
         let f = problem.fit(
             base,
@@ -521,7 +524,7 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
         let s = r0.iter().zip(&rf).map(|(a, b)| a - b).collect();
         Ok((f, s))
     };
-    let mut fitted: Vec<(usize, Result<(FitResult, Vec<f64>), String>)> = std::thread::scope(|scope| {
+    let mut fitted: Vec<(usize, SensorFit)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
                 let (sensors, fit_sensor) = (&sensors, &fit_sensor);
