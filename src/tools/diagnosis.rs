@@ -248,6 +248,9 @@ fn sensor_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
     Ok(cands)
 }
 
+/// A sensor candidate's fit and what it changes, in residual units.
+type SensorFit = Result<(FitResult, Vec<f64>), String>;
+
 /// The probe of candidate `c`: its effect on at `delta`, or its parameter moved by `delta`.
 fn probe_settings(c: &Cand) -> Settings {
     let mut s = c.on.clone();
@@ -357,7 +360,9 @@ fn screen_segments(
     Ok((runs, at_noise))
 }
 
-pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
+/// The plant's candidates: every effect that is off (but the tables), every fitted parameter of
+/// an effect that is on, every plant parameter that is not 0.
+fn plant_candidates(problem: &Problem) -> Result<Vec<Cand>, String> {
     let info = problem.info;
     let base = &problem.base;
     let mut cands: Vec<Cand> = Vec::new();
@@ -417,41 +422,44 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             zero_start: false,
         });
     }
-    let plant_count = cands.len();
-    cands.extend(sensor_candidates(problem)?);
+    Ok(cands)
+}
 
-    // Baseline (shared with the numerical-error run when there was one) and one probe run per
-    // plant candidate; the sensor candidates act on the baseline's outputs and need no run.
+/// The diagnosis of the model as it stands (`problem`): when its numerical error is still to be
+/// included in the noise floor (`Problem::numerical_error_pending`), that is done first, with the
+/// reference run in the batch of the probes.
+pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) -> Result<Diagnosis, String> {
+    let mut cands = plant_candidates(problem)?;
+    let plant_count = cands.len();
+    // Baseline (shared with the numerical-error run) and one probe run per plant candidate; the
+    // sensor candidates act on the baseline's outputs and need no run.
     progress(&format!(
         "diagnose: baseline and {plant_count} sensitivity runs ({} sensor candidates need none)",
-        cands.len() - plant_count
+        sensor_candidates(problem)?.len()
     ));
-    let mut jobs = Vec::new();
-    if problem.base_raw.is_none() {
-        jobs.push(base.clone());
-    }
-    for c in &cands[..plant_count] {
-        let mut s = c.on.clone();
-        for (k, f) in c.free.iter().enumerate() {
-            let v = if k == c.probe {
-                if c.kind == "effect" {
-                    c.delta
-                } else {
-                    c.start[k] + c.delta
-                }
-            } else {
-                c.start[k]
-            };
-            s = set(&s, &f.name, v);
+    let probes: Vec<Settings> = cands.iter().map(probe_settings).collect();
+    let (baseline_raw, preds, mut runs) = if problem.numerical_error_pending {
+        let (baseline_raw, preds) = problem.include_numerical_error_with(&probes)?;
+        (baseline_raw, preds, probes.len() + 2)
+    } else {
+        let mut jobs = Vec::new();
+        if problem.base_raw.is_none() {
+            jobs.push(problem.base.clone());
         }
-        jobs.push(s);
-    }
-    let mut preds = problem.predict_raw_many(&jobs);
-    let mut runs = jobs.len();
-    let baseline_raw = match &problem.base_raw {
-        Some(b) => b.clone(),
-        None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+        jobs.extend(probes);
+        let mut preds = problem.predict_raw_many(&jobs);
+        let baseline_raw = match &problem.base_raw {
+            Some(b) => b.clone(),
+            None => preds.remove(0).map_err(|e| format!("the model as it stands does not run: {e}"))?,
+        };
+        (baseline_raw, preds, jobs.len())
     };
+    let problem: &Problem = problem;
+    let info = problem.info;
+    let base = &problem.base;
+    // The sensors' candidates after the numerical error: their bounds and steps scale with the
+    // noise floor.
+    cands.extend(sensor_candidates(problem)?);
     let baseline = problem.recorded(&baseline_raw);
     let r0 = problem.flat_residual(&baseline);
     let c0: f64 = r0.iter().map(|v| v * v).sum();
@@ -518,8 +526,11 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         cands.iter().map(|c| (c.start.get(c.probe).copied().unwrap_or(0.0), f64::INFINITY)).collect();
     let mut best_raw: Vec<Option<Prediction>> = (0..cands.len()).map(|_| None).collect();
     let mut results: Vec<Option<FitResult>> = (0..cands.len()).map(|_| None).collect();
-    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run.
-    for i in plant_count..cands.len() {
+    // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run,
+    // and independently of the others: on as many threads as the pool has workers (idle now).
+    let sensors: Vec<usize> = (plant_count..cands.len()).collect();
+    let threads = problem.workers.clamp(1, sensors.len().max(1));
+    let fit_sensor = |i: usize| -> SensorFit {
         let c = &cands[i];
         let f = problem.fit(
             base,
@@ -531,7 +542,28 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
         )?;
         // What it changes, in residual units: the change of the outputs, along its fitted step.
         let rf = problem.flat_residual(&f.prediction);
-        sens[i] = Some(r0.iter().zip(&rf).map(|(a, b)| a - b).collect());
+        let s = r0.iter().zip(&rf).map(|(a, b)| a - b).collect();
+        Ok((f, s))
+    };
+    let mut fitted: Vec<(usize, SensorFit)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let (sensors, fit_sensor) = (&sensors, &fit_sensor);
+                scope.spawn(move || {
+                    sensors.iter().skip(t).step_by(threads).map(|&i| (i, fit_sensor(i))).collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
+    });
+    fitted.sort_by_key(|(i, _)| *i);
+    if fitted.len() != sensors.len() {
+        return Err("a sensor candidate's fit panicked".into());
+    }
+    // In the candidates' order, so that the first error is the one fitting them in turn gives.
+    for (i, r) in fitted {
+        let (f, s) = r?;
+        sens[i] = Some(s);
         linear_step[i] = 1.0;
         best_point[i] = (f.values[0], f.cost);
         linear[i] = best_point[i];
@@ -697,18 +729,47 @@ pub fn diagnose(problem: &Problem, opts: &Options, progress: &dyn Fn(&str)) -> R
             .filter_map(|j| rho2(&sens[l], &sens[j]).filter(|r| *r > 0.9).map(|r| (j, r)))
             .collect();
         alike.sort_by(|a, b| b.1.total_cmp(&a.1));
-        for &(j, _) in alike.iter().take(8) {
-            let c = &cands[j];
-            progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
-            let mut start = c.start.clone();
-            start[c.probe] = best_point[j].0;
-            let raw = best_raw[j].take();
-            match problem.fit(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw) {
+        alike.truncate(8);
+        // The look-alikes' refits do not depend on each other: each runs in a thread of its own,
+        // so that every Levenberg-Marquardt chain (a batch of a trial, then one of its columns)
+        // keeps a worker busy while the others wait for theirs. Each has its share of the
+        // workers for speculation (`Problem::fit_on`); the results are those of refits one after
+        // the other.
+        let idle = problem.workers / alike.len().max(1);
+        let refits: Vec<(usize, Vec<f64>, Option<Prediction>)> = alike
+            .iter()
+            .map(|&(j, _)| {
+                let c = &cands[j];
+                progress(&format!("diagnose: refitting {}, which looks like {}", c.name, cands[l].name));
+                let mut start = c.start.clone();
+                start[c.probe] = best_point[j].0;
+                (j, start, best_raw[j].take())
+            })
+            .collect();
+        let fitted: Vec<(usize, Result<FitResult, String>)> = std::thread::scope(|scope| {
+            let cands = &cands;
+            let handles: Vec<_> = refits
+                .into_iter()
+                .map(|(j, start, raw)| {
+                    let c = &cands[j];
+                    let h = scope.spawn(move || {
+                        problem.fit_on(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw, idle)
+                    });
+                    (j, h)
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|(j, h)| (j, h.join().unwrap_or_else(|_| Err("the refit panicked".to_string()))))
+                .collect()
+        });
+        for (j, f) in fitted {
+            match f {
                 Ok(f) => {
                     runs += f.runs;
                     results[j] = Some(f);
                 }
-                Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
+                Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", cands[j].name)),
             }
         }
     }

@@ -46,6 +46,9 @@ pub struct Problem<'a> {
     pub fixed_sensors: Vec<SensorName>,
     /// The plant's outputs of the model as it stands, once run.
     pub base_raw: Option<Prediction>,
+    /// Whether the model's numerical error is still to be added to `sigma` by the first to run
+    /// the model as it stands (`Setup::problem_deferred`): diagnose runs it with its probes.
+    pub numerical_error_pending: bool,
     /// The plausible range of every plant parameter, around the model as the user stated it
     /// (not as a round of `improve` left it).
     pub plausible: Plausible,
@@ -144,6 +147,7 @@ impl Problem<'_> {
             noise_models,
             fixed_sensors: experiments.iter().flat_map(|e| e.fixed_sensors.clone()).collect(),
             base_raw: None,
+            numerical_error_pending: false,
             plausible,
             workers,
             restarts: vec![Settings::new(); experiments.len()],
@@ -156,9 +160,23 @@ impl Problem<'_> {
     /// (or none) would make integration error look like a missing effect. Returns the run at the
     /// FMU's tolerance (the plant's outputs, before the instruments).
     pub fn include_numerical_error(&mut self) -> Result<Prediction, String> {
-        let jobs = [(self.base.clone(), None), (self.base.clone(), Some(REFERENCE_RTOL))];
+        Ok(self.include_numerical_error_with(&[])?.0)
+    }
+
+    /// `include_numerical_error`, with the plant's outputs for the settings `extra` run in the
+    /// same batch: the reference run takes about four times as long as one at the FMU's
+    /// tolerance, and other runs fill the workers beside it. Returns the run at the FMU's
+    /// tolerance and those of `extra` (a failed one an Err in its place).
+    pub fn include_numerical_error_with(
+        &mut self,
+        extra: &[Settings],
+    ) -> Result<(Prediction, Vec<Result<Prediction, String>>), String> {
+        // The reference first: the longest run starts first, and the others share the workers.
+        let mut jobs = vec![(self.base.clone(), Some(REFERENCE_RTOL)), (self.base.clone(), None)];
+        jobs.extend(extra.iter().map(|s| (s.clone(), None)));
         let mut runs = self.predict_with(&jobs).into_iter();
-        let (a, b) = (runs.next().expect("two jobs")?, runs.next().expect("two jobs")?);
+        let (b, a) = (runs.next().expect("the reference run"), runs.next().expect("the run"));
+        let (a, b) = (a?, b?);
         self.estimate_noise(&a);
         for ((sig, fa), fb) in self.sigma.iter_mut().zip(&a).zip(&b) {
             for ((s, ya), yb) in sig.iter_mut().zip(fa).zip(fb) {
@@ -168,7 +186,8 @@ impl Problem<'_> {
             }
         }
         self.base_raw = Some(a.clone());
-        Ok(a)
+        self.numerical_error_pending = false;
+        Ok((a, runs.collect()))
     }
 
     /// The noise of every channel whose sigma is estimated (a time series without a given one),
@@ -177,34 +196,65 @@ impl Problem<'_> {
     /// bends fast. White or coloured (AR(1)), see `noise_model`.
     fn estimate_noise(&mut self, raw: &Prediction) {
         let recorded = self.recorded(raw);
+        // The channels' noise models are independent of each other (and each a pass of sorts
+        // over lags 1 to 64): one thread per channel, as many at once as there are workers.
+        let mut estimated: Vec<(usize, usize)> = Vec::new();
         for (f, e) in self.experiments.iter().enumerate() {
             if !matches!(e.kind, Kind::Series(_)) {
                 continue;
             }
             for (c, ch) in e.channels.iter().enumerate() {
-                if ch.sigma_basis != ESTIMATED {
-                    continue;
+                if ch.sigma_basis == ESTIMATED {
+                    estimated.push((f, c));
                 }
-                let r: Vec<f64> = ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
-                let n = noise_model(&r);
-                if !(n.sigma > 0.0 && n.sigma.is_finite()) {
-                    continue;
-                }
-                let (lo, hi) = span(&ch.measured);
-                self.sigma[f][c] = n.sigma.max(1e-6 * (hi - lo)).max(1e-300);
-                self.noise_models[f][c] = Some(n);
-                self.basis[f][c] = if n.phi == 0.0 {
-                    "estimated from the residual: white (robust spread of second differences at lags 1 to 64)"
-                        .to_string()
-                } else {
-                    format!(
-                        "estimated from the residual: coloured, AR(1) with {:.3} from one sample to the next \
-                         (correlation time {:.3} samples; robust spread of second differences at lags 1 to 64)",
-                        n.phi,
-                        n.correlation_time()
-                    )
-                };
             }
+        }
+        let threads = self.workers.clamp(1, estimated.len().max(1));
+        let models: Vec<NoiseModel> = std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..threads)
+                .map(|t| {
+                    let (estimated, recorded, experiments) = (&estimated, &recorded, self.experiments);
+                    scope.spawn(move || {
+                        estimated
+                            .iter()
+                            .enumerate()
+                            .skip(t)
+                            .step_by(threads)
+                            .map(|(k, &(f, c))| {
+                                let ch = &experiments[f].channels[c];
+                                let r: Vec<f64> =
+                                    ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
+                                (k, noise_model(&r))
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            let mut all: Vec<(usize, NoiseModel)> = handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                .collect();
+            all.sort_by_key(|(k, _)| *k);
+            all.into_iter().map(|(_, n)| n).collect()
+        });
+        for (&(f, c), n) in estimated.iter().zip(models) {
+            if !(n.sigma > 0.0 && n.sigma.is_finite()) {
+                continue;
+            }
+            let (lo, hi) = span(&self.experiments[f].channels[c].measured);
+            self.sigma[f][c] = n.sigma.max(1e-6 * (hi - lo)).max(1e-300);
+            self.noise_models[f][c] = Some(n);
+            self.basis[f][c] = if n.phi == 0.0 {
+                "estimated from the residual: white (robust spread of second differences at lags 1 to 64)"
+                    .to_string()
+            } else {
+                format!(
+                    "estimated from the residual: coloured, AR(1) with {:.3} from one sample to the next \
+                     (correlation time {:.3} samples; robust spread of second differences at lags 1 to 64)",
+                    n.phi,
+                    n.correlation_time()
+                )
+            };
         }
     }
 
