@@ -168,6 +168,12 @@ fn group_of(candidates: &[Candidate], sens: &[Option<Vec<f64>>], best: usize, n:
 /// A cost at the noise floor: nothing can be told beyond it.
 const AT_FLOOR: f64 = 1.05;
 
+/// The degrees of freedom a fit leaves: the `n` residuals over their correlation time, less its
+/// `k` parameters.
+fn dof_of(problem: &Problem, f: &FitResult, n: usize, k: usize) -> f64 {
+    n as f64 / problem.correlation_time(&f.prediction) - k as f64
+}
+
 /// Of the fitted candidates `fitted` (index, cost, free parameters), the one to believe: the
 /// lowest cost, unless a candidate with fewer free parameters leaves a cost that the best one's
 /// extra parameters do not beat significantly (F test at 0.999 with the best's degrees of freedom
@@ -704,13 +710,6 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
         }
     }
-    // Degrees of freedom of candidate i's fit: n / tau independent residuals less its parameters.
-    let n_res = r0.len() as f64;
-    let dof_of = |i: usize| {
-        results[i]
-            .as_ref()
-            .map_or(0.0, |f| n_res / problem.correlation_time(&f.prediction) - f.values.len() as f64)
-    };
     let fitted_plant = |results: &[Option<FitResult>]| -> Vec<(usize, f64, usize)> {
         (0..plant_count).filter_map(|i| results[i].as_ref().map(|f| (i, f.cost, f.values.len()))).collect()
     };
@@ -722,7 +721,9 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
     // seat leaks of the valves across the same two nodes).
     // The lead is the candidate to believe (`parsimonious`), so that a simple law's look-alikes
     // are refitted rather than those of a flexible law that fits as well.
-    let lead = parsimonious(&fitted_plant(&results), dof_of);
+    let lead = parsimonious(&fitted_plant(&results), |i| {
+        results[i].as_ref().map_or(0.0, |f| dof_of(problem, f, r0.len(), f.values.len()))
+    });
     if let Some(l) = lead {
         let mut alike: Vec<(usize, f64)> = (0..plant_count)
             .filter(|&j| j != l && results[j].is_none() && best_point[j].1 < c0)
@@ -815,7 +816,7 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
                 // less the k estimated; with none left, the candidate cannot be told on this data.
                 // (The cheap conditions first: the correlation time costs a pass over the lags.)
                 above_floor && (c0 - f.cost) / c0 > 0.01 && {
-                    let dof = n as f64 / problem.correlation_time(&f.prediction) - k as f64;
+                    let dof = dof_of(problem, f, n, k);
                     let f_stat = ((c0 - f.cost) / k as f64) / (f.cost / dof);
                     dof >= 1.0 && f_stat > f_quantile(0.999, k as f64, dof)
                 }
@@ -876,12 +877,10 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
             .filter(|&i| candidates[i].significant && results[i].is_some())
             .map(|i| (i, candidates[i].cost, cands[i].free.len()))
             .collect();
-        let dof = |i: usize| {
-            results[i]
-                .as_ref()
-                .map_or(0.0, |f| n as f64 / problem.correlation_time(&f.prediction) - f.values.len() as f64)
-        };
-        parsimonious(&significant, dof).unwrap_or(b)
+        parsimonious(&significant, |i| {
+            results[i].as_ref().map_or(0.0, |f| dof_of(problem, f, n, f.values.len()))
+        })
+        .unwrap_or(b)
     });
     let (
         mut verdict,
