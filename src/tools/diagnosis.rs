@@ -14,6 +14,7 @@ pub use super::fit::is_table;
 use super::fit::{fit_on_segments, fixed_params_of, FitResult, Stop, STALLED};
 use super::fmu_info::{settings_json, value_of};
 use super::plausible::Implausible;
+use super::pool::on_threads;
 use super::problem::{Free, Prediction, Problem, Summary};
 use super::sensors::{Instrument, Param, SensorName, Target};
 use super::settings::{set, Settings};
@@ -535,7 +536,6 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
     // The sensor candidates act on the baseline's outputs: each is fitted outright, with no run,
     // and independently of the others: on as many threads as the pool has workers (idle now).
     let sensors: Vec<usize> = (plant_count..cands.len()).collect();
-    let threads = problem.workers.clamp(1, sensors.len().max(1));
     let fit_sensor = |i: usize| -> SensorFit {
         let c = &cands[i];
         let f = problem.fit(
@@ -551,23 +551,9 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
         let s = r0.iter().zip(&rf).map(|(a, b)| a - b).collect();
         Ok((f, s))
     };
-    let mut fitted: Vec<(usize, SensorFit)> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let (sensors, fit_sensor) = (&sensors, &fit_sensor);
-                scope.spawn(move || {
-                    sensors.iter().skip(t).step_by(threads).map(|&i| (i, fit_sensor(i))).collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
-    });
-    fitted.sort_by_key(|(i, _)| *i);
-    if fitted.len() != sensors.len() {
-        return Err("a sensor candidate's fit panicked".into());
-    }
+    let fitted: Vec<SensorFit> = on_threads(sensors.clone(), problem.workers, fit_sensor);
     // In the candidates' order, so that the first error is the one fitting them in turn gives.
-    for (i, r) in fitted {
+    for (i, r) in sensors.into_iter().zip(fitted) {
         let (f, s) = r?;
         sens[i] = Some(s);
         linear_step[i] = 1.0;
@@ -710,9 +696,6 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
             Err(e) => progress(&format!("diagnose: {} could not be refitted: {e}", c.name)),
         }
     }
-    let fitted_plant = |results: &[Option<FitResult>]| -> Vec<(usize, f64, usize)> {
-        (0..plant_count).filter_map(|i| results[i].as_ref().map(|f| (i, f.cost, f.values.len()))).collect()
-    };
     // Look-alikes of the leading plant candidate: those whose linear sensitivity points nearly
     // the same way (rho^2 > 0.9) may do as well once refitted, even when their linear or checked
     // estimate was poor (a leak far from linear in its coefficient through the valves it opens).
@@ -721,7 +704,9 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
     // seat leaks of the valves across the same two nodes).
     // The lead is the candidate to believe (`parsimonious`), so that a simple law's look-alikes
     // are refitted rather than those of a flexible law that fits as well.
-    let lead = parsimonious(&fitted_plant(&results), |i| {
+    let fitted: Vec<(usize, f64, usize)> =
+        (0..plant_count).filter_map(|i| results[i].as_ref().map(|f| (i, f.cost, f.values.len()))).collect();
+    let lead = parsimonious(&fitted, |i| {
         results[i].as_ref().map_or(0.0, |f| dof_of(problem, f, r0.len(), f.values.len()))
     });
     if let Some(l) = lead {
@@ -747,23 +732,12 @@ pub fn diagnose(problem: &mut Problem, opts: &Options, progress: &dyn Fn(&str)) 
                 (j, start, best_raw[j].take())
             })
             .collect();
-        let fitted: Vec<(usize, Result<FitResult, String>)> = std::thread::scope(|scope| {
-            let cands = &cands;
-            let handles: Vec<_> = refits
-                .into_iter()
-                .map(|(j, start, raw)| {
-                    let c = &cands[j];
-                    let h = scope.spawn(move || {
-                        problem.fit_on(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw, idle)
-                    });
-                    (j, h)
-                })
-                .collect();
-            handles
-                .into_iter()
-                .map(|(j, h)| (j, h.join().unwrap_or_else(|_| Err("the refit panicked".to_string()))))
-                .collect()
-        });
+        let threads = refits.len();
+        let fitted: Vec<(usize, Result<FitResult, String>)> =
+            on_threads(refits, threads, |(j, start, raw)| {
+                let c = &cands[j];
+                (j, problem.fit_on(&c.on, &problem.instruments, &c.free, &start, opts.stop(), raw, idle))
+            });
         for (j, f) in fitted {
             match f {
                 Ok(f) => {

@@ -11,6 +11,30 @@ pub fn default_workers() -> usize {
 
 type RunResult = Result<Vec<Vec<f64>>, String>;
 
+/// `work` on every item, on up to `threads` threads at once (item k on thread k mod threads), the
+/// results in the items' order; a panic in a thread is resumed here, as if the items had been
+/// worked through in turn. For independent work between the pool's batches (noise models,
+/// sensor fits) and for fits that share the pool.
+pub fn on_threads<T: Send, R: Send>(items: Vec<T>, threads: usize, work: impl Fn(T) -> R + Sync) -> Vec<R> {
+    let threads = threads.clamp(1, items.len().max(1));
+    let mut shares: Vec<Vec<(usize, T)>> = (0..threads).map(|_| Vec::new()).collect();
+    for (k, item) in items.into_iter().enumerate() {
+        shares[k % threads].push((k, item));
+    }
+    let work = &work;
+    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = shares
+            .into_iter()
+            .map(|share| {
+                scope.spawn(move || share.into_iter().map(|(k, t)| (k, work(t))).collect::<Vec<_>>())
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+    });
+    done.sort_by_key(|(k, _)| *k);
+    done.into_iter().map(|(_, r)| r).collect()
+}
+
 /// A job, its place in its batch, and where its batch's results go.
 type Queued<J> = (usize, J, Sender<(usize, RunResult)>);
 
@@ -142,6 +166,17 @@ mod tests {
             let want: Vec<f64> = (0..12).map(|k| offset + k as f64).collect();
             assert_eq!(values, want);
         }
+    }
+
+    /// `on_threads` keeps the items' order whichever thread finishes first.
+    #[test]
+    fn on_threads_keeps_the_order() {
+        let items: Vec<u64> = (0..10).collect();
+        let got = on_threads(items, 3, |k| {
+            std::thread::sleep(std::time::Duration::from_millis((10 - k) % 4));
+            k * k
+        });
+        assert_eq!(got, (0..10).map(|k| k * k).collect::<Vec<u64>>());
     }
 
     /// A worker that cannot load gives every job its error, and the batch still ends.

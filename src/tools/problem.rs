@@ -11,7 +11,7 @@ use super::experiment::{Experiment, Kind, ESTIMATED};
 use super::fmu_info::{value_of, FmuInfo, VarInfo};
 use super::metrics::{channel_stats, correlation_time, noise_model, NoiseModel};
 use super::plausible::Plausible;
-use super::pool::Pool;
+use super::pool::{on_threads, Pool};
 use super::sensors::{Instrument, Param, SensorName, Target, MAX_TIME};
 use super::settings::{set_all, Settings};
 
@@ -209,33 +209,11 @@ impl Problem<'_> {
                 }
             }
         }
-        let threads = self.workers.clamp(1, estimated.len().max(1));
-        let models: Vec<NoiseModel> = std::thread::scope(|scope| {
-            let handles: Vec<_> = (0..threads)
-                .map(|t| {
-                    let (estimated, recorded, experiments) = (&estimated, &recorded, self.experiments);
-                    scope.spawn(move || {
-                        estimated
-                            .iter()
-                            .enumerate()
-                            .skip(t)
-                            .step_by(threads)
-                            .map(|(k, &(f, c))| {
-                                let ch = &experiments[f].channels[c];
-                                let r: Vec<f64> =
-                                    ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
-                                (k, noise_model(&r))
-                            })
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            let mut all: Vec<(usize, NoiseModel)> = handles
-                .into_iter()
-                .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-                .collect();
-            all.sort_by_key(|(k, _)| *k);
-            all.into_iter().map(|(_, n)| n).collect()
+        let (recorded, experiments) = (&recorded, self.experiments);
+        let models: Vec<NoiseModel> = on_threads(estimated.clone(), self.workers, |(f, c)| {
+            let ch = &experiments[f].channels[c];
+            let r: Vec<f64> = ch.measured.iter().zip(&recorded[f][c]).map(|(m, y)| m - y).collect();
+            noise_model(&r)
         });
         for (&(f, c), n) in estimated.iter().zip(models) {
             if !(n.sigma > 0.0 && n.sigma.is_finite()) {
