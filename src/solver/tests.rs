@@ -1081,3 +1081,47 @@ fn bench_summary() {
     }
     println!("{line}TOTAL {:.1} ms", total_t * 1e3);
 }
+
+/// Robertson with a fourth state in the middle that nothing reads and whose rate is 0 (an
+/// effect's own state while the effect is off), declared held.
+struct RobertsonWithHeld;
+impl OdeSystem for RobertsonWithHeld {
+    fn dim(&self) -> usize {
+        4
+    }
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        let (a, b) = ([y[0], y[2], y[3]], &mut [0.0; 3]);
+        Robertson.rhs(t, &a, b);
+        d.copy_from_slice(&[b[0], 0.0, b[1], b[2]]);
+    }
+    fn jacobian_pattern(&self) -> Option<&[Vec<usize>]> {
+        None
+    }
+    fn held(&self) -> &[usize] {
+        &[1]
+    }
+}
+
+/// A held state changes no step: every method takes the steps, Jacobians and rhs evaluations it
+/// takes without it, to the same bits, and the state keeps its value.
+#[test]
+fn a_held_state_changes_nothing() {
+    for method in [Method::Esdirk32, Method::TrBdf2, Method::Ros34Pw2] {
+        let tol3 = Tolerance { rtol: 1e-6, atol: vec![1e-10, 1e-12, 1e-10] };
+        let tol4 = Tolerance { rtol: 1e-6, atol: vec![1e-10, 1e-6, 1e-12, 1e-10] };
+        let (mut a, mut b) = (Integrator::with_method(3, method), Integrator::with_method(4, method));
+        let (mut ya, mut yb) = (vec![1.0, 0.0, 0.0], vec![1.0, 0.25, 0.0, 0.0]);
+        a.advance(&Robertson, 0.0, 40.0, &mut ya, &tol3).unwrap();
+        b.advance(&RobertsonWithHeld, 0.0, 40.0, &mut yb, &tol4).unwrap();
+        assert_eq!([ya[0], ya[1], ya[2]], [yb[0], yb[2], yb[3]], "{method:?}");
+        assert_eq!(yb[1], 0.25);
+        let (sa, sb) = (a.stats(), b.stats());
+        assert_eq!(
+            (sa.steps, sa.rejected, sa.jacobians),
+            (sb.steps, sb.rejected, sb.jacobians),
+            "{method:?}"
+        );
+        // Without a pattern the held column is still skipped: the same evaluations.
+        assert_eq!(sa.rhs_evals, sb.rhs_evals, "{method:?}");
+    }
+}
