@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{afc5701e-46c5-ec82-1698-9653d63ef350}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="ddh" guid="{01756353-8da1-c4a3-4877-0698c0454265}" description="Direct driven hydraulics: motor, 1.5:1 reduction gearbox, gear pumps 22.8/14.4 cm3/rev, 60/30x400 cylinder with LuGre friction and a boom, switchable 0.7 l accumulator on the B line, Nykanen oil" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="ddh" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ddh" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -157,6 +157,7 @@
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="cylinder.friction_table" switch="cylinder.friction_table.enabled" magnitude="cylinder.friction_table.F_0" fit="cylinder.friction_table.F_0 cylinder.friction_table.s0 cylinder.friction_table.s1 cylinder.friction_table.s2 cylinder.friction_table.s3 cylinder.friction_table.s4 cylinder.friction_table.s5 cylinder.friction_table.s6 cylinder.friction_table.s7"/>
         <Effect name="cylinder.leak_table" switch="cylinder.leak_table.enabled" magnitude="cylinder.leak_table.K" fit="cylinder.leak_table.K cylinder.leak_table.s0 cylinder.leak_table.s1 cylinder.leak_table.s2 cylinder.leak_table.s3 cylinder.leak_table.s4 cylinder.leak_table.s5 cylinder.leak_table.s6 cylinder.leak_table.s7"/>
+        <Effect name="cylinder.friction_lugre" switch="cylinder.friction_lugre.enabled" magnitude="cylinder.friction_lugre.F_c" fit="cylinder.friction_lugre.F_c cylinder.friction_lugre.r_s"/>
         <Effect name="acc_valve.leak_laminar" switch="acc_valve.leak_laminar.enabled" magnitude="acc_valve.leak_laminar.K" fit="acc_valve.leak_laminar.K"/>
         <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
         <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
@@ -1143,307 +1144,334 @@
     <ScalarVariable name="cylinder.leak_table.q" valueReference="307" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="308" description="bristle stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.friction_lugre.enabled" valueReference="308" description="switches on the effect of cylinder: LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F_c" valueReference="309" description="Coulomb force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.r_s" valueReference="310" description="static (breakaway) over Coulomb force, F_s / F_c" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.v_s" valueReference="311" description="Stribeck velocity" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma0" valueReference="312" description="bristle stiffness" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="30000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma1" valueReference="313" description="bristle damping" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5480.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F" valueReference="314" description="LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="315" description="bristle stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="309" description="bristle damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma1" valueReference="316" description="bristle damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="310" description="viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma2" valueReference="317" description="viscous friction" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="41195.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="311" description="Coulomb force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_c" valueReference="318" description="Coulomb force" causality="parameter" variability="fixed">
       <Real unit="N" start="87.61" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="312" description="static (breakaway) force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_s" valueReference="319" description="static (breakaway) force" causality="parameter" variability="fixed">
       <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="313" description="Stribeck velocity" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.v_s" valueReference="320" description="Stribeck velocity" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="314" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.x_A" valueReference="321" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="315" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.y_A" valueReference="322" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
       <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="316" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_B" valueReference="323" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
       <Real unit="m" start="0.637" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="317" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_B" valueReference="324" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="318" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.L0" valueReference="325" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
       <Real unit="m" start="1.07451901" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="319" description="boom mass (its first link)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_boom" valueReference="326" description="boom mass (its first link)" causality="parameter" variability="fixed">
       <Real unit="kg" start="17.06" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="320" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_boom" valueReference="327" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.394" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="321" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.J_boom" valueReference="328" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="2.92602" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="322" description="payload at the tip" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_load" valueReference="329" description="payload at the tip" causality="parameter" variability="fixed">
       <Real unit="kg" start="58.32" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="323" description="distance of the payload from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_load" valueReference="330" description="distance of the payload from O" causality="parameter" variability="fixed">
       <Real unit="m" start="1.72" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="324" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_boom" valueReference="331" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="325" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_2" valueReference="332" description="a second link&apos;s mass" causality="parameter" variability="fixed">
       <Real unit="kg" start="29.65" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="326" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_2" valueReference="333" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="1.11" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="327" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_2" valueReference="334" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="328" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_load" valueReference="335" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.gain" valueReference="329" description="conductance when fully open" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.gain" valueReference="336" description="conductance when fully open" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="1e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.tau" valueReference="330" description="time constant of the opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.tau" valueReference="337" description="time constant of the opening" causality="parameter" variability="fixed">
       <Real unit="s" start="0.05" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.open0" valueReference="331" description="initial opening" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc_valve.open0" valueReference="338" description="initial opening" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.leak_laminar.enabled" valueReference="332" description="switches on the effect of acc_valve: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="acc_valve.leak_laminar.enabled" valueReference="339" description="switches on the effect of acc_valve: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.leak_laminar.K" valueReference="333" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="acc_valve.leak_laminar.K" valueReference="340" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.leak_laminar.q" valueReference="334" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="acc_valve.leak_laminar.q" valueReference="341" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.leak_laminar.q_visc" valueReference="335" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="acc_valve.leak_laminar.q_visc" valueReference="342" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="336" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="343" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="337" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="344" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="338" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="345" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="339" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="346" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="340" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="347" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="341" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="348" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="342" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="349" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.K" valueReference="343" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="350" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q" valueReference="344" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="351" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="345" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="352" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="346" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="353" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="347" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="354" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="348" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="355" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.K" valueReference="349" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="356" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q" valueReference="350" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="357" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="351" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="358" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="352" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="359" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="353" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="360" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="354" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="361" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="355" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="362" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="356" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="363" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="357" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="364" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="358" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="365" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="15000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="359" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="366" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="360" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="367" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="361" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="368" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="362" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="369" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="363" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="370" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="364" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="tank.p" valueReference="371" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="365" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="372" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1745663.2" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="366" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="373" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc.p0" valueReference="367" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc.p0" valueReference="374" description="initial absolute pressure of node acc" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1100000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="368" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="375" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1400000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="369" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="376" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="370" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="377" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="371" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="378" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="372" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="379" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="373" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="380" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="374" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="381" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="375" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="382" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="376" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="383" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="377" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="384" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.045" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="378" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="385" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="379" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="386" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="380" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="387" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="381" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="388" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="382" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="389" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="383" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="390" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="384" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="391" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="385" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="392" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="386" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="393" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="387" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="394" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="388" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="395" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="389" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="396" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.state.z" valueReference="390" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.friction_lugre.z" valueReference="397" description="mean bristle deflection of cylinder (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_valve.state.opening_state" valueReference="391" description="opening of acc_valve (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="friction.state.z" valueReference="398" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_valve.state.opening_state" valueReference="399" description="opening of acc_valve (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="392" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="400" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="393" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="401" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(acc.p)" valueReference="394" description="rate of change of acc.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(acc.p)" valueReference="402" description="rate of change of acc.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="6"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="395" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="389"/>
+    <ScalarVariable name="der(rod.x)" valueReference="403" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="396"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="396" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="390"/>
+    <ScalarVariable name="der(rod.v)" valueReference="404" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="397"/>
     </ScalarVariable>
-    <ScalarVariable name="der(friction.state.z)" valueReference="397" description="rate of change of friction.state.z" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="391"/>
+    <ScalarVariable name="der(cylinder.friction_lugre.z)" valueReference="405" description="rate of change of cylinder.friction_lugre.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="398"/>
     </ScalarVariable>
-    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="398" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="392"/>
+    <ScalarVariable name="der(friction.state.z)" valueReference="406" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="399"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="399" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="386"/>
+    <ScalarVariable name="der(acc_valve.state.opening_state)" valueReference="407" description="rate of change of acc_valve.state.opening_state" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="400"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="400" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="408" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="393"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="409" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="69"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="401" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="410" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="70"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="402" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="411" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="71"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="403" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="412" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="72"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="404" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="413" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="73"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="405" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p_start" valueReference="414" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="406" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p_start" valueReference="415" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc.p_start" valueReference="407" description="initial absolute pressure of node acc when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="acc.p_start" valueReference="416" description="initial absolute pressure of node acc when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="408" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rod.v_start" valueReference="417" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1563,33 +1591,35 @@
       <Unknown index="283"/>
       <Unknown index="296"/>
       <Unknown index="308"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="351"/>
+      <Unknown index="315"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
       <Unknown index="352"/>
-      <Unknown index="357"/>
+      <Unknown index="353"/>
       <Unknown index="358"/>
-      <Unknown index="363"/>
+      <Unknown index="359"/>
       <Unknown index="364"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-    </Outputs>
-    <Derivatives>
+      <Unknown index="365"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
       <Unknown index="393"/>
       <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
+    </Outputs>
+    <Derivatives>
       <Unknown index="401"/>
       <Unknown index="402"/>
       <Unknown index="403"/>
       <Unknown index="404"/>
       <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -1706,25 +1736,19 @@
       <Unknown index="283"/>
       <Unknown index="296"/>
       <Unknown index="308"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="351"/>
+      <Unknown index="315"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
       <Unknown index="352"/>
-      <Unknown index="357"/>
+      <Unknown index="353"/>
       <Unknown index="358"/>
-      <Unknown index="363"/>
+      <Unknown index="359"/>
       <Unknown index="364"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
+      <Unknown index="365"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
       <Unknown index="393"/>
       <Unknown index="394"/>
-      <Unknown index="395"/>
       <Unknown index="396"/>
       <Unknown index="397"/>
       <Unknown index="398"/>
@@ -1735,6 +1759,15 @@
       <Unknown index="403"/>
       <Unknown index="404"/>
       <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

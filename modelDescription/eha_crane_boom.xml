@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{857f0b7c-549c-397d-8041-3f363d085008}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_crane_boom" guid="{8c28c517-82d8-0a6c-1402-5535355d657f}" description="Reference EHA of the test crane lifting its boom (cylinder between two pivots, boom and payload masses, LuGre friction)" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="eha_crane_boom" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_crane_boom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -151,6 +151,7 @@
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="cylinder.friction_table" switch="cylinder.friction_table.enabled" magnitude="cylinder.friction_table.F_0" fit="cylinder.friction_table.F_0 cylinder.friction_table.s0 cylinder.friction_table.s1 cylinder.friction_table.s2 cylinder.friction_table.s3 cylinder.friction_table.s4 cylinder.friction_table.s5 cylinder.friction_table.s6 cylinder.friction_table.s7"/>
         <Effect name="cylinder.leak_table" switch="cylinder.leak_table.enabled" magnitude="cylinder.leak_table.K" fit="cylinder.leak_table.K cylinder.leak_table.s0 cylinder.leak_table.s1 cylinder.leak_table.s2 cylinder.leak_table.s3 cylinder.leak_table.s4 cylinder.leak_table.s5 cylinder.leak_table.s6 cylinder.leak_table.s7"/>
+        <Effect name="cylinder.friction_lugre" switch="cylinder.friction_lugre.enabled" magnitude="cylinder.friction_lugre.F_c" fit="cylinder.friction_lugre.F_c cylinder.friction_lugre.r_s"/>
         <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
         <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
         <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
@@ -1104,277 +1105,304 @@
     <ScalarVariable name="cylinder.leak_table.q" valueReference="298" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma0" valueReference="299" description="bristle stiffness" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.friction_lugre.enabled" valueReference="299" description="switches on the effect of cylinder: LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F_c" valueReference="300" description="Coulomb force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.r_s" valueReference="301" description="static (breakaway) over Coulomb force, F_s / F_c" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.v_s" valueReference="302" description="Stribeck velocity" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma0" valueReference="303" description="bristle stiffness" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="30000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma1" valueReference="304" description="bristle damping" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5480.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F" valueReference="305" description="LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction.sigma0" valueReference="306" description="bristle stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" start="300000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma1" valueReference="300" description="bristle damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma1" valueReference="307" description="bristle damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="547.72" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.sigma2" valueReference="301" description="viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.sigma2" valueReference="308" description="viscous friction" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="10000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_c" valueReference="302" description="Coulomb force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_c" valueReference="309" description="Coulomb force" causality="parameter" variability="fixed">
       <Real unit="N" start="240.61" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.F_s" valueReference="303" description="static (breakaway) force" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.F_s" valueReference="310" description="static (breakaway) force" causality="parameter" variability="fixed">
       <Real unit="N" start="300.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.v_s" valueReference="304" description="Stribeck velocity" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.v_s" valueReference="311" description="Stribeck velocity" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0005" min="0.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.x_A" valueReference="305" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.x_A" valueReference="312" description="base pivot A, horizontal from the boom pivot O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.17069616" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.y_A" valueReference="306" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.y_A" valueReference="313" description="base pivot A, vertical from O" causality="parameter" variability="fixed">
       <Real unit="m" start="-0.96806602" min="-10.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_B" valueReference="307" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_B" valueReference="314" description="distance from O to the rod&apos;s pivot B on the boom" causality="parameter" variability="fixed">
       <Real unit="m" start="0.647" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_B" valueReference="308" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_B" valueReference="315" description="angle of OB from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.L0" valueReference="309" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.L0" valueReference="316" description="pin-to-pin cylinder length at x = 0" causality="parameter" variability="fixed">
       <Real unit="m" start="1.07889627" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_boom" valueReference="310" description="boom mass (its first link)" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_boom" valueReference="317" description="boom mass (its first link)" causality="parameter" variability="fixed">
       <Real unit="kg" start="25.11" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_boom" valueReference="311" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_boom" valueReference="318" description="distance of the boom&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.693" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.J_boom" valueReference="312" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.J_boom" valueReference="319" description="the links&apos; inertia about their own centres of gravity" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_load" valueReference="313" description="payload at the tip" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_load" valueReference="320" description="payload at the tip" causality="parameter" variability="fixed">
       <Real unit="kg" start="40.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_load" valueReference="314" description="distance of the payload from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_load" valueReference="321" description="distance of the payload from O" causality="parameter" variability="fixed">
       <Real unit="m" start="1.674" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_boom" valueReference="315" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_boom" valueReference="322" description="angle of the boom&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="-0.0606" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.m_2" valueReference="316" description="a second link&apos;s mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m_2" valueReference="323" description="a second link&apos;s mass" causality="parameter" variability="fixed">
       <Real unit="kg" start="21.4" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.r_2" valueReference="317" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.r_2" valueReference="324" description="distance of the second link&apos;s centre of gravity from O" causality="parameter" variability="fixed">
       <Real unit="m" start="0.977" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_2" valueReference="318" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_2" valueReference="325" description="angle of the second link&apos;s centre of gravity from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="-0.0203" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boom.angle_load" valueReference="319" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.angle_load" valueReference="326" description="angle of the payload from the boom axis" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="320" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="327" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.0007" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="321" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="328" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="400000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="322" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="329" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="323" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="330" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="324" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="331" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="325" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="332" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="326" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="333" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.K" valueReference="327" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="334" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q" valueReference="328" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="335" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="329" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="336" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="330" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="337" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="250000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="331" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="338" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="332" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="339" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.K" valueReference="333" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="340" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q" valueReference="334" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="341" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="335" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="342" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="336" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="343" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="337" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="344" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="338" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="345" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="339" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="346" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="340" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="347" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="341" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="348" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="342" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="349" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="3000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="343" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="350" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="344" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="351" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="345" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="352" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="346" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="353" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="347" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="354" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="348" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="355" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1142326.9" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="349" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="356" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="R.p0" valueReference="350" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
+    <ScalarVariable name="R.p0" valueReference="357" description="initial absolute pressure of node R" causality="parameter" variability="fixed">
       <Real unit="Pa" start="600000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="351" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="358" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="466666670.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="352" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="359" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="353" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="360" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="354" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="361" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="355" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="362" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="356" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="363" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="357" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="364" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="358" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="365" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="359" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="366" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="360" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="367" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="361" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="368" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="362" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="369" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="363" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="370" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="364" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="371" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="365" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="372" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="366" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="373" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="367" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="374" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="368" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="375" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="369" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="376" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="370" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="377" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="371" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="378" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="372" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="379" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.state.z" valueReference="373" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.friction_lugre.z" valueReference="380" description="mean bristle deflection of cylinder (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="374" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="friction.state.z" valueReference="381" description="mean bristle deflection of friction (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="382" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="375" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="383" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(R.p)" valueReference="376" description="rate of change of R.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(R.p)" valueReference="384" description="rate of change of R.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="377" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="372"/>
+    <ScalarVariable name="der(rod.x)" valueReference="385" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="379"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="378" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="373"/>
+    <ScalarVariable name="der(rod.v)" valueReference="386" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="380"/>
     </ScalarVariable>
-    <ScalarVariable name="der(friction.state.z)" valueReference="379" description="rate of change of friction.state.z" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="374"/>
+    <ScalarVariable name="der(cylinder.friction_lugre.z)" valueReference="387" description="rate of change of cylinder.friction_lugre.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="381"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="380" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="369"/>
+    <ScalarVariable name="der(friction.state.z)" valueReference="388" description="rate of change of friction.state.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="382"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="381" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="389" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="376"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="390" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="61"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="382" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="391" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="62"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="383" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="392" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="63"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="384" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="393" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="64"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="385" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="394" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="65"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="386" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p_start" valueReference="395" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="387" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p_start" valueReference="396" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="R.p_start" valueReference="388" description="initial absolute pressure of node R when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="R.p_start" valueReference="397" description="initial absolute pressure of node R when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="389" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rod.v_start" valueReference="398" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1487,30 +1515,32 @@
       <Unknown index="274"/>
       <Unknown index="287"/>
       <Unknown index="299"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="335"/>
+      <Unknown index="306"/>
       <Unknown index="336"/>
-      <Unknown index="341"/>
+      <Unknown index="337"/>
       <Unknown index="342"/>
-      <Unknown index="347"/>
+      <Unknown index="343"/>
       <Unknown index="348"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-    </Outputs>
-    <Derivatives>
-      <Unknown index="375"/>
+      <Unknown index="349"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
       <Unknown index="376"/>
       <Unknown index="377"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
+    </Outputs>
+    <Derivatives>
       <Unknown index="383"/>
       <Unknown index="384"/>
       <Unknown index="385"/>
       <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1620,23 +1650,17 @@
       <Unknown index="274"/>
       <Unknown index="287"/>
       <Unknown index="299"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="335"/>
+      <Unknown index="306"/>
       <Unknown index="336"/>
-      <Unknown index="341"/>
+      <Unknown index="337"/>
       <Unknown index="342"/>
-      <Unknown index="347"/>
+      <Unknown index="343"/>
       <Unknown index="348"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-      <Unknown index="372"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="375"/>
+      <Unknown index="349"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
       <Unknown index="376"/>
       <Unknown index="377"/>
-      <Unknown index="378"/>
       <Unknown index="379"/>
       <Unknown index="380"/>
       <Unknown index="381"/>
@@ -1645,6 +1669,15 @@
       <Unknown index="384"/>
       <Unknown index="385"/>
       <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{914adf9c-2c9d-041c-dd18-8cea3317fcf0}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="eha_vane" guid="{9954bba0-69d4-45b9-d347-a2744cf1445e}" description="EHA module: servo motor with cascade control, fixed-displacement vane pump immersed in its tank, balanced jack, check and relief valves" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="eha_vane" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="eha_vane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -154,6 +154,7 @@
         <Effect name="jack.friction_pressure" switch="jack.friction_pressure.enabled" magnitude="jack.friction_pressure.k_pf" fit="jack.friction_pressure.k_pf"/>
         <Effect name="jack.friction_table" switch="jack.friction_table.enabled" magnitude="jack.friction_table.F_0" fit="jack.friction_table.F_0 jack.friction_table.s0 jack.friction_table.s1 jack.friction_table.s2 jack.friction_table.s3 jack.friction_table.s4 jack.friction_table.s5 jack.friction_table.s6 jack.friction_table.s7"/>
         <Effect name="jack.leak_table" switch="jack.leak_table.enabled" magnitude="jack.leak_table.K" fit="jack.leak_table.K jack.leak_table.s0 jack.leak_table.s1 jack.leak_table.s2 jack.leak_table.s3 jack.leak_table.s4 jack.leak_table.s5 jack.leak_table.s6 jack.leak_table.s7"/>
+        <Effect name="jack.friction_lugre" switch="jack.friction_lugre.enabled" magnitude="jack.friction_lugre.F_c" fit="jack.friction_lugre.F_c jack.friction_lugre.r_s"/>
         <Effect name="check_A.leak_laminar" switch="check_A.leak_laminar.enabled" magnitude="check_A.leak_laminar.K" fit="check_A.leak_laminar.K"/>
         <Effect name="check_B.leak_laminar" switch="check_B.leak_laminar.enabled" magnitude="check_B.leak_laminar.K" fit="check_B.leak_laminar.K"/>
         <Effect name="relief_A.leak_laminar" switch="relief_A.leak_laminar.enabled" magnitude="relief_A.leak_laminar.K" fit="relief_A.leak_laminar.K"/>
@@ -814,211 +815,238 @@
     <ScalarVariable name="jack.leak_table.q" valueReference="206" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tank.p" valueReference="207" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
+    <ScalarVariable name="jack.friction_lugre.enabled" valueReference="207" description="switches on the effect of jack: LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.F_c" valueReference="208" description="Coulomb force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.r_s" valueReference="209" description="static (breakaway) over Coulomb force, F_s / F_c" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.v_s" valueReference="210" description="Stribeck velocity" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.sigma0" valueReference="211" description="bristle stiffness" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="30000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.sigma1" valueReference="212" description="bristle damping" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5480.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jack.friction_lugre.F" valueReference="213" description="LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.p" valueReference="214" description="absolute pressure of the reservoir" causality="parameter" variability="fixed">
       <Real unit="Pa" start="100000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.p_crack" valueReference="208" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.p_crack" valueReference="215" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.gain" valueReference="209" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_A.gain" valueReference="216" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="210" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.enabled" valueReference="217" description="switches on the effect of check_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.K" valueReference="211" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_A.leak_laminar.K" valueReference="218" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q" valueReference="212" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q" valueReference="219" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="213" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_A.leak_laminar.q_visc" valueReference="220" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.p_crack" valueReference="214" description="cracking pressure difference" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.p_crack" valueReference="221" description="cracking pressure difference" causality="parameter" variability="fixed">
       <Real unit="Pa" start="30000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.gain" valueReference="215" description="flow gain above cracking" causality="parameter" variability="fixed">
+    <ScalarVariable name="check_B.gain" valueReference="222" description="flow gain above cracking" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="216" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.enabled" valueReference="223" description="switches on the effect of check_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.K" valueReference="217" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="check_B.leak_laminar.K" valueReference="224" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q" valueReference="218" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q" valueReference="225" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="219" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="check_B.leak_laminar.q_visc" valueReference="226" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="220" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="227" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="221" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="228" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="222" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="229" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="223" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="230" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="224" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="231" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="225" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="232" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="226" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="233" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="20000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="227" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="234" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="228" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="235" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="229" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="236" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="230" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="237" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="231" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="238" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="232" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="239" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="233" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="240" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="2000000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="234" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="241" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="235" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="242" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="236" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="243" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="237" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="244" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="238" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="245" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="239" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="246" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="240" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="247" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="241" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="248" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="242" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="249" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="243" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="250" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="244" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="251" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="245" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="252" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="246" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="253" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="247" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="254" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="248" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="255" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="249" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="256" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="250" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="257" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T" valueReference="251" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.T" valueReference="258" description="oil temperature (its initial value while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.P_shed" valueReference="252" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
+    <ScalarVariable name="fluid.heating.P_shed" valueReference="259" description="heat the oil sheds to the surroundings (0 while the heating effect is off)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="253" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="260" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="254" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="261" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="255" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="262" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="256" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="263" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_pressure" valueReference="257" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_pressure" valueReference="264" description="integral of the pressure error of servo (a state)" causality="local" variability="continuous">
       <Real unit="Pa.s"/>
     </ScalarVariable>
-    <ScalarVariable name="servo.state.int_speed" valueReference="258" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="servo.state.int_speed" valueReference="265" description="integral of the speed error of servo (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="259" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="jack.friction_lugre.z" valueReference="266" description="mean bristle deflection of jack (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(A.p)" valueReference="267" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="260" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="268" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="261" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="255"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="269" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="262"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="262" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="256"/>
+    <ScalarVariable name="der(rod.x)" valueReference="270" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="263"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="263" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="257"/>
+    <ScalarVariable name="der(rod.v)" valueReference="271" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="264"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="264" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
-      <Real unit="Pa" derivative="258"/>
+    <ScalarVariable name="der(servo.state.int_pressure)" valueReference="272" description="rate of change of servo.state.int_pressure" causality="local" variability="continuous">
+      <Real unit="Pa" derivative="265"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.state.int_speed)" valueReference="265" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="259"/>
+    <ScalarVariable name="der(servo.state.int_speed)" valueReference="273" description="rate of change of servo.state.int_speed" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="266"/>
     </ScalarVariable>
-    <ScalarVariable name="der(fluid.heating.T)" valueReference="266" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="252"/>
+    <ScalarVariable name="der(jack.friction_lugre.z)" valueReference="274" description="rate of change of jack.friction_lugre.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="267"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="267" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(fluid.heating.T)" valueReference="275" description="rate of change of fluid.heating.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="259"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="276" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="48"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="268" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="277" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="49"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="269" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="278" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="50"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="270" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="279" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="51"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="271" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="280" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="52"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="272" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p_start" valueReference="281" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="273" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p_start" valueReference="282" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w_start" valueReference="274" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="shaft.w_start" valueReference="283" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="275" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rod.v_start" valueReference="284" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1101,31 +1129,33 @@
       <Unknown index="182"/>
       <Unknown index="195"/>
       <Unknown index="207"/>
-      <Unknown index="213"/>
       <Unknown index="214"/>
-      <Unknown index="219"/>
       <Unknown index="220"/>
-      <Unknown index="225"/>
+      <Unknown index="221"/>
       <Unknown index="226"/>
-      <Unknown index="231"/>
+      <Unknown index="227"/>
       <Unknown index="232"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
+      <Unknown index="233"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
       <Unknown index="268"/>
       <Unknown index="269"/>
       <Unknown index="270"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -1205,23 +1235,17 @@
       <Unknown index="182"/>
       <Unknown index="195"/>
       <Unknown index="207"/>
-      <Unknown index="213"/>
       <Unknown index="214"/>
-      <Unknown index="219"/>
       <Unknown index="220"/>
-      <Unknown index="225"/>
+      <Unknown index="221"/>
       <Unknown index="226"/>
-      <Unknown index="231"/>
+      <Unknown index="227"/>
       <Unknown index="232"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
+      <Unknown index="233"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
       <Unknown index="259"/>
       <Unknown index="260"/>
-      <Unknown index="261"/>
       <Unknown index="262"/>
       <Unknown index="263"/>
       <Unknown index="264"/>
@@ -1233,6 +1257,15 @@
       <Unknown index="270"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

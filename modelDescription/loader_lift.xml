@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{ec41f1ea-87c4-ef76-a40c-d0ccae31a390}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
+<fmiModelDescription fmiVersion="2.0" modelName="loader_lift" guid="{104e7cb4-10bd-1eaa-1e9e-a9c25a82b4d2}" description="Wheel-loader lift EHA: PMSM drive with cascade control, 50.7 cm3/rev pump, pilot-operated check valves, load-holding valves, 6 l accumulator, 100.5/68.7 cm2 x 640 mm cylinder" generationTool="eha 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="25">
   <ModelExchange modelIdentifier="loader_lift" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="loader_lift" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -181,6 +181,7 @@
         <Effect name="cylinder.friction_pressure" switch="cylinder.friction_pressure.enabled" magnitude="cylinder.friction_pressure.k_pf" fit="cylinder.friction_pressure.k_pf"/>
         <Effect name="cylinder.friction_table" switch="cylinder.friction_table.enabled" magnitude="cylinder.friction_table.F_0" fit="cylinder.friction_table.F_0 cylinder.friction_table.s0 cylinder.friction_table.s1 cylinder.friction_table.s2 cylinder.friction_table.s3 cylinder.friction_table.s4 cylinder.friction_table.s5 cylinder.friction_table.s6 cylinder.friction_table.s7"/>
         <Effect name="cylinder.leak_table" switch="cylinder.leak_table.enabled" magnitude="cylinder.leak_table.K" fit="cylinder.leak_table.K cylinder.leak_table.s0 cylinder.leak_table.s1 cylinder.leak_table.s2 cylinder.leak_table.s3 cylinder.leak_table.s4 cylinder.leak_table.s5 cylinder.leak_table.s6 cylinder.leak_table.s7"/>
+        <Effect name="cylinder.friction_lugre" switch="cylinder.friction_lugre.enabled" magnitude="cylinder.friction_lugre.F_c" fit="cylinder.friction_lugre.F_c cylinder.friction_lugre.r_s"/>
         <Effect name="lhv_A.leak_laminar" switch="lhv_A.leak_laminar.enabled" magnitude="lhv_A.leak_laminar.K" fit="lhv_A.leak_laminar.K"/>
         <Effect name="lhv_B.leak_laminar" switch="lhv_B.leak_laminar.enabled" magnitude="lhv_B.leak_laminar.K" fit="lhv_B.leak_laminar.K"/>
         <Effect name="pocv_A.leak_laminar" switch="pocv_A.leak_laminar.enabled" magnitude="pocv_A.leak_laminar.K" fit="pocv_A.leak_laminar.K"/>
@@ -984,337 +985,364 @@
     <ScalarVariable name="cylinder.leak_table.q" valueReference="247" description="leakage over the pressure difference, K sign(dp) L(|dp|), L monotone and piecewise linear with slopes s0..s7 between the knots dp_span (k/8)^2 (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.area" valueReference="248" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="cylinder.friction_lugre.enabled" valueReference="248" description="switches on the effect of cylinder: LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F_c" valueReference="249" description="Coulomb force" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.r_s" valueReference="250" description="static (breakaway) over Coulomb force, F_s / F_c" causality="parameter" variability="tunable">
+      <Real unit="1" start="1.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.v_s" valueReference="251" description="Stribeck velocity" causality="parameter" variability="tunable">
+      <Real unit="m/s" start="0.001" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma0" valueReference="252" description="bristle stiffness" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="30000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.sigma1" valueReference="253" description="bristle damping" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="5480.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.friction_lugre.F" valueReference="254" description="LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.area" valueReference="255" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="249" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.enabled" valueReference="256" description="switches on the effect of lhv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="250" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_A.leak_laminar.K" valueReference="257" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="251" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q" valueReference="258" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="252" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_A.leak_laminar.q_visc" valueReference="259" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.area" valueReference="253" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="lhv_B.area" valueReference="260" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0002" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="254" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.enabled" valueReference="261" description="switches on the effect of lhv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="255" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="lhv_B.leak_laminar.K" valueReference="262" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="256" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q" valueReference="263" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="257" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="lhv_B.leak_laminar.q_visc" valueReference="264" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.area" valueReference="258" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_A.area" valueReference="265" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="259" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.enabled" valueReference="266" description="switches on the effect of pocv_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="260" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_A.leak_laminar.K" valueReference="267" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="261" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q" valueReference="268" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="262" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_A.leak_laminar.q_visc" valueReference="269" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.area" valueReference="263" description="fully open area" causality="parameter" variability="fixed">
+    <ScalarVariable name="pocv_B.area" valueReference="270" description="fully open area" causality="parameter" variability="fixed">
       <Real unit="m2" start="0.0001" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="264" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.enabled" valueReference="271" description="switches on the effect of pocv_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="265" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="pocv_B.leak_laminar.K" valueReference="272" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="266" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q" valueReference="273" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="267" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="pocv_B.leak_laminar.q_visc" valueReference="274" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.p_set" valueReference="268" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.p_set" valueReference="275" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.gain" valueReference="269" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_A.gain" valueReference="276" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="270" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.enabled" valueReference="277" description="switches on the effect of relief_A: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="271" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_A.leak_laminar.K" valueReference="278" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="272" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q" valueReference="279" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="273" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_A.leak_laminar.q_visc" valueReference="280" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.p_set" valueReference="274" description="setting (pressure difference)" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.p_set" valueReference="281" description="setting (pressure difference)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="28000000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.gain" valueReference="275" description="flow gain above the setting" causality="parameter" variability="fixed">
+    <ScalarVariable name="relief_B.gain" valueReference="282" description="flow gain above the setting" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" start="2e-9" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="276" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.enabled" valueReference="283" description="switches on the effect of relief_B: laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="277" description="laminar leakage coefficient" causality="parameter" variability="tunable">
+    <ScalarVariable name="relief_B.leak_laminar.K" valueReference="284" description="laminar leakage coefficient" causality="parameter" variability="tunable">
       <Real unit="m3/(s.Pa)" start="0.0" min="0.0" max="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="278" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q" valueReference="285" description="laminar leakage K dp across a unit&apos;s gaps or a valve&apos;s seat (the effect&apos;s own contribution; 0 when it is off)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="279" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
+    <ScalarVariable name="relief_B.leak_laminar.q_visc" valueReference="286" description="the part of the effect&apos;s output that the oil&apos;s viscosity change makes (0 at the reference temperature)" causality="output" variability="continuous">
       <Real unit="m3/s"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.V_gas" valueReference="280" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.V_gas" valueReference="287" description="gas volume at precharge (the accumulator&apos;s size)" causality="parameter" variability="fixed">
       <Real unit="m3" start="0.006" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.p_pre" valueReference="281" description="absolute precharge pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.p_pre" valueReference="288" description="absolute precharge pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" start="550000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.n" valueReference="282" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.n" valueReference="289" description="polytropic exponent of the gas" causality="parameter" variability="fixed">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="accumulator.margin" valueReference="283" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
+    <ScalarVariable name="accumulator.margin" valueReference="290" description="fraction of the gas volume left when full" causality="parameter" variability="fixed">
       <Real unit="1" start="0.1" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p0" valueReference="284" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p0" valueReference="291" description="initial absolute pressure of node A" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p0" valueReference="285" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p0" valueReference="292" description="initial absolute pressure of node B" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p0" valueReference="286" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p0" valueReference="293" description="initial absolute pressure of node PA" causality="parameter" variability="fixed">
       <Real unit="Pa" start="6032139.3" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p0" valueReference="287" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p0" valueReference="294" description="initial absolute pressure of node PB" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p0" valueReference="288" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p0" valueReference="295" description="initial absolute pressure of node ACC" causality="parameter" variability="fixed">
       <Real unit="Pa" start="1500000.0" min="1000.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.beta_oil" valueReference="289" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.beta_oil" valueReference="296" description="bulk modulus of the oil without air" causality="parameter" variability="tunable">
       <Real unit="Pa" start="1500000000.0" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.density" valueReference="290" description="oil density at the reference temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.density" valueReference="297" description="oil density at the reference temperature" causality="parameter" variability="tunable">
       <Real unit="kg/m3" start="870.0" min="500.0" max="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.expansion" valueReference="291" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.expansion" valueReference="298" description="volumetric thermal expansion of the oil" causality="parameter" variability="tunable">
       <Real unit="1/K" start="0.0007" min="0.0" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.temperature" valueReference="292" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.temperature" valueReference="299" description="reference temperature: the oil&apos;s, unless it heats, and the one at which the viscosity-dependent coefficients hold" causality="parameter" variability="tunable">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_1" valueReference="293" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_1" valueReference="300" description="kinematic viscosity at T_1 (ASTM D341 through two points)" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="4.6e-5" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_1" valueReference="294" description="temperature of nu_1" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_1" valueReference="301" description="temperature of nu_1" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.nu_2" valueReference="295" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.nu_2" valueReference="302" description="kinematic viscosity at T_2" causality="parameter" variability="tunable">
       <Real unit="m2/s" start="6.8e-6" min="1e-6" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.T_2" valueReference="296" description="temperature of nu_2" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.T_2" valueReference="303" description="temperature of nu_2" causality="parameter" variability="tunable">
       <Real unit="K" start="373.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="297" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.enabled" valueReference="304" description="switches on the effect of the oil: entrained air in the oil (Nykanen bulk modulus, floored at 1e-3 beta_oil)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.X0" valueReference="298" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.X0" valueReference="305" description="volume fraction of free air at p_ref" causality="parameter" variability="tunable">
       <Real unit="1" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="299" description="polytropic exponent of the air" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.n_air" valueReference="306" description="polytropic exponent of the air" causality="parameter" variability="tunable">
       <Real unit="1" start="1.4" min="1.0" max="1.67"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="300" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.entrained_air.p_ref" valueReference="307" description="absolute pressure at which X0 is given" causality="parameter" variability="tunable">
       <Real unit="Pa" start="100000.0" min="10000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.enabled" valueReference="301" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.enabled" valueReference="308" description="switches on the effect of the oil: oil heated by the plant&apos;s losses: C dT/dt = P_loss - (T - T_sur)/R_th; it thins (ASTM D341)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.inv_C" valueReference="302" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.inv_C" valueReference="309" description="inverse heat capacity 1/C of the oil and the parts it heats (0: the oil keeps T0)" causality="parameter" variability="tunable">
       <Real unit="K/J" start="0.005" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.R_th" valueReference="303" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.R_th" valueReference="310" description="thermal resistance from the oil to the surroundings" causality="parameter" variability="tunable">
       <Real unit="K/W" start="1.0" min="0.0001" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T_sur" valueReference="304" description="temperature of the surroundings" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T_sur" valueReference="311" description="temperature of the surroundings" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fluid.heating.T0" valueReference="305" description="initial oil temperature" causality="parameter" variability="tunable">
+    <ScalarVariable name="fluid.heating.T0" valueReference="312" description="initial oil temperature" causality="parameter" variability="tunable">
       <Real unit="K" start="313.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.oil_mass" valueReference="306" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.oil_mass" valueReference="313" description="oil mass of the circuit (heat capacity c_p(T) = 1807 + 4.21 (T - 273.15) J/(kg K))" causality="parameter" variability="fixed">
       <Real unit="kg" start="7.39" min="0.01" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.steel_mass" valueReference="307" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.steel_mass" valueReference="314" description="steel mass that shares the oil&apos;s temperature" causality="parameter" variability="fixed">
       <Real unit="kg" start="160.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.ambient" valueReference="308" description="surrounding air temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.ambient" valueReference="315" description="surrounding air temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T0" valueReference="309" description="initial oil temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.T0" valueReference="316" description="initial oil temperature" causality="parameter" variability="fixed">
       <Real unit="K" start="293.15" min="200.0" max="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.convection_factor" valueReference="310" description="scales every convection coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.convection_factor" valueReference="317" description="scales every convection coefficient" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0" min="0.001" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.R_th" valueReference="311" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
+    <ScalarVariable name="thermal.R_th" valueReference="318" description="one constant thermal resistance to ambient; 0: the wheel-loader EHA&apos;s four elements (pump, hoses, cylinder, accumulator)" causality="parameter" variability="fixed">
       <Real unit="K/W" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.T" valueReference="312" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.T" valueReference="319" description="oil temperature (the viscosity follows it; fluid.temperature is then unused)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="thermal.P_rejected" valueReference="313" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
+    <ScalarVariable name="thermal.P_rejected" valueReference="320" description="heat shed to the ambient by convection and radiation" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="314" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.rtol" valueReference="321" description="relative tolerance of the embedded integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed">
       <Real unit="1" start="1e-6" min="1e-12" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w" valueReference="315" description="speed of shaft (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="shaft.w" valueReference="322" description="speed of shaft (a state)" causality="local" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.x" valueReference="316" description="position of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.x" valueReference="323" description="position of rod (a state)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v" valueReference="317" description="speed of rod (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="rod.v" valueReference="324" description="speed of rod (a state)" causality="local" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_d" valueReference="318" description="d-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_d" valueReference="325" description="d-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.i_q" valueReference="319" description="q-axis current of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.i_q" valueReference="326" description="q-axis current of drive (a state)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_d" valueReference="320" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_d" valueReference="327" description="current loop integral, d of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_q" valueReference="321" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_q" valueReference="328" description="current loop integral, q of drive (a state)" causality="local" variability="continuous">
       <Real unit="A.s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.z_w" valueReference="322" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.z_w" valueReference="329" description="speed loop integral of drive (a state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="drive.state.p_f" valueReference="323" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="drive.state.p_f" valueReference="330" description="low-passed load pressure of drive (a state)" causality="local" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_A.state.opening" valueReference="324" description="opening of lhv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="cylinder.friction_lugre.z" valueReference="331" description="mean bristle deflection of cylinder (a state)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lhv_A.state.opening" valueReference="332" description="opening of lhv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lhv_B.state.opening" valueReference="325" description="opening of lhv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="lhv_B.state.opening" valueReference="333" description="opening of lhv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_A.state.opening" valueReference="326" description="opening of pocv_A (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_A.state.opening" valueReference="334" description="opening of pocv_A (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pocv_B.state.opening" valueReference="327" description="opening of pocv_B (a state)" causality="local" variability="continuous">
+    <ScalarVariable name="pocv_B.state.opening" valueReference="335" description="opening of pocv_B (a state)" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(A.p)" valueReference="328" description="rate of change of A.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(A.p)" valueReference="336" description="rate of change of A.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="9"/>
     </ScalarVariable>
-    <ScalarVariable name="der(B.p)" valueReference="329" description="rate of change of B.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(B.p)" valueReference="337" description="rate of change of B.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="10"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PA.p)" valueReference="330" description="rate of change of PA.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PA.p)" valueReference="338" description="rate of change of PA.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="11"/>
     </ScalarVariable>
-    <ScalarVariable name="der(PB.p)" valueReference="331" description="rate of change of PB.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(PB.p)" valueReference="339" description="rate of change of PB.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="12"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ACC.p)" valueReference="332" description="rate of change of ACC.p" causality="local" variability="continuous">
+    <ScalarVariable name="der(ACC.p)" valueReference="340" description="rate of change of ACC.p" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="13"/>
     </ScalarVariable>
-    <ScalarVariable name="der(shaft.w)" valueReference="333" description="rate of change of shaft.w" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="316"/>
+    <ScalarVariable name="der(shaft.w)" valueReference="341" description="rate of change of shaft.w" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="323"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.x)" valueReference="334" description="rate of change of rod.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="317"/>
+    <ScalarVariable name="der(rod.x)" valueReference="342" description="rate of change of rod.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="324"/>
     </ScalarVariable>
-    <ScalarVariable name="der(rod.v)" valueReference="335" description="rate of change of rod.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="318"/>
+    <ScalarVariable name="der(rod.v)" valueReference="343" description="rate of change of rod.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="325"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_d)" valueReference="336" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="319"/>
+    <ScalarVariable name="der(drive.state.i_d)" valueReference="344" description="rate of change of drive.state.i_d" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="326"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.i_q)" valueReference="337" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="320"/>
+    <ScalarVariable name="der(drive.state.i_q)" valueReference="345" description="rate of change of drive.state.i_q" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="327"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_d)" valueReference="338" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
-      <Real unit="A" derivative="321"/>
+    <ScalarVariable name="der(drive.state.z_d)" valueReference="346" description="rate of change of drive.state.z_d" causality="local" variability="continuous">
+      <Real unit="A" derivative="328"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_q)" valueReference="339" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
-      <Real unit="A" derivative="322"/>
+    <ScalarVariable name="der(drive.state.z_q)" valueReference="347" description="rate of change of drive.state.z_q" causality="local" variability="continuous">
+      <Real unit="A" derivative="329"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.z_w)" valueReference="340" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="323"/>
+    <ScalarVariable name="der(drive.state.z_w)" valueReference="348" description="rate of change of drive.state.z_w" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="330"/>
     </ScalarVariable>
-    <ScalarVariable name="der(drive.state.p_f)" valueReference="341" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="324"/>
+    <ScalarVariable name="der(drive.state.p_f)" valueReference="349" description="rate of change of drive.state.p_f" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="331"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="342" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="325"/>
+    <ScalarVariable name="der(cylinder.friction_lugre.z)" valueReference="350" description="rate of change of cylinder.friction_lugre.z" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="332"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="343" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="326"/>
+    <ScalarVariable name="der(lhv_A.state.opening)" valueReference="351" description="rate of change of lhv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="333"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="344" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="327"/>
+    <ScalarVariable name="der(lhv_B.state.opening)" valueReference="352" description="rate of change of lhv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="334"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="345" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="328"/>
+    <ScalarVariable name="der(pocv_A.state.opening)" valueReference="353" description="rate of change of pocv_A.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="335"/>
     </ScalarVariable>
-    <ScalarVariable name="der(thermal.T)" valueReference="346" description="rate of change of thermal.T" causality="local" variability="continuous">
-      <Real unit="K/s" derivative="313"/>
+    <ScalarVariable name="der(pocv_B.state.opening)" valueReference="354" description="rate of change of pocv_B.state.opening" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="336"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_supplied)" valueReference="347" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
+    <ScalarVariable name="der(thermal.T)" valueReference="355" description="rate of change of thermal.T" causality="local" variability="continuous">
+      <Real unit="K/s" derivative="320"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(energy.E_supplied)" valueReference="356" description="rate of change of energy.E_supplied" causality="local" variability="continuous">
       <Real unit="W" derivative="74"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_regenerated)" valueReference="348" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_regenerated)" valueReference="357" description="rate of change of energy.E_regenerated" causality="local" variability="continuous">
       <Real unit="W" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_delivered)" valueReference="349" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_delivered)" valueReference="358" description="rate of change of energy.E_delivered" causality="local" variability="continuous">
       <Real unit="W" derivative="76"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_assisted)" valueReference="350" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_assisted)" valueReference="359" description="rate of change of energy.E_assisted" causality="local" variability="continuous">
       <Real unit="W" derivative="77"/>
     </ScalarVariable>
-    <ScalarVariable name="der(energy.E_loss)" valueReference="351" description="rate of change of energy.E_loss" causality="local" variability="continuous">
+    <ScalarVariable name="der(energy.E_loss)" valueReference="360" description="rate of change of energy.E_loss" causality="local" variability="continuous">
       <Real unit="W" derivative="78"/>
     </ScalarVariable>
-    <ScalarVariable name="A.p_start" valueReference="352" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="A.p_start" valueReference="361" description="initial absolute pressure of node A when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B.p_start" valueReference="353" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="B.p_start" valueReference="362" description="initial absolute pressure of node B when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PA.p_start" valueReference="354" description="initial absolute pressure of node PA when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="PA.p_start" valueReference="363" description="initial absolute pressure of node PA when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="PB.p_start" valueReference="355" description="initial absolute pressure of node PB when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="PB.p_start" valueReference="364" description="initial absolute pressure of node PB when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ACC.p_start" valueReference="356" description="initial absolute pressure of node ACC when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ACC.p_start" valueReference="365" description="initial absolute pressure of node ACC when a run restarts from a measured state; 0: none (p0 and the plant at rest decide)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="0.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaft.w_start" valueReference="357" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="shaft.w_start" valueReference="366" description="initial speed of shaft when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rod.v_start" valueReference="358" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rod.v_start" valueReference="367" description="initial speed of rod when a run restarts from a measured state (0: at rest)" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1417,30 +1445,23 @@
       <Unknown index="223"/>
       <Unknown index="236"/>
       <Unknown index="248"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="273"/>
+      <Unknown index="255"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
       <Unknown index="274"/>
-      <Unknown index="279"/>
+      <Unknown index="275"/>
       <Unknown index="280"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
+      <Unknown index="281"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="331"/>
-      <Unknown index="332"/>
-      <Unknown index="333"/>
-      <Unknown index="334"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
       <Unknown index="337"/>
       <Unknown index="338"/>
       <Unknown index="339"/>
@@ -1457,6 +1478,15 @@
       <Unknown index="350"/>
       <Unknown index="351"/>
       <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -1556,27 +1586,21 @@
       <Unknown index="223"/>
       <Unknown index="236"/>
       <Unknown index="248"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="273"/>
+      <Unknown index="255"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
       <Unknown index="274"/>
-      <Unknown index="279"/>
+      <Unknown index="275"/>
       <Unknown index="280"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
+      <Unknown index="281"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
       <Unknown index="320"/>
       <Unknown index="321"/>
-      <Unknown index="322"/>
       <Unknown index="323"/>
       <Unknown index="324"/>
       <Unknown index="325"/>
@@ -1607,6 +1631,15 @@
       <Unknown index="350"/>
       <Unknown index="351"/>
       <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -143,3 +143,104 @@ fn a_switched_off_effect_reads_zero_not_its_last_value() {
     sim.step(1e-3).unwrap();
     assert!(sim.value(q, &sim.evaluation()) > 0.0);
 }
+
+/// A cylinder between two tanks (a constant pressure force), viscous friction, and a load force
+/// swinging +-9 kN at 2 Hz, so that the rod reverses: with LuGre friction as the cylinder's
+/// effect (`lugre` = the effect's lines) or as a `lugre_friction` part on the rod.
+fn brush(lugre: &str, with_part: bool) -> String {
+    let part = if with_part {
+        r#"
+[components.friction]
+type = "lugre_friction"
+sigma0 = 3e7
+sigma1 = 5.48e3
+sigma2 = 0.0
+F_c = 300.0
+F_s = 450.0
+v_s = 1e-3
+"#
+    } else {
+        ""
+    };
+    let rod = if with_part { r#"["cylinder.rod", "friction.rod"]"# } else { r#"["cylinder.rod"]"# };
+    format!(
+        r#"
+[plant]
+name = "brush"
+[components.tank_a]
+type = "tank"
+p = 30e5
+[components.tank_b]
+type = "tank"
+p = 1e5
+[components.cylinder]
+type = "cylinder"
+d_piston = 0.05
+d_rod = 0.03
+stroke = 1.0
+mass = 20.0
+x0 = 0.5
+[components.cylinder.terms.friction_viscous]
+b = 2e4
+{lugre}
+{part}
+[[connect]]
+name = "A"
+ports = ["tank_a.a", "cylinder.a"]
+[[connect]]
+name = "B"
+ports = ["cylinder.b", "tank_b.a"]
+[[connect]]
+name = "rod"
+ports = {rod}
+"#
+    )
+}
+
+/// The rod's position every 1 ms over 1 s, the load force 4 kN + 9 kN sin(2 pi 2 t) (the
+/// pressure force is 30e5 A_a - 1e5 A_b, about 5.8 kN).
+fn brush_run(text: &str) -> Vec<f64> {
+    let mut sim = Simulation::new(parse("brush.toml", text).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    (0..1000)
+        .map(|i| {
+            let t = i as f64 * 1e-3;
+            sim.set_input("cylinder", "load_force", 4e3 + 9e3 * (2.0 * std::f64::consts::PI * 2.0 * t).sin())
+                .unwrap();
+            sim.step(1e-3).unwrap();
+            sim.output("cylinder", "x").unwrap()
+        })
+        .collect()
+}
+
+/// LuGre is one law (`physics::lugre`): as the cylinder's `friction_lugre` effect (F_c 300 N,
+/// r_s 1.5, the library's brush) it moves the rod as the `lugre_friction` part with the same
+/// numbers (F_s = r_s F_c, no viscous part of its own) does; switched off, its deflection state
+/// holds at 0 and the rod moves as with no LuGre at all.
+#[test]
+fn lugre_friction_as_an_effect_is_the_lugre_part() {
+    let effect = "[components.cylinder.terms.friction_lugre]\nF_c = 300.0";
+    let with_effect = brush_run(&brush(effect, false));
+    let with_part = brush_run(&brush("", true));
+    let without = brush_run(&brush("", false));
+    let span =
+        without.iter().cloned().fold(f64::MIN, f64::max) - without.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(span > 0.05, "the rod must travel: {span} m");
+    let worst = with_effect.iter().zip(&with_part).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-6 * span, "effect against part: {worst} m of {span} m");
+    // The friction is felt: 300-450 N of 9 kN moves the rod by more than the tolerance.
+    let felt = with_effect.iter().zip(&without).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(felt > 1e-3 * span, "LuGre changed the motion by only {felt} m");
+    println!("rod travel {span:.4} m; effect against part {worst:.3e} m; LuGre against none {felt:.3e} m");
+
+    let off = brush_run(&brush(&format!("{effect}\nenabled = false"), false));
+    assert_eq!(off, without, "an effect that is off changes nothing");
+    // Nor does its state: built with only the declared effects (no LuGre, so no bristle state),
+    // the plant moves to the last bit as with every effect present and off (the solver leaves a
+    // held state out of its norms, its Jacobian and its Newton matrix).
+    let declared_text =
+        brush("", false).replace("name = \"brush\"", "name = \"brush\"\neffects = \"declared\"");
+    let states = |text: &str| Simulation::new(parse("brush.toml", text).unwrap().network).layout().n_states;
+    assert_eq!(states(&declared_text) + 1, states(&brush("", false)), "the bristle state is the difference");
+    assert_eq!(brush_run(&declared_text), without, "a held state changes nothing");
+}

@@ -310,10 +310,10 @@ fn ddh_leakage_regression_point() {
     sim.network.fluid.params[eha::engine::fluid::TEMPERATURE] = 293.15;
     for (pump, published, tolerance) in [("pump_A", 0.47, 0.005), ("pump_B", 0.62, 1e-4)] {
         let c = sim.network.components.iter().find(|c| c.name == pump).unwrap();
-        let law = c.terms[0].effect().law;
+        let effect = c.terms[0].effect();
         let at =
             eha::physics::effects::Point { dp: 100e5, w: 100.0, temperature: 293.15, ..Default::default() };
-        let q = law(&c.terms[0].values, &at) * 60e3;
+        let q = effect.value(&c.terms[0].values, &at, &[], &mut []) * 60e3;
         println!("{pump}: {q:.4} l/min at 100 bar, 20 C (thesis {published})");
         assert!((q - published).abs() < tolerance, "{pump}: {q} l/min");
     }

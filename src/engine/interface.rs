@@ -184,7 +184,7 @@ pub fn state_quantities(net: &Network) -> Vec<Quantity> {
         q.extend(l.body_speed[b].map(|_| BodySpeed(b)));
     }
     for (ci, c) in net.components.iter().enumerate() {
-        q.extend((0..TYPES[c.ty].states.len()).map(|j| ComponentState(ci, j)));
+        q.extend((0..c.state_count()).map(|j| ComponentState(ci, j)));
     }
     q
 }
@@ -409,13 +409,9 @@ pub fn describe(net: &Network, q: Quantity) -> Info {
             output(format!("{}.{name}", body.name), unit, format!("speed of {} (a state)", body.name))
         }
         ComponentState(ci, j) => {
-            let (c, ty) = comp(ci);
-            let s = &ty.states[j].0;
-            output(
-                format!("{}.state.{}", c.name, s.name),
-                s.unit,
-                format!("{} of {} (a state)", s.description, c.name),
-            )
+            let c = &net.components[ci];
+            let (name, unit, description, _) = c.state_decl(j).expect("a state of the component");
+            output(format!("{}.{name}", c.name), unit, format!("{description} of {} (a state)", c.name))
         }
         StartPressure(n) => {
             let node = &net.nodes[n];

@@ -109,6 +109,30 @@ impl Component {
         c
     }
 
+    /// How many states the component has: its type's, then its effects' (term after term, on
+    /// or off: a state holds while its effect is off).
+    pub fn state_count(&self) -> usize {
+        TYPES[self.ty].states.len() + super::library::term_states(&self.terms)
+    }
+
+    /// State `j` of the component: its name below the component (`state.<name>` of the type's,
+    /// `<effect>.<name>` of an effect's), unit, description and nominal magnitude.
+    pub fn state_decl(&self, j: usize) -> Option<(String, &'static str, &'static str, f64)> {
+        let own = TYPES[self.ty].states;
+        if let Some((s, nominal)) = own.get(j) {
+            return Some((format!("state.{}", s.name), s.unit, s.description, *nominal));
+        }
+        let mut k = j - own.len();
+        for t in &self.terms {
+            let states = t.effect().states();
+            if let Some(s) = states.get(k) {
+                return Some((format!("{}.{}", t.effect().name, s.name), s.unit, s.description, s.nominal));
+            }
+            k -= states.len();
+        }
+        None
+    }
+
     /// Call after switching an effect: the list of active ones follows.
     pub fn switched(&mut self) {
         self.active = (0..self.terms.len()).filter(|&t| self.terms[t].enabled).collect();
@@ -186,6 +210,10 @@ pub struct Layout {
     pub body_speed: Vec<Option<usize>>,
     pub body_position: Vec<Option<usize>>,
     pub component_state: Vec<usize>,
+    /// Per component: how many of its states are its effects' (they follow the type's own).
+    pub term_states: Vec<usize>,
+    /// The effects with states of their own: (component, term, its first state, how many).
+    pub stateful_terms: Vec<(usize, usize, usize, usize)>,
     pub component_output: Vec<usize>,
     /// Offset of a component's effect outputs: two per configured effect (value, viscous part).
     pub component_term: Vec<usize>,
@@ -343,10 +371,18 @@ impl Network {
         for c in &self.components {
             let ty = TYPES[c.ty];
             l.component_state.push(n);
+            l.term_states.push(c.state_count() - ty.states.len());
+            for (k, term) in c.terms.iter().enumerate() {
+                let count = term.effect().states().len();
+                if count > 0 {
+                    let first = n + ty.states.len() + super::library::term_state_offset(&c.terms, k);
+                    l.stateful_terms.push((l.component_state.len() - 1, k, first, count));
+                }
+            }
             l.component_output.push(y);
             l.component_term.push(t);
             l.component_port.push(p);
-            n += ty.states.len();
+            n += c.state_count();
             y += ty.outputs.len();
             t += 2 * c.terms.len();
             p += ty.ports.len();
@@ -406,7 +442,7 @@ impl Network {
             }
         }
         for (c, comp) in self.components.iter().enumerate() {
-            for j in 0..TYPES[comp.ty].states.len() {
+            for j in 0..comp.state_count() {
                 readers[l.component_state[c] + j].push(c);
             }
         }
@@ -426,7 +462,7 @@ impl Network {
                     Link::Body(b, _) => w.extend(l.body_speed[b]),
                 }
             }
-            w.extend(l.component_state[c]..l.component_state[c] + TYPES[comp.ty].states.len());
+            w.extend(l.component_state[c]..l.component_state[c] + comp.state_count());
             w
         };
         let mut pattern: Vec<Vec<usize>> = vec![Vec::new(); l.n_states];
@@ -558,6 +594,7 @@ impl Network {
                 options: &c.options,
                 u: &c.inputs,
                 s: &[],
+                term_s: &[],
                 ports,
                 fluid,
                 terms: &c.terms,
@@ -610,6 +647,16 @@ impl Network {
         Ok(y)
     }
 
+    /// Into `held`: the states of the effects that are off (they hold: their rates are 0).
+    pub fn held_states(&self, layout: &Layout, held: &mut Vec<usize>) {
+        held.clear();
+        for &(c, t, first, count) in &layout.stateful_terms {
+            if !self.components[c].terms[t].enabled {
+                held.extend(first..first + count);
+            }
+        }
+    }
+
     /// Nominal magnitude of each state, for the absolute error tolerance.
     pub fn nominal(&self, layout: &Layout) -> Vec<f64> {
         let mut n = vec![1.0; layout.n_states];
@@ -625,8 +672,8 @@ impl Network {
             }
         }
         for (i, c) in self.components.iter().enumerate() {
-            for (j, (_, nominal)) in TYPES[c.ty].states.iter().enumerate() {
-                n[layout.component_state[i] + j] = *nominal;
+            for j in 0..c.state_count() {
+                n[layout.component_state[i] + j] = c.state_decl(j).map_or(1.0, |d| d.3);
             }
         }
         if let Some(k) = layout.temperature {
@@ -702,7 +749,9 @@ impl Network {
         let (mut states, mut ds) = (&y[first_state..], &mut e.derivative[first_state..]);
         let (mut ys, mut terms) = (&mut e.y[..], &mut e.term_y[..]);
         let mut links = &layout.port_link[..];
-        for ((c, power), loss) in self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()) {
+        for (((c, power), loss), &nts) in
+            self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()).zip(&layout.term_states)
+        {
             let ty = TYPES[c.ty];
             let (np, ns) = (c.links.len(), ty.states.len());
             let (my_in, rest) = pin.split_at(np);
@@ -715,6 +764,10 @@ impl Network {
             states = rest;
             let (my_ds, rest) = std::mem::take(&mut ds).split_at_mut(ns);
             ds = rest;
+            let (my_term_s, rest) = states.split_at(nts);
+            states = rest;
+            let (my_term_ds, rest) = std::mem::take(&mut ds).split_at_mut(nts);
+            ds = rest;
             let (my_y, rest) = std::mem::take(&mut ys).split_at_mut(ty.outputs.len());
             ys = rest;
             let (my_terms, rest) = std::mem::take(&mut terms).split_at_mut(2 * c.terms.len());
@@ -724,6 +777,7 @@ impl Network {
                 options: &c.options,
                 u: &c.inputs,
                 s: my_s,
+                term_s: my_term_s,
                 ports: my_in,
                 fluid: &fluid,
                 terms: &c.terms,
@@ -733,6 +787,7 @@ impl Network {
             let mut out = Out {
                 ports: my_out,
                 ds: my_ds,
+                term_ds: my_term_ds,
                 y: my_y,
                 term_y: my_terms,
                 power: if powers { power } else { &mut sink },

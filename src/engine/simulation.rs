@@ -31,6 +31,9 @@ pub struct Simulation {
     /// The integrator's rhs calls evaluate into this, so they allocate nothing.
     #[serde(skip)]
     scratch: Scratch,
+    /// The states of the effects that are off, refreshed at every step.
+    #[serde(skip)]
+    held: Vec<usize>,
 }
 
 /// A simulation as it is stored, checked before it becomes one again.
@@ -73,6 +76,7 @@ impl TryFrom<Saved> for Simulation {
             tolerance: s.tolerance,
             layout,
             scratch,
+            held: Vec::new(),
         })
     }
 }
@@ -81,6 +85,7 @@ impl TryFrom<Saved> for Simulation {
 struct HeldInputs<'a> {
     network: &'a Network,
     layout: &'a Layout,
+    held: &'a [usize],
     /// The simulation's scratch, reused by every rhs call. `OdeSystem::rhs` takes `&self`, hence
     /// the cell; the solver makes its calls one after another, so the borrow never overlaps.
     scratch: RefCell<&'a mut Scratch>,
@@ -103,6 +108,10 @@ impl OdeSystem for HeldInputs<'_> {
 
     fn jacobian_pattern(&self) -> Option<&[Vec<usize>]> {
         Some(&self.layout.pattern)
+    }
+
+    fn held(&self) -> &[usize] {
+        self.held
     }
 
     fn quadratures(&self) -> usize {
@@ -159,6 +168,7 @@ impl Simulation {
             tolerance: Tolerance::uniform(rtol, rtol, n),
             layout,
             scratch,
+            held: Vec::new(),
         }
     }
 
@@ -194,9 +204,11 @@ impl Simulation {
     }
 
     pub fn step(&mut self, h: f64) -> Result<(), SolverError> {
+        self.network.held_states(&self.layout, &mut self.held);
         let ode = HeldInputs {
             network: &self.network,
             layout: &self.layout,
+            held: &self.held,
             scratch: RefCell::new(&mut self.scratch),
         };
         let t1 = self.time + h;
@@ -302,7 +314,7 @@ impl Simulation {
             }
         }
         for (c, comp) in net.components.iter().enumerate() {
-            for j in 0..TYPES[comp.ty].states.len() {
+            for j in 0..comp.state_count() {
                 q[l.component_state[c] + j] = ComponentState(c, j);
             }
         }
@@ -353,6 +365,7 @@ impl Simulation {
                 options: &c.options,
                 u: &c.inputs,
                 s: &self.state[k..k + ty.states.len()],
+                term_s: &self.state[k + ty.states.len()..k + c.state_count()],
                 ports: &ports,
                 fluid: &fluid,
                 terms: &c.terms,
@@ -475,6 +488,12 @@ impl Simulation {
         for (i, c) in net.components.iter().enumerate() {
             for (j, (s, _)) in TYPES[c.ty].states.iter().enumerate() {
                 names[l.component_state[i] + j] = format!("{}.{}", c.name, s.name);
+            }
+            // The effects' own states by their variable's name, `<component>.<effect>.<state>`.
+            for j in TYPES[c.ty].states.len()..c.state_count() {
+                if let Some((name, ..)) = c.state_decl(j) {
+                    names[l.component_state[i] + j] = format!("{}.{name}", c.name);
+                }
             }
         }
         if let Some(k) = l.temperature {

@@ -7,6 +7,7 @@
 //! Adding an effect is one law (a function of the `Point` it sees) and one entry in `LIBRARY`.
 
 use super::friction::{smooth_sign, stribeck};
+use super::lugre::LuGre;
 use super::pump_losses::{leak_motoring, leak_turbulent, LeakageRegression};
 use super::table::{self, KNOTS};
 use crate::meta::params::{Bound, Fit, ParamSpec};
@@ -85,7 +86,29 @@ pub struct Effect {
     pub unit: &'static str,
     pub output: &'static str,
     pub viscous: Viscous,
-    pub law: fn(&[f64], &Point) -> f64,
+    pub law: Law,
+}
+
+/// An effect's law: a function of the point it sees, or one with states of its own (a LuGre
+/// brush's deflection), which the component carrying it integrates.
+#[derive(Clone, Copy)]
+pub enum Law {
+    Static(fn(&[f64], &Point) -> f64),
+    /// The value from the parameters, the point and the states `s`; writes ds/dt into `ds`.
+    Dynamic {
+        states: &'static [EffectState],
+        law: fn(&[f64], &Point, &[f64], &mut [f64]) -> f64,
+    },
+}
+
+/// A state of an effect: its name (the FMU variable `<component>.<effect>.<name>`), unit,
+/// description and nominal magnitude (for the absolute error tolerance). It starts at 0.
+#[derive(Clone, Copy, Debug)]
+pub struct EffectState {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub nominal: f64,
 }
 
 /// How many sites there are (`Site as usize` indexes per-site sums).
@@ -99,6 +122,23 @@ impl Effect {
     /// The first of `sites` (a component type's) where the effect acts.
     pub fn site_in(&self, sites: &[Site]) -> Option<Site> {
         self.sites.iter().copied().find(|s| sites.contains(s))
+    }
+
+    /// The effect's own states (none for a static law).
+    pub fn states(&self) -> &'static [EffectState] {
+        match self.law {
+            Law::Static(_) => &[],
+            Law::Dynamic { states, .. } => states,
+        }
+    }
+
+    /// The law's value at `at` with its states `s`, their rates written into `ds` (unscaled by
+    /// the viscosity; see `evaluate`).
+    pub fn value(&self, p: &[f64], at: &Point, s: &[f64], ds: &mut [f64]) -> f64 {
+        match self.law {
+            Law::Static(law) => law(p, at),
+            Law::Dynamic { law, .. } => law(p, at, s, ds),
+        }
     }
 
     /// The parameter that sizes the effect (zero: absent).
@@ -278,7 +318,7 @@ pub static LEAK_LAMINAR: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::Laminar,
-    law: laminar,
+    law: Law::Static(laminar),
 };
 
 pub static LEAK_LAMINAR_MU: Effect = Effect {
@@ -290,7 +330,7 @@ pub static LEAK_LAMINAR_MU: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: laminar_mu,
+    law: Law::Static(laminar_mu),
 };
 
 pub static LEAK_TURBULENT: Effect = Effect {
@@ -305,7 +345,7 @@ pub static LEAK_TURBULENT: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: turbulent,
+    law: Law::Static(turbulent),
 };
 
 pub static LEAK_SPEED: Effect = Effect {
@@ -317,7 +357,7 @@ pub static LEAK_SPEED: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: speed_dependent,
+    law: Law::Static(speed_dependent),
 };
 
 pub static LEAK_REGRESSION: Effect = Effect {
@@ -335,7 +375,7 @@ pub static LEAK_REGRESSION: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: regression,
+    law: Law::Static(regression),
 };
 
 /// The vane-pump EHA's two-quadrant pumping (issue 13).
@@ -351,7 +391,7 @@ pub static LEAK_MOTORING: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: motoring_bypass,
+    law: Law::Static(motoring_bypass),
 };
 
 pub static TORQUE_VISCOUS: Effect = Effect {
@@ -363,7 +403,7 @@ pub static TORQUE_VISCOUS: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::Drag,
-    law: viscous,
+    law: Law::Static(viscous),
 };
 
 pub static TORQUE_VISCOUS_MU: Effect = Effect {
@@ -375,7 +415,7 @@ pub static TORQUE_VISCOUS_MU: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: viscous_mu,
+    law: Law::Static(viscous_mu),
 };
 
 pub static TORQUE_COULOMB: Effect = Effect {
@@ -390,7 +430,7 @@ pub static TORQUE_COULOMB: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: coulomb,
+    law: Law::Static(coulomb),
 };
 
 pub static TORQUE_STRIBECK: Effect = Effect {
@@ -406,7 +446,7 @@ pub static TORQUE_STRIBECK: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: stribeck_excess,
+    law: Law::Static(stribeck_excess),
 };
 
 pub static TORQUE_PRESSURE: Effect = Effect {
@@ -421,7 +461,7 @@ pub static TORQUE_PRESSURE: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: pressure_torque,
+    law: Law::Static(pressure_torque),
 };
 
 pub static TORQUE_PRESSURE_ABS: Effect = Effect {
@@ -437,7 +477,7 @@ pub static TORQUE_PRESSURE_ABS: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: pressure_torque_abs,
+    law: Law::Static(pressure_torque_abs),
 };
 
 pub static TORQUE_HYDRODYNAMIC: Effect = Effect {
@@ -449,7 +489,7 @@ pub static TORQUE_HYDRODYNAMIC: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: hydrodynamic,
+    law: Law::Static(hydrodynamic),
 };
 
 pub static LEAK_INTERNAL: Effect = Effect {
@@ -461,7 +501,7 @@ pub static LEAK_INTERNAL: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::Laminar,
-    law: laminar,
+    law: Law::Static(laminar),
 };
 
 pub static LEAK_ROD_SEAL: Effect = Effect {
@@ -473,7 +513,7 @@ pub static LEAK_ROD_SEAL: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::Laminar,
-    law: rod_seal,
+    law: Law::Static(rod_seal),
 };
 
 pub static FRICTION_VISCOUS: Effect = Effect {
@@ -485,7 +525,7 @@ pub static FRICTION_VISCOUS: Effect = Effect {
     unit: "N",
     output: "F",
     viscous: Viscous::Drag,
-    law: viscous,
+    law: Law::Static(viscous),
 };
 
 pub static FRICTION_COULOMB: Effect = Effect {
@@ -500,7 +540,7 @@ pub static FRICTION_COULOMB: Effect = Effect {
     unit: "N",
     output: "F",
     viscous: Viscous::No,
-    law: coulomb,
+    law: Law::Static(coulomb),
 };
 
 pub static FRICTION_STRIBECK: Effect = Effect {
@@ -516,7 +556,7 @@ pub static FRICTION_STRIBECK: Effect = Effect {
     unit: "N",
     output: "F",
     viscous: Viscous::No,
-    law: stribeck_excess,
+    law: Law::Static(stribeck_excess),
 };
 
 pub static FRICTION_PRESSURE: Effect = Effect {
@@ -532,7 +572,7 @@ pub static FRICTION_PRESSURE: Effect = Effect {
     unit: "N",
     output: "F",
     viscous: Viscous::No,
-    law: pressure_friction,
+    law: Law::Static(pressure_friction),
 };
 
 /// The tables (issue 12): the shape of a law the library lacks, as a piecewise-linear curve of one
@@ -563,7 +603,7 @@ pub static FRICTION_TABLE: Effect = Effect {
     unit: "N",
     output: "F",
     viscous: Viscous::No,
-    law: friction_table,
+    law: Law::Static(friction_table),
 };
 
 pub static LEAK_TABLE: Effect = Effect {
@@ -589,7 +629,7 @@ pub static LEAK_TABLE: Effect = Effect {
     unit: "m3/s",
     output: "q",
     viscous: Viscous::No,
-    law: leak_table,
+    law: Law::Static(leak_table),
 };
 
 pub static TORQUE_LOSS_TABLE: Effect = Effect {
@@ -625,7 +665,7 @@ pub static TORQUE_LOSS_TABLE: Effect = Effect {
     unit: "N.m",
     output: "T",
     viscous: Viscous::No,
-    law: torque_table,
+    law: Law::Static(torque_table),
 };
 
 /// Every effect, in a fixed order (it orders the FMU's variables of a component's effects).
@@ -641,7 +681,45 @@ pub static WALL_COMPLIANCE: Effect = Effect {
     unit: "1/Pa",
     output: "c",
     viscous: Viscous::No,
-    law: wall_compliance,
+    law: Law::Static(wall_compliance),
+};
+
+/// LuGre friction (`physics::lugre`, the law of the `lugre_friction` component) on a rod: a brush
+/// of bristles of mean deflection z gives presliding, the Stribeck curve and frictional lag. Its
+/// levels scale with F_c, so that the one magnitude sizes it: F_s = r_s F_c. The viscous part
+/// is the `friction_viscous` effect's, so sigma2 is 0 here.
+fn lugre_friction(p: &[f64], at: &Point, s: &[f64], ds: &mut [f64]) -> f64 {
+    if p[0] <= 0.0 {
+        // No brush: no force, and the deflection keeps (it starts at 0).
+        ds[0] = 0.0;
+        return 0.0;
+    }
+    let l = LuGre { sigma0: p[3], sigma1: p[4], sigma2: 0.0, f_c: p[0], f_s: p[1] * p[0], v_s: p[2] };
+    ds[0] = l.z_rate(s[0], at.w);
+    l.force(s[0], at.w)
+}
+
+pub static FRICTION_LUGRE: Effect = Effect {
+    name: "friction_lugre",
+    description: "LuGre friction force sigma0 z + sigma1 dz/dt, dz/dt = v - sigma0 |v| z / g(v), g = F_c (1 + (r_s - 1) exp(-(v/v_s)^2)): presliding, Stribeck curve, frictional lag",
+    kind: Kind::Friction,
+    sites: &[Site::Rod],
+    params: &[
+        magnitude("F_c", "N", 0.0, "Coulomb force"),
+        shape("r_s", "1", 1.5, "static (breakaway) over Coulomb force, F_s / F_c"),
+        smoothing("v_s", "m/s", 1e-3, "Stribeck velocity"),
+        // Canudas de Wit et al.'s example brush (sigma0 = 1e5 N/m, sigma1 = sqrt(sigma0) at
+        // F_c = 1 N: 10 um of presliding), scaled to a seal's 300 N at the same presliding range.
+        smoothing("sigma0", "N/m", 3e7, "bristle stiffness"),
+        smoothing("sigma1", "N.s/m", 5.48e3, "bristle damping"),
+    ],
+    unit: "N",
+    output: "F",
+    viscous: Viscous::No,
+    law: Law::Dynamic {
+        states: &[EffectState { name: "z", unit: "m", description: "mean bristle deflection", nominal: 1e-5 }],
+        law: lugre_friction,
+    },
 };
 
 pub static LIBRARY: &[&Effect] = &[
@@ -668,6 +746,7 @@ pub static LIBRARY: &[&Effect] = &[
     &FRICTION_TABLE,
     &LEAK_TABLE,
     &TORQUE_LOSS_TABLE,
+    &FRICTION_LUGRE,
 ];
 
 /// The tables of `LIBRARY`: curves, fitted after a verdict of their family (not candidates of
@@ -686,8 +765,8 @@ pub fn find(name: &str) -> Option<usize> {
 /// `fluidity` is mu_ref / mu (1 at the reference temperature). Returns (value, the part of it
 /// that the viscosity change makes).
 #[inline]
-pub fn evaluate(e: &Effect, p: &[f64], at: &Point, fluidity: f64) -> (f64, f64) {
-    let y = (e.law)(p, at);
+pub fn evaluate(e: &Effect, p: &[f64], at: &Point, fluidity: f64, s: &[f64], ds: &mut [f64]) -> (f64, f64) {
+    let y = e.value(p, at, s, ds);
     if fluidity == 1.0 {
         return (y, 0.0);
     }
@@ -732,7 +811,7 @@ mod tests {
     fn spec_forms() {
         // SPEC.md's effect table, at the trace values.
         let at = point();
-        let f = |e: &Effect, p: &[f64]| (e.law)(p, &at);
+        let f = |e: &Effect, p: &[f64]| e.value(p, &at, &[], &mut []);
         assert_eq!(f(&FRICTION_COULOMB, &[300.0, 1e-3]), 300.0 * 50.0f64.tanh_());
         let s = f(&FRICTION_STRIBECK, &[200.0, 5e-3, 1e-3]);
         assert!((s - 200.0 * (-100.0f64).exp_() * 50.0f64.tanh_()).abs() < 1e-40);
@@ -751,10 +830,13 @@ mod tests {
     fn viscosity_scaling() {
         let at = point();
         // Oil twice as fluid: a laminar leak doubles, a viscous drag halves, others keep.
-        assert_eq!(evaluate(&LEAK_LAMINAR, &[1e-12], &at, 2.0), (2.0 * 1e-12 * 34e5, 1e-12 * 34e5));
-        assert_eq!(evaluate(&FRICTION_VISCOUS, &[3000.0], &at, 2.0), (75.0, -75.0));
-        let c = evaluate(&FRICTION_COULOMB, &[300.0, 1e-3], &at, 2.0);
+        assert_eq!(
+            evaluate(&LEAK_LAMINAR, &[1e-12], &at, 2.0, &[], &mut []),
+            (2.0 * 1e-12 * 34e5, 1e-12 * 34e5)
+        );
+        assert_eq!(evaluate(&FRICTION_VISCOUS, &[3000.0], &at, 2.0, &[], &mut []), (75.0, -75.0));
+        let c = evaluate(&FRICTION_COULOMB, &[300.0, 1e-3], &at, 2.0, &[], &mut []);
         assert_eq!(c.1, 0.0);
-        assert_eq!(evaluate(&LEAK_LAMINAR, &[1e-12], &at, 1.0), (1e-12 * 34e5, 0.0));
+        assert_eq!(evaluate(&LEAK_LAMINAR, &[1e-12], &at, 1.0, &[], &mut []), (1e-12 * 34e5, 0.0));
     }
 }

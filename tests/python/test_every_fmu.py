@@ -298,6 +298,9 @@ PLANTS = [
               effect("check_A.leak_laminar", "K", 2e-12),
               # The case: 1 % entrained air.
               air(0.01),
+              # LuGre friction on the cylinder's own rod (the effect every cylinder carries, with
+              # its bristle state), 200 N Coulomb with the library's 1.5 breakaway ratio.
+              effect("cylinder.friction_lugre", "F_c", 200.0),
               NULL,
           ]),
     Plant("loader_lift", cycle=cycle_loader_lift, sigma={"A.p": 2e4, "B.p": 2e4, "cylinder.x": 5e-5},

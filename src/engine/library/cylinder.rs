@@ -29,7 +29,7 @@ fn eval(c: &Ctx, o: &mut Out) {
         mu: c.fluid.viscosity,
         temperature: c.fluid.temperature,
     };
-    let s = sum_terms(c, o.term_y, &at);
+    let s = sum_terms(c, o, &at);
     let (leak, lost, friction) =
         (s[Site::PistonLeak as usize], s[Site::RodSealLeak as usize], s[Site::Rod as usize]);
     let f_p = cyl.pressure_force(p_a, p_b, P_ATM);

@@ -79,7 +79,7 @@ pub static GEARBOX: ComponentType = ComponentType {
 fn rotary_friction(c: &Ctx, o: &mut Out) {
     let w = c.ports[0].w;
     let at = Point { w, mu: c.fluid.viscosity, temperature: c.fluid.temperature, ..Point::default() };
-    let t = sum_terms(c, o.term_y, &at)[Site::Rotary as usize];
+    let t = sum_terms(c, o, &at)[Site::Rotary as usize];
     o.ports[0].effort = -t;
     o.y.copy_from_slice(&[t, t * w]);
 }

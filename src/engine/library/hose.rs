@@ -9,7 +9,7 @@ fn eval(c: &Ctx, o: &mut Out) {
     let h = Hose { length: c.p[0], diameter: c.p[1], wall_bulk_modulus: None };
     let q = h.flow(c.ports[0].p - c.ports[1].p, c.fluid.density, c.fluid.kinematic_viscosity);
     through(o, q);
-    let wall = sum_terms(c, o.term_y, &across_ports(c))[Site::HoseWall as usize];
+    let wall = sum_terms(c, o, &across_ports(c))[Site::HoseWall as usize];
     for port in &mut o.ports[..2] {
         port.volume = 0.5 * h.volume();
         port.compliance = 0.5 * h.volume() * wall;

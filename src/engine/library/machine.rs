@@ -36,7 +36,7 @@ fn eval(c: &Ctx, o: &mut Out) {
     let (p_a, p_b, w) = (c.ports[0].p, c.ports[1].p, c.ports[2].w);
     let dp = p_b - p_a;
     let at = Point { dp, w, p_a, p_b, d: d.abs(), mu: c.fluid.viscosity, temperature: c.fluid.temperature };
-    let s = sum_terms(c, o.term_y, &at);
+    let s = sum_terms(c, o, &at);
     let leak = s[Site::UnitLeak as usize];
     let friction = s[Site::UnitFriction as usize] + s[Site::Rotary as usize];
     let q = d * w - leak;

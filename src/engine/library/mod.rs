@@ -98,8 +98,11 @@ pub struct Ctx<'a> {
     /// The chosen alternative of each option, as an index into its `choices`.
     pub options: &'a [usize],
     pub u: &'a [f64],
-    /// Internal states.
+    /// Internal states of the type.
     pub s: &'a [f64],
+    /// The states of the effects with states of their own, term after term (empty before the
+    /// states exist: such an effect then sees them at 0).
+    pub term_s: &'a [f64],
     /// What each port sees.
     pub ports: &'a [PortIn],
     pub fluid: &'a FluidState,
@@ -173,6 +176,8 @@ pub struct Out<'a> {
     /// What it gives through each port.
     pub ports: &'a mut [PortOut],
     pub ds: &'a mut [f64],
+    /// The rates of `Ctx::term_s`; `sum_terms` writes those of the effects that are on.
+    pub term_ds: &'a mut [f64],
     pub y: &'a mut [f64],
     /// Per configured effect: its output (its flow, torque or force; 0 when off) and the part of
     /// it that the oil's viscosity change makes.
@@ -400,19 +405,48 @@ pub fn across_ports(c: &Ctx) -> Point {
 }
 
 /// The component's effects that are on, at point `at`, summed per site (index `Site as usize`);
-/// each one's output and viscosity share go into `term_y` (those of the effects that are off are
-/// not written: `Simulation::value` reads them as 0).
+/// each one's output and viscosity share go into `o.term_y`, and the rates of its own states into
+/// `o.term_ds` (those of the effects that are off are not written: `Simulation::value` reads
+/// their outputs as 0, and their states hold).
 #[inline]
-pub fn sum_terms(ctx: &Ctx, term_y: &mut [f64], at: &Point) -> [f64; effects::SITES] {
+pub fn sum_terms(ctx: &Ctx, o: &mut Out, at: &Point) -> [f64; effects::SITES] {
     let mut sums = [0.0; effects::SITES];
     for &k in ctx.active {
         let t = &ctx.terms[k];
-        let (v, visc) = effects::evaluate(LIBRARY[t.term], &t.values, at, ctx.fluid.fluidity);
-        term_y[2 * k] = v;
-        term_y[2 * k + 1] = visc;
+        let e = LIBRARY[t.term];
+        let (v, visc) = match e.law {
+            effects::Law::Static(_) => effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, &[], &mut []),
+            effects::Law::Dynamic { states, .. } => {
+                let first = term_state_offset(ctx.terms, k);
+                let span = first..first + states.len();
+                match (ctx.term_s.get(span.clone()), o.term_ds.get_mut(span)) {
+                    (Some(s), Some(ds)) => effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, s, ds),
+                    _ => {
+                        let (zero, mut ds) = ([0.0; MAX_EFFECT_STATES], [0.0; MAX_EFFECT_STATES]);
+                        let n = states.len();
+                        effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, &zero[..n], &mut ds[..n])
+                    }
+                }
+            }
+        };
+        o.term_y[2 * k] = v;
+        o.term_y[2 * k + 1] = visc;
         sums[t.site as usize] += v;
     }
     sums
+}
+
+/// The most states an effect of the library has.
+const MAX_EFFECT_STATES: usize = 4;
+
+/// Where term `k`'s states start among its component's effect states.
+pub fn term_state_offset(terms: &[TermSetting], k: usize) -> usize {
+    terms[..k].iter().map(|t| t.effect().states().len()).sum()
+}
+
+/// How many states a component's effects have (on or off: a state holds while its effect is off).
+pub fn term_states(terms: &[TermSetting]) -> usize {
+    term_state_offset(terms, terms.len())
 }
 
 #[cfg(test)]
@@ -450,6 +484,14 @@ mod tests {
                 let name = LIBRARY[e].name;
                 assert!(doc.contains(&format!("`{name}`")), "docs/components.md lacks effect {name}");
             }
+        }
+    }
+
+    #[test]
+    fn the_effects_states_fit_sum_terms_stand_in() {
+        // `sum_terms` gives an effect zeros for its states where the caller has none.
+        for e in LIBRARY {
+            assert!(e.states().len() <= MAX_EFFECT_STATES, "{} has {} states", e.name, e.states().len());
         }
     }
 

@@ -9,7 +9,7 @@ pub(super) fn seat_leak(c: &Ctx, o: &mut Out) -> f64 {
     if c.active.is_empty() {
         return 0.0;
     }
-    sum_terms(c, o.term_y, &across_ports(c))[Site::ValveLeak as usize]
+    sum_terms(c, o, &across_ports(c))[Site::ValveLeak as usize]
 }
 
 pub(super) const SEAT: &[Site] = &[Site::ValveLeak];
