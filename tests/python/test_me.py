@@ -658,3 +658,32 @@ def test_directional_derivatives_agree_with_central_differences(fmu, tmp_path_fa
           f"({len(unknowns)} unknowns x {len(knowns)} knowns at {len(points)} points; {len(moved)} columns "
           f"checked either side of a kink, as {moved[:6]})")
     assert not failures, f"{len(failures)} entries:\n  " + "\n  ".join(failures[:12])
+
+
+def test_an_effects_own_state_in_me_agrees_with_cs(tmp_path_factory):
+    """An effect with a state of its own (LuGre friction on the boom cylinder's rod, F_c 200 N,
+    switched on through its start values) is a continuous state of Model Exchange with its
+    derivative, and CVODE on it reproduces Co-Simulation: the boom driven at a constant 20 rad/s
+    of the pump shaft for 0.5 s, both at rtol 1e-10, every output within 1e-4 of its range."""
+    fmu = helpers.FMU_DIR / "eha_crane_boom.fmu"
+    md = read_model_description(str(fmu))
+    names = [d.variable.name for d in md.derivatives]
+    assert "der(cylinder.friction_lugre.z)" in names, names
+    start = {"cylinder.friction_lugre.enabled": True, "cylinder.friction_lugre.F_c": 200.0,
+             "drive.speed": 20.0}
+    outputs = ["cylinder.x", "A.p", "B.p", "cylinder.friction_lugre.F", "cylinder.friction_lugre.z"]
+    rtol = 1e-10
+    cs = simulate_fmu(str(fmu), fmi_type="CoSimulation", output=outputs, output_interval=1e-3,
+                      stop_time=0.5, relative_tolerance=rtol, start_values=start)
+    model = Me(fmu, tmp_path_factory.mktemp("me_lugre"), start_values=start, tolerance=rtol)
+    try:
+        values, _ = run_cvode(model, cs["time"], {}, outputs, rtol, restart=False)
+    finally:
+        model.free()
+    # The brush is loaded: the rod slides and the friction is its Coulomb level or more.
+    assert float(np.max(np.abs(cs["cylinder.friction_lugre.F"]))) >= 200.0
+    for j, ch in enumerate(outputs):
+        span = float(cs[ch].max() - cs[ch].min())
+        err = float(np.max(np.abs(cs[ch] - values[:, j])))
+        print(f"{ch}: ME vs CS {err / span:.2e} of its range {span:.4g}")
+        assert span > 0.0 and err <= 1e-4 * span, f"{ch}: {err:.3g} of its range {span:.3g}"
