@@ -237,7 +237,9 @@ VANE_LEAK_XFAIL = (
     "K is within 2 %: near 2.75 s the shaft reverses and the pump's Coulomb torque (smoothed over "
     "w_c) breaks away, and the torque spikes there follow any perturbation, not K smoothly: the "
     "truth itself run at rtol 3e-7 instead of synth's 1e-6 is 2.3 N m off the data there "
-    "(0.14 N m RMS). A needle like stick-slip (issue 12)"
+    "(0.14 N m RMS). A needle like stick-slip (issue 12). Not the tolerance alone: with synth's "
+    "data at rtol 1e-8 and the fit at 1e-8 too, servo.torque is still 2.5 sigma and servo.speed "
+    "2.4 sigma off after fitting K (2026-12-18)"
 )
 
 
