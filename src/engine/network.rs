@@ -72,6 +72,9 @@ pub struct Component {
     /// The indices of the effects that are on (an effect that is off costs nothing then).
     #[serde(skip)]
     pub active: Vec<usize>,
+    /// How many states its effects have (`library::term_states`), kept for the evaluation.
+    #[serde(skip)]
+    pub term_states: usize,
 }
 
 /// A component as stored (its active effects follow from the switches).
@@ -103,8 +106,17 @@ impl Component {
         terms: Vec<TermSetting>,
         inputs: Vec<f64>,
     ) -> Self {
-        let mut c =
-            Component { name, ty, params, options, terms, inputs, links: Vec::new(), active: Vec::new() };
+        let mut c = Component {
+            name,
+            ty,
+            params,
+            options,
+            terms,
+            inputs,
+            links: Vec::new(),
+            active: Vec::new(),
+            term_states: 0,
+        };
         c.switched();
         c
     }
@@ -112,7 +124,7 @@ impl Component {
     /// How many states the component has: its type's, then its effects' (term after term, on
     /// or off: a state holds while its effect is off).
     pub fn state_count(&self) -> usize {
-        TYPES[self.ty].states.len() + super::library::term_states(&self.terms)
+        TYPES[self.ty].states.len() + self.term_states
     }
 
     /// State `j` of the component: its name below the component (`state.<name>` of the type's,
@@ -136,6 +148,7 @@ impl Component {
     /// Call after switching an effect: the list of active ones follows.
     pub fn switched(&mut self) {
         self.active = (0..self.terms.len()).filter(|&t| self.terms[t].enabled).collect();
+        self.term_states = super::library::term_states(&self.terms);
     }
 }
 
@@ -210,8 +223,6 @@ pub struct Layout {
     pub body_speed: Vec<Option<usize>>,
     pub body_position: Vec<Option<usize>>,
     pub component_state: Vec<usize>,
-    /// Per component: how many of its states are its effects' (they follow the type's own).
-    pub term_states: Vec<usize>,
     /// The effects with states of their own: (component, term, its first state, how many).
     pub stateful_terms: Vec<(usize, usize, usize, usize)>,
     pub component_output: Vec<usize>,
@@ -371,7 +382,6 @@ impl Network {
         for c in &self.components {
             let ty = TYPES[c.ty];
             l.component_state.push(n);
-            l.term_states.push(c.state_count() - ty.states.len());
             for (k, term) in c.terms.iter().enumerate() {
                 let count = term.effect().states().len();
                 if count > 0 {
@@ -594,7 +604,6 @@ impl Network {
                 options: &c.options,
                 u: &c.inputs,
                 s: &[],
-                term_s: &[],
                 ports,
                 fluid,
                 terms: &c.terms,
@@ -749,11 +758,10 @@ impl Network {
         let (mut states, mut ds) = (&y[first_state..], &mut e.derivative[first_state..]);
         let (mut ys, mut terms) = (&mut e.y[..], &mut e.term_y[..]);
         let mut links = &layout.port_link[..];
-        for (((c, power), loss), &nts) in
-            self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()).zip(&layout.term_states)
-        {
+        for ((c, power), loss) in self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()) {
             let ty = TYPES[c.ty];
-            let (np, ns) = (c.links.len(), ty.states.len());
+            // Its own states, then those of its effects (`sum_terms` finds theirs at the end).
+            let (np, ns) = (c.links.len(), ty.states.len() + c.term_states);
             let (my_in, rest) = pin.split_at(np);
             pin = rest;
             let (my_out, rest) = std::mem::take(&mut pout).split_at_mut(np);
@@ -764,10 +772,6 @@ impl Network {
             states = rest;
             let (my_ds, rest) = std::mem::take(&mut ds).split_at_mut(ns);
             ds = rest;
-            let (my_term_s, rest) = states.split_at(nts);
-            states = rest;
-            let (my_term_ds, rest) = std::mem::take(&mut ds).split_at_mut(nts);
-            ds = rest;
             let (my_y, rest) = std::mem::take(&mut ys).split_at_mut(ty.outputs.len());
             ys = rest;
             let (my_terms, rest) = std::mem::take(&mut terms).split_at_mut(2 * c.terms.len());
@@ -777,7 +781,6 @@ impl Network {
                 options: &c.options,
                 u: &c.inputs,
                 s: my_s,
-                term_s: my_term_s,
                 ports: my_in,
                 fluid: &fluid,
                 terms: &c.terms,
@@ -787,7 +790,6 @@ impl Network {
             let mut out = Out {
                 ports: my_out,
                 ds: my_ds,
-                term_ds: my_term_ds,
                 y: my_y,
                 term_y: my_terms,
                 power: if powers { power } else { &mut sink },

@@ -766,7 +766,12 @@ pub fn find(name: &str) -> Option<usize> {
 /// that the viscosity change makes).
 #[inline]
 pub fn evaluate(e: &Effect, p: &[f64], at: &Point, fluidity: f64, s: &[f64], ds: &mut [f64]) -> (f64, f64) {
-    let y = e.value(p, at, s, ds);
+    scaled(e, e.value(p, at, s, ds), fluidity)
+}
+
+/// The law's value `y` of effect `e` scaled to the oil's viscosity (see `evaluate`).
+#[inline]
+pub fn scaled(e: &Effect, y: f64, fluidity: f64) -> (f64, f64) {
     if fluidity == 1.0 {
         return (y, 0.0);
     }

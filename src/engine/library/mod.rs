@@ -98,11 +98,9 @@ pub struct Ctx<'a> {
     /// The chosen alternative of each option, as an index into its `choices`.
     pub options: &'a [usize],
     pub u: &'a [f64],
-    /// Internal states of the type.
+    /// Internal states: the type's, then those of the effects with states of their own, term
+    /// after term (empty before the states exist: such an effect then sees them at 0).
     pub s: &'a [f64],
-    /// The states of the effects with states of their own, term after term (empty before the
-    /// states exist: such an effect then sees them at 0).
-    pub term_s: &'a [f64],
     /// What each port sees.
     pub ports: &'a [PortIn],
     pub fluid: &'a FluidState,
@@ -175,9 +173,8 @@ impl TermSetting {
 pub struct Out<'a> {
     /// What it gives through each port.
     pub ports: &'a mut [PortOut],
+    /// The rates of `Ctx::s`; `sum_terms` writes those of the effects that are on.
     pub ds: &'a mut [f64],
-    /// The rates of `Ctx::term_s`; `sum_terms` writes those of the effects that are on.
-    pub term_ds: &'a mut [f64],
     pub y: &'a mut [f64],
     /// Per configured effect: its output (its flow, torque or force; 0 when off) and the part of
     /// it that the oil's viscosity change makes.
@@ -406,31 +403,35 @@ pub fn across_ports(c: &Ctx) -> Point {
 
 /// The component's effects that are on, at point `at`, summed per site (index `Site as usize`);
 /// each one's output and viscosity share go into `o.term_y`, and the rates of its own states into
-/// `o.term_ds` (those of the effects that are off are not written: `Simulation::value` reads
+/// `o.ds` (those of the effects that are off are not written: `Simulation::value` reads
 /// their outputs as 0, and their states hold).
 #[inline]
 pub fn sum_terms(ctx: &Ctx, o: &mut Out, at: &Point) -> [f64; effects::SITES] {
     let mut sums = [0.0; effects::SITES];
+    let (term_y, rates) = (&mut *o.term_y, &mut *o.ds);
     for &k in ctx.active {
         let t = &ctx.terms[k];
         let e = LIBRARY[t.term];
-        let (v, visc) = match e.law {
-            effects::Law::Static(_) => effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, &[], &mut []),
-            effects::Law::Dynamic { states, .. } => {
-                let first = term_state_offset(ctx.terms, k);
-                let span = first..first + states.len();
-                match (ctx.term_s.get(span.clone()), o.term_ds.get_mut(span)) {
-                    (Some(s), Some(ds)) => effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, s, ds),
+        let y = match e.law {
+            effects::Law::Static(law) => law(&t.values, at),
+            effects::Law::Dynamic { states, law } => {
+                // The effects' states are the last of the component's.
+                let first =
+                    (ctx.s.len() + term_state_offset(ctx.terms, k)).checked_sub(term_states(ctx.terms));
+                let span = first.map(|f| f..f + states.len());
+                match (span.clone().and_then(|r| ctx.s.get(r)), span.and_then(|r| rates.get_mut(r))) {
+                    (Some(s), Some(ds)) => law(&t.values, at, s, ds),
                     _ => {
                         let (zero, mut ds) = ([0.0; MAX_EFFECT_STATES], [0.0; MAX_EFFECT_STATES]);
                         let n = states.len();
-                        effects::evaluate(e, &t.values, at, ctx.fluid.fluidity, &zero[..n], &mut ds[..n])
+                        law(&t.values, at, &zero[..n], &mut ds[..n])
                     }
                 }
             }
         };
-        o.term_y[2 * k] = v;
-        o.term_y[2 * k + 1] = visc;
+        let (v, visc) = effects::scaled(e, y, ctx.fluid.fluidity);
+        term_y[2 * k] = v;
+        term_y[2 * k + 1] = visc;
         sums[t.site as usize] += v;
     }
     sums
