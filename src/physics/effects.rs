@@ -4,7 +4,8 @@
 //! component has, each with a switch; the FMU exposes the switch and the parameters, and the
 //! effect's own output (its flow, force or torque).
 //!
-//! Adding an effect is one law (a function of the `Point` it sees) and one entry in `LIBRARY`.
+//! Adding an effect is one law (a function of the `Point` it sees and, for a law with states of
+//! its own such as LuGre's, of those states) and one entry in `LIBRARY`.
 
 use super::friction::{smooth_sign, stribeck};
 use super::lugre::LuGre;
