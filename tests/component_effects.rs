@@ -244,3 +244,36 @@ fn lugre_friction_as_an_effect_is_the_lugre_part() {
     assert_eq!(states(&declared_text) + 1, states(&brush("", false)), "the bristle state is the difference");
     assert_eq!(brush_run(&declared_text), without, "a held state changes nothing");
 }
+
+/// LuGre switched on during a run: its bristle state, held at 0 while the effect was off, takes
+/// up the load (|z| up to F_s / sigma0 = 450 N / 3e7 N/m), and the solver takes a new Jacobian
+/// for it at once (the held states changed).
+#[test]
+fn lugre_switched_on_during_a_run_starts_its_brush_from_rest() {
+    use eha::engine::interface::Quantity;
+    let text = brush("[components.cylinder.terms.friction_lugre]\nF_c = 300.0\nenabled = false", false);
+    let mut sim = Simulation::new(parse("brush.toml", &text).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    let c = sim.component("cylinder").unwrap();
+    let t = sim.network.components[c].terms.iter().position(|t| t.effect().name == "friction_lugre").unwrap();
+    let z =
+        sim.state_names().iter().position(|n| n == "cylinder.friction_lugre.z").expect("the bristle state");
+    let load = |t: f64| 4e3 + 9e3 * (2.0 * std::f64::consts::PI * 2.0 * t).sin();
+    for i in 0..500 {
+        sim.set_input("cylinder", "load_force", load(i as f64 * 1e-3)).unwrap();
+        sim.step(1e-3).unwrap();
+    }
+    assert_eq!(sim.state[z], 0.0, "held while off");
+    let jacobians = sim.solver_stats().jacobians;
+    sim.set_switch(Quantity::TermEnabled(c, t), true).unwrap();
+    sim.set_input("cylinder", "load_force", load(0.5)).unwrap();
+    sim.step(1e-3).unwrap();
+    assert!(sim.solver_stats().jacobians > jacobians, "no new Jacobian after the switch");
+    let mut most: f64 = 0.0;
+    for i in 501..1000 {
+        sim.set_input("cylinder", "load_force", load(i as f64 * 1e-3)).unwrap();
+        sim.step(1e-3).unwrap();
+        most = most.max(sim.state[z].abs());
+    }
+    assert!(most > 1e-6 && most <= 450.0 / 3e7 * (1.0 + 1e-6), "|z| reached {most} m");
+}
