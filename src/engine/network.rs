@@ -149,6 +149,11 @@ impl Component {
     pub fn switched(&mut self) {
         self.active = (0..self.terms.len()).filter(|&t| self.terms[t].enabled).collect();
         self.term_states = super::library::term_states(&self.terms);
+        let mut from_end = self.term_states;
+        for t in &mut self.terms {
+            t.states_from_end = from_end;
+            from_end -= t.effect().states().len();
+        }
     }
 }
 

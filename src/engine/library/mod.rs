@@ -156,12 +156,22 @@ pub struct TermSetting {
     pub site: Site,
     pub enabled: bool,
     pub values: Vec<f64>,
+    /// Where its own states start, counted back from the end of its component's states (the
+    /// effects' states are the last); kept by `Component::switched`.
+    #[serde(skip)]
+    pub states_from_end: usize,
 }
 
 impl TermSetting {
     /// The effect `term` of the library on a component of type `ty`, if it applies there.
     pub fn new(ty: &ComponentType, term: usize, enabled: bool, values: Vec<f64>) -> Option<Self> {
-        LIBRARY.get(term)?.site_in(ty.sites).map(|site| TermSetting { term, site, enabled, values })
+        LIBRARY.get(term)?.site_in(ty.sites).map(|site| TermSetting {
+            term,
+            site,
+            enabled,
+            values,
+            states_from_end: 0,
+        })
     }
 
     pub fn effect(&self) -> &'static effects::Effect {
@@ -415,9 +425,7 @@ pub fn sum_terms(ctx: &Ctx, o: &mut Out, at: &Point) -> [f64; effects::SITES] {
         let y = match e.law {
             effects::Law::Static(law) => law(&t.values, at),
             effects::Law::Dynamic { states, law } => {
-                // The effects' states are the last of the component's.
-                let first =
-                    (ctx.s.len() + term_state_offset(ctx.terms, k)).checked_sub(term_states(ctx.terms));
+                let first = ctx.s.len().checked_sub(t.states_from_end);
                 let span = first.map(|f| f..f + states.len());
                 match (span.clone().and_then(|r| ctx.s.get(r)), span.and_then(|r| rates.get_mut(r))) {
                     (Some(s), Some(ds)) => law(&t.values, at, s, ds),
