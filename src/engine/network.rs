@@ -72,7 +72,8 @@ pub struct Component {
     /// The indices of the effects that are on (an effect that is off costs nothing then).
     #[serde(skip)]
     pub active: Vec<usize>,
-    /// How many states its effects have (`library::term_states`), kept for the evaluation.
+    /// How many states its effects have (on or off: a state holds while its effect is off), kept
+    /// by `switched` for the evaluation.
     #[serde(skip)]
     pub term_states: usize,
 }
@@ -130,25 +131,24 @@ impl Component {
     /// State `j` of the component: its name below the component (`state.<name>` of the type's,
     /// `<effect>.<name>` of an effect's), unit, description and nominal magnitude.
     pub fn state_decl(&self, j: usize) -> Option<(String, &'static str, &'static str, f64)> {
-        let own = TYPES[self.ty].states;
-        if let Some((s, nominal)) = own.get(j) {
+        if let Some((s, nominal)) = TYPES[self.ty].states.get(j) {
             return Some((format!("state.{}", s.name), s.unit, s.description, *nominal));
         }
-        let mut k = j - own.len();
-        for t in &self.terms {
-            let states = t.effect().states();
-            if let Some(s) = states.get(k) {
-                return Some((format!("{}.{}", t.effect().name, s.name), s.unit, s.description, s.nominal));
-            }
-            k -= states.len();
-        }
-        None
+        self.terms.iter().enumerate().find_map(|(k, t)| {
+            let s = t.effect().states().get(j.checked_sub(self.term_state_start(k))?)?;
+            Some((format!("{}.{}", t.effect().name, s.name), s.unit, s.description, s.nominal))
+        })
+    }
+
+    /// Where term `k`'s own states start among the component's states.
+    pub fn term_state_start(&self, k: usize) -> usize {
+        self.state_count() - self.terms[k].states_from_end
     }
 
     /// Call after switching an effect: the list of active ones follows.
     pub fn switched(&mut self) {
         self.active = (0..self.terms.len()).filter(|&t| self.terms[t].enabled).collect();
-        self.term_states = super::library::term_states(&self.terms);
+        self.term_states = self.terms.iter().map(|t| t.effect().states().len()).sum();
         let mut from_end = self.term_states;
         for t in &mut self.terms {
             t.states_from_end = from_end;
@@ -390,8 +390,7 @@ impl Network {
             for (k, term) in c.terms.iter().enumerate() {
                 let count = term.effect().states().len();
                 if count > 0 {
-                    let first = n + ty.states.len() + super::library::term_state_offset(&c.terms, k);
-                    l.stateful_terms.push((l.component_state.len() - 1, k, first, count));
+                    l.stateful_terms.push((l.component_state.len() - 1, k, n + c.term_state_start(k), count));
                 }
             }
             l.component_output.push(y);

@@ -448,16 +448,6 @@ pub fn sum_terms(ctx: &Ctx, o: &mut Out, at: &Point) -> [f64; effects::SITES] {
 /// The most states an effect of the library has.
 const MAX_EFFECT_STATES: usize = 4;
 
-/// Where term `k`'s states start among its component's effect states.
-pub fn term_state_offset(terms: &[TermSetting], k: usize) -> usize {
-    terms[..k].iter().map(|t| t.effect().states().len()).sum()
-}
-
-/// How many states a component's effects have (on or off: a state holds while its effect is off).
-pub fn term_states(terms: &[TermSetting]) -> usize {
-    term_state_offset(terms, terms.len())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
