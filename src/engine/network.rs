@@ -239,6 +239,13 @@ pub struct Layout {
     /// The same, split by kind for the hot loops: (port, node) and (port, body, factor).
     pub node_ports: Vec<(usize, usize)>,
     pub body_ports: Vec<(usize, usize, f64)>,
+    /// The ports on each node, in port order: node `i`'s are
+    /// `node_port_ids[node_port_start[i]..node_port_start[i + 1]]`; the same for bodies, with each
+    /// port's factor. Each node and body sums what its ports give in one pass, in port order.
+    pub node_port_start: Vec<usize>,
+    pub node_port_ids: Vec<usize>,
+    pub body_port_start: Vec<usize>,
+    pub body_port_ids: Vec<(usize, f64)>,
     /// The admissible magnitude of each component's inputs (the physical limit of their units),
     /// so that checking an input set at every communication step looks nothing up by name.
     pub input_limits: Vec<Vec<f64>>,
@@ -303,8 +310,6 @@ pub struct Scratch {
     pub evaluation: Evaluation,
     ports_in: Vec<PortIn>,
     ports_out: Vec<PortOut>,
-    node_flow: Vec<f64>,
-    node_volume: Vec<f64>,
     fluid: FluidCache,
 }
 
@@ -333,8 +338,6 @@ impl Scratch {
             (&mut e.compliance, nn),
             (&mut e.beta, nn),
             (&mut e.loss, nc),
-            (&mut self.node_flow, nn),
-            (&mut self.node_volume, nn),
         ] {
             if v.len() != n {
                 v.clear();
@@ -413,6 +416,17 @@ impl Network {
                 Link::Node(node) => l.node_ports.push((port, node)),
                 Link::Body(b, f) => l.body_ports.push((port, b, f)),
             }
+        }
+        l.node_port_start.push(0);
+        for i in 0..self.nodes.len() {
+            l.node_port_ids.extend(l.node_ports.iter().filter(|&&(_, n)| n == i).map(|&(port, _)| port));
+            l.node_port_start.push(l.node_port_ids.len());
+        }
+        l.body_port_start.push(0);
+        for i in 0..self.bodies.len() {
+            l.body_port_ids
+                .extend(l.body_ports.iter().filter(|&&(_, b, _)| b == i).map(|&(port, _, f)| (port, f)));
+            l.body_port_start.push(l.body_port_ids.len());
         }
         l.state_nodes = l.node_state.iter().enumerate().filter_map(|(i, k)| k.map(|k| (i, k))).collect();
         l.pattern = self.pattern(&l);
@@ -533,9 +547,10 @@ impl Network {
             temp,
         ]
         .map(f64::to_bits);
-        if let Some((k, s)) = cache.state {
-            if k == key {
-                return s;
+        // By reference: copying the cached entry out costs more than the comparison.
+        if let Some((k, s)) = &cache.state {
+            if *k == key {
+                return *s;
             }
         }
         let fit_key = [key[0], key[1], key[2], key[3]];
@@ -717,24 +732,18 @@ impl Network {
             scratch.fit(self, layout);
         }
         let powers = powers || layout.temperature.is_some();
-        let Scratch { evaluation: e, ports_in, ports_out, node_flow, node_volume, fluid: fluid_cache } =
-            scratch;
+        let Scratch { evaluation: e, ports_in, ports_out, fluid: fluid_cache } = scratch;
         ports_out.fill(PortOut::default());
-        node_flow.fill(0.0);
         // Only the effects that are on write their outputs; those that are off are read as 0
-        // (`Simulation::value`), so their entries are not cleared here.
-        for v in [&mut e.effort, &mut e.inertia, &mut e.compliance, &mut e.derivative] {
-            v.fill(0.0);
-        }
+        // (`Simulation::value`), so their entries are not cleared here. The rates of the held
+        // effect states stay 0.
+        e.derivative.fill(0.0);
         if powers {
             e.power.fill(Power::default());
             e.loss.fill(0.0);
         }
         e.heat_rejected = 0.0;
-        for ((p, v), (i, node)) in
-            e.p.iter_mut().zip(node_volume.iter_mut()).zip(self.nodes.iter().enumerate())
-        {
-            *v = node.volume;
+        for (i, p) in e.p.iter_mut().enumerate() {
             *p = self.node_pressure(layout, i, y);
         }
         for (i, body) in self.bodies.iter().enumerate() {
@@ -815,32 +824,41 @@ impl Network {
                 }
             }
         }
-        for &(port, n) in &layout.node_ports {
-            let o = &ports_out[port];
-            node_flow[n] += o.flow;
-            node_volume[n] += o.volume;
-            e.compliance[n] += o.compliance;
-        }
-        for &(port, b, f) in &layout.body_ports {
-            let o = &ports_out[port];
-            e.effort[b] += f * o.effort;
-            e.inertia[b] += f * f * o.inertia;
-        }
-        for (i, node) in self.nodes.iter().enumerate() {
-            e.beta[i] = self.fluid.bulk_modulus(e.p[i]);
-            e.compliance[i] += node_volume[i] / e.beta[i];
+        // Each node sums its ports' flows, volumes and compliances, in port order.
+        for (i, (node, ids)) in self.nodes.iter().zip(layout.node_port_start.windows(2)).enumerate() {
+            let (mut flow, mut volume, mut compliance) = (0.0, node.volume, 0.0);
+            for &port in &layout.node_port_ids[ids[0]..ids[1]] {
+                let o = &ports_out[port];
+                flow += o.flow;
+                volume += o.volume;
+                compliance += o.compliance;
+            }
+            let beta = self.fluid.bulk_modulus(e.p[i]);
+            e.beta[i] = beta;
+            compliance += volume / beta;
+            e.compliance[i] = compliance;
             match node.holder {
                 Holder::State => {
                     let k = layout.node_state[i].expect("a state node has a state");
-                    e.derivative[k] = node_flow[i] / e.compliance[i];
+                    e.derivative[k] = flow / compliance;
                 }
                 Holder::Reservoir(c) => {
                     // The reservoir takes what flows into its node; its gas stores the work that
                     // flow brings, so it loses nothing.
-                    e.derivative[layout.component_state[c]] = node_flow[i];
+                    e.derivative[layout.component_state[c]] = flow;
                 }
                 Holder::Tank(_) => {}
             }
+        }
+        for (i, ids) in layout.body_port_start.windows(2).enumerate() {
+            let (mut effort, mut inertia) = (0.0, 0.0);
+            for &(port, f) in &layout.body_port_ids[ids[0]..ids[1]] {
+                let o = &ports_out[port];
+                effort += f * o.effort;
+                inertia += f * f * o.inertia;
+            }
+            e.effort[i] = effort;
+            e.inertia[i] = inertia;
         }
         for (i, body) in self.bodies.iter().enumerate() {
             if let Some(k) = layout.body_speed[i] {

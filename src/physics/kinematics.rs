@@ -47,7 +47,9 @@ impl BoomGeometry {
     /// Perpendicular distance from O to the cylinder's line, r = a b sin(phi) / L (twice the area
     /// of OAB over its base AB); it is also dL/dtheta, so the cylinder's moment about O is F r.
     pub fn moment_arm(&self, theta: f64) -> f64 {
-        self.a() * self.rod_pivot_radius * self.included_angle(theta).sin_() / self.cylinder_length(theta)
+        // cylinder_length's expression, with a and phi found once.
+        let (a, b, phi) = (self.a(), self.rod_pivot_radius, self.included_angle(theta));
+        a * b * phi.sin_() / (a * a + b * b - 2.0 * a * b * phi.cos_()).sqrt()
     }
 }
 
@@ -70,12 +72,31 @@ impl LinkMass {
 
 /// The boom with its masses (links and payload).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Boom {
+pub struct Boom<'a> {
     pub geometry: BoomGeometry,
-    pub masses: Vec<LinkMass>,
+    pub masses: &'a [LinkMass],
 }
 
-impl Boom {
+/// What the rod sees of the boom at one cylinder length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnRod {
+    /// Boom angle, rad.
+    pub theta: f64,
+    /// `Boom::load_force` there, N.
+    pub force: f64,
+    /// `Boom::effective_mass` there, kg.
+    pub mass: f64,
+}
+
+impl Boom<'_> {
+    /// The boom angle at cylinder length `length`, with the load force and reflected mass there
+    /// (the moment arm found once for both).
+    pub fn on_rod(&self, length: f64) -> OnRod {
+        let theta = self.geometry.boom_angle(length);
+        let arm = self.geometry.moment_arm(theta);
+        OnRod { theta, force: self.gravity_moment(theta) / arm, mass: self.inertia() / arm.powi(2) }
+    }
+
     /// Gravity moment about O that lowers the boom: sum of m g r cos(theta + angle), N m.
     pub fn gravity_moment(&self, theta: f64) -> f64 {
         self.masses.iter().map(|m| m.mass * G * m.radius * (theta + m.angle).cos_()).sum()
@@ -115,15 +136,34 @@ mod tests {
         assert!(RIGHT.boom_angle(0.5).abs() < 1e-15);
         // 100 kg payload 2 m out, horizontal: M = 100 * 9.80665 * 2 = 1961.33 N m,
         // F = 1961.33 / 0.24 = 8172.208 N; J = 100 * 2^2 = 400 kg m^2, m_eff = 400 / 0.0576.
-        let boom = Boom { geometry: RIGHT, masses: vec![LinkMass::point(100.0, 2.0)] };
+        let boom = Boom { geometry: RIGHT, masses: &[LinkMass::point(100.0, 2.0)] };
         assert!((boom.load_force(0.0) - 1961.33 / 0.24).abs() < 1e-9);
         assert!((boom.effective_mass(0.0) - 400.0 / 0.0576).abs() < 1e-9);
     }
 
-    fn crane() -> Boom {
+    fn crane() -> Boom<'static> {
+        static MASSES: [LinkMass; 2] = [
+            LinkMass { mass: 250.0, radius: 1.8, angle: 0.05, inertia: 300.0 },
+            LinkMass { mass: 500.0, radius: 3.6, angle: 0.0, inertia: 0.0 },
+        ];
         let geometry = BoomGeometry { base_pivot: (0.2, -0.5), rod_pivot_radius: 1.2, rod_pivot_angle: -0.1 };
-        let boom = LinkMass { mass: 250.0, radius: 1.8, angle: 0.05, inertia: 300.0 };
-        Boom { geometry, masses: vec![boom, LinkMass::point(500.0, 3.6)] }
+        Boom { geometry, masses: &MASSES }
+    }
+
+    #[test]
+    fn on_rod_is_the_angle_force_and_mass_to_the_bit() {
+        let b = crane();
+        for length in [1.1, 1.3, 1.5] {
+            let r = b.on_rod(length);
+            let theta = b.geometry.boom_angle(length);
+            assert_eq!(r.theta, theta);
+            assert_eq!(r.force, b.load_force(theta));
+            assert_eq!(r.mass, b.effective_mass(theta));
+            // The moment arm is dL/dtheta (the doc's claim), here by central differences.
+            let h = 1e-6;
+            let d = (b.geometry.cylinder_length(theta + h) - b.geometry.cylinder_length(theta - h)) / (2.0 * h);
+            assert!((d - b.geometry.moment_arm(theta)).abs() < 1e-8, "{d}");
+        }
     }
 
     #[test]

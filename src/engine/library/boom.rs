@@ -7,23 +7,21 @@
 use super::*;
 use crate::physics::kinematics::{Boom, BoomGeometry, LinkMass};
 
-fn boom(p: &[f64]) -> Boom {
-    Boom {
-        geometry: BoomGeometry { base_pivot: (p[0], p[1]), rod_pivot_radius: p[2], rod_pivot_angle: p[3] },
-        masses: vec![
-            LinkMass { mass: p[5], radius: p[6], angle: p[10], inertia: p[7] },
-            LinkMass { mass: p[11], radius: p[12], angle: p[13], inertia: 0.0 },
-            LinkMass { mass: p[8], radius: p[9], angle: p[14], inertia: 0.0 },
-        ],
-    }
+fn masses(p: &[f64]) -> [LinkMass; 3] {
+    [
+        LinkMass { mass: p[5], radius: p[6], angle: p[10], inertia: p[7] },
+        LinkMass { mass: p[11], radius: p[12], angle: p[13], inertia: 0.0 },
+        LinkMass { mass: p[8], radius: p[9], angle: p[14], inertia: 0.0 },
+    ]
 }
 
 fn eval(c: &Ctx, o: &mut Out) {
-    let b = boom(c.p);
-    let theta = b.geometry.boom_angle(c.p[4] + c.ports[0].x);
-    let f = b.load_force(theta);
+    let p = c.p;
+    let geometry = BoomGeometry { base_pivot: (p[0], p[1]), rod_pivot_radius: p[2], rod_pivot_angle: p[3] };
+    let b = Boom { geometry, masses: &masses(p) }.on_rod(p[4] + c.ports[0].x);
+    let (theta, f) = (b.theta, b.force);
     o.ports[0].effort = -f;
-    o.ports[0].inertia = b.effective_mass(theta);
+    o.ports[0].inertia = b.mass;
     o.y.copy_from_slice(&[theta, f]);
     // Gravity's share: the rod's work lifts the masses (their inertia is the rod's kinetic energy).
     o.power.storing = f * c.ports[0].w;
