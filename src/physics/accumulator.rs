@@ -20,7 +20,7 @@ impl GasAccumulator {
 
     /// The oil volume at which the gas is at pressure `p` (the inverse of `pressure`).
     pub fn oil_volume_at(&self, p: f64) -> f64 {
-        self.gas_volume * (1.0 - (self.precharge / p).powf_(1.0 / self.polytropic_exponent))
+        self.gas_volume * (1.0 - ((self.precharge / p).log2_() / self.polytropic_exponent).exp2_())
     }
 }
 

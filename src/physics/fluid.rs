@@ -12,7 +12,8 @@ pub fn pressure_rate(bulk_modulus: f64, volume: f64, net_inflow: f64) -> f64 {
 /// `p` is absolute and floored at 1e3 Pa, where the air would otherwise expand without bound.
 pub fn nykanen_bulk_modulus(p: f64, x0: f64, beta_oil: f64, n: f64, p0: f64) -> f64 {
     let p = p.max(1e3);
-    let r = (p0 / p).powf_(1.0 / n);
+    // exp2/log2 rather than powf: the same power, at about half the cost (every node, every rhs).
+    let r = ((p0 / p).log2_() / n).exp2_();
     let num = r * x0 + 1.0 - x0;
     num * num / (x0 / (n * p) * r + (1.0 - x0) / beta_oil)
 }

@@ -41,7 +41,8 @@ impl Integrator {
         let live = n - held.len();
         // Contraction estimate from earlier steps, relaxed towards 1 so that fast convergence
         // has to be re-confirmed by a second iteration every few steps.
-        let mut eta = self.eta.max(f64::EPSILON).powf_(0.8);
+        // eta^0.8, by exp2/log2 (cheaper than powf, once per step).
+        let mut eta = (0.8 * self.eta.max(f64::EPSILON).log2_()).exp2_();
         let mut theta_max: f64 = 0.0;
         let mut result = Ok(());
 

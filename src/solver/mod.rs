@@ -624,11 +624,13 @@ impl Integrator {
     /// Next step size after an accepted step of size `h_step` (planned: `h_plan`).
     fn propose(&mut self, err_exp: f64, h_plan: f64, h_step: f64, err: f64, rejected: bool) -> f64 {
         let e = err.max(ERR_FLOOR);
-        let mut fac = SAFETY * e.powf_(-err_exp);
+        // The powers by exp2/log2, log2 e taken once (cheaper than two powf, at every step).
+        let log_e = e.log2_();
+        let mut fac = SAFETY * (-err_exp * log_e).exp2_();
         if self.h_acc > 0.0 {
             // Predictive controller (Gustafsson, as in RADAU5): take the smaller proposal; it
             // anticipates a growing error and so avoids rejections on stiff problems.
-            let fac_g = fac * (h_step / self.h_acc) * (self.err_acc / e).powf_(err_exp);
+            let fac_g = fac * (h_step / self.h_acc) * (err_exp * (self.err_acc.log2_() - log_e)).exp2_();
             fac = fac.min(fac_g);
         }
         self.h_acc = h_step;
