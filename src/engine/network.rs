@@ -236,9 +236,6 @@ pub struct Layout {
     pub component_port: Vec<usize>,
     /// Where each port (numbered as `component_port`) is attached.
     pub port_link: Vec<Link>,
-    /// The same, split by kind for the hot loops: (port, node) and (port, body, factor).
-    pub node_ports: Vec<(usize, usize)>,
-    pub body_ports: Vec<(usize, usize, f64)>,
     /// The ports on each node, in port order: node `i`'s are
     /// `node_port_ids[node_port_start[i]..node_port_start[i + 1]]`; the same for bodies, with each
     /// port's factor. Each node and body sums what its ports give in one pass, in port order.
@@ -411,21 +408,21 @@ impl Network {
             n += 1;
         }
         (l.n_states, l.n_outputs, l.n_terms, l.n_ports) = (n, y, t, p);
-        for (port, link) in l.port_link.iter().enumerate() {
-            match *link {
-                Link::Node(node) => l.node_ports.push((port, node)),
-                Link::Body(b, f) => l.body_ports.push((port, b, f)),
-            }
-        }
         l.node_port_start.push(0);
         for i in 0..self.nodes.len() {
-            l.node_port_ids.extend(l.node_ports.iter().filter(|&&(_, n)| n == i).map(|&(port, _)| port));
+            let on_node = l.port_link.iter().enumerate().filter(|(_, k)| **k == Link::Node(i));
+            l.node_port_ids.extend(on_node.map(|(port, _)| port));
             l.node_port_start.push(l.node_port_ids.len());
         }
         l.body_port_start.push(0);
         for i in 0..self.bodies.len() {
-            l.body_port_ids
-                .extend(l.body_ports.iter().filter(|&&(_, b, _)| b == i).map(|&(port, _, f)| (port, f)));
+            for (port, link) in l.port_link.iter().enumerate() {
+                if let Link::Body(b, f) = *link {
+                    if b == i {
+                        l.body_port_ids.push((port, f));
+                    }
+                }
+            }
             l.body_port_start.push(l.body_port_ids.len());
         }
         l.state_nodes = l.node_state.iter().enumerate().filter_map(|(i, k)| k.map(|k| (i, k))).collect();
@@ -754,12 +751,14 @@ impl Network {
             };
             e.x[i] = layout.body_position[i].map_or(0.0, |k| y[k]);
         }
-        for &(port, n) in &layout.node_ports {
-            ports_in[port].p = e.p[n];
-        }
-        for &(port, b, f) in &layout.body_ports {
-            ports_in[port].w = f * e.w[b];
-            ports_in[port].x = f * e.x[b];
+        for (pi, link) in ports_in.iter_mut().zip(&layout.port_link) {
+            match *link {
+                Link::Node(n) => pi.p = e.p[n],
+                Link::Body(b, f) => {
+                    pi.w = f * e.w[b];
+                    pi.x = f * e.x[b];
+                }
+            }
         }
         let fluid = self.fluid_state_cached(fluid_cache, self.temperature(layout, y));
         e.fluid = Some(fluid);
@@ -771,6 +770,8 @@ impl Network {
         let (mut states, mut ds) = (&y[first_state..], &mut e.derivative[first_state..]);
         let (mut ys, mut terms) = (&mut e.y[..], &mut e.term_y[..]);
         let mut links = &layout.port_link[..];
+        // Where a component's power goes when the powers are not asked for (read by no one).
+        let mut sink = Power::default();
         for ((c, power), loss) in self.components.iter().zip(e.power.iter_mut()).zip(e.loss.iter_mut()) {
             let ty = TYPES[c.ty];
             // Its own states, then those of its effects (`sum_terms` finds theirs at the end).
@@ -799,7 +800,6 @@ impl Network {
                 terms: &c.terms,
                 active: &c.active,
             };
-            let mut sink = Power::default();
             let mut out = Out {
                 ports: my_out,
                 ds: my_ds,
