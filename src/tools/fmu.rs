@@ -12,13 +12,32 @@ use super::format::g;
 use super::settings::Settings;
 use super::settle::{Settle, Settler};
 
-/// Inputs on the communication grid: `values[k]` holds the inputs at `times[k]`, held over the
-/// step from `times[k]` (as fmpy's simulate_fmu and SPEC's traces do).
+/// Inputs on the communication grid: `values[k]` holds the inputs at `times[k]`, set before the
+/// step from `times[k]` (as fmpy's simulate_fmu and SPEC's traces do) and held over it when the
+/// step is at most `MAX_HOLD`; a longer step is cut into sub-steps of at most `MAX_HOLD`, each
+/// starting from the inputs interpolated linearly between `values[k]` and `values[k + 1]`.
 #[derive(Clone, Debug)]
 pub struct InputSeries {
     pub times: Vec<f64>,
     pub names: Vec<String>,
     pub values: Vec<Vec<f64>>,
+}
+
+/// The longest time an input is held constant, s: SPEC's communication grid. Data sampled more
+/// coarsely (a recorder's 5 ms) describe inputs that move between the samples (a set point that
+/// ramps); held over a whole sample, a ramp becomes a staircase whose every stair kicks a stiff,
+/// high-gain servo. On eha_vane's position servo (22 rad/s of speed set point per mm of position
+/// error, 0.6 N m s/rad) a 5 ms stair of a ramp is a torque impulse of about 10 N m, and where the
+/// shaft reverses through its Coulomb and bypass region a train of them makes the sampled torque
+/// follow a 0.05 % change of the pump's leak by 1.4 N m: its cost (noise-free, 1 = noise) was a
+/// needle, 10 at 0.1 % off, on a rugged plateau of 4 to 12 out to 2 %, where Levenberg-Marquardt
+/// stalls in a pit. Held over at most 1 ms, it is a parabola: 0.001 at 0.1 %, 0.5 at 2 %.
+pub const MAX_HOLD: f64 = 1e-3;
+
+/// The sub-steps a communication step of length `h` is cut into, each at most `MAX_HOLD` (with a
+/// relative margin, so that a 1 ms step of a 1 ms grid, a little over by rounding, stays one).
+pub fn sub_steps(h: f64) -> usize {
+    ((h / MAX_HOLD) * (1.0 - 1e-9)).ceil().max(1.0) as usize
 }
 
 /// A loaded (extracted) FMU. Not shared across threads: each worker loads its own.
@@ -120,10 +139,23 @@ impl Fmu {
         let mut y = vec![0.0; outputs.len()];
         inst.get_real(outputs, &mut y).map_err(|e| fmi_err("fmi2GetReal", e))?;
         out.push(y.clone());
+        let mut u = vec![0.0; input_vrs.len()];
         for k in 1..inputs.times.len() {
-            inst.set_real(&input_vrs, &inputs.values[k - 1]).map_err(|e| fmi_err("setting inputs", e))?;
             let (ta, tb) = (inputs.times[k - 1], inputs.times[k]);
-            inst.do_step(ta, tb - ta, true).map_err(|e| fmi_err(&format!("fmi2DoStep at t = {ta}"), e))?;
+            let (ua, ub) = (&inputs.values[k - 1], &inputs.values[k]);
+            // Inputs that hold need no sub-steps: interpolated, they would be the same.
+            let n = if ua == ub { 1 } else { sub_steps(tb - ta) };
+            for j in 0..n {
+                let s = j as f64 / n as f64;
+                let t = if j == 0 { ta } else { ta + (tb - ta) * s };
+                let t_next = if j + 1 == n { tb } else { ta + (tb - ta) * ((j + 1) as f64 / n as f64) };
+                for ((v, a), b) in u.iter_mut().zip(ua).zip(ub) {
+                    *v = if j == 0 { *a } else { a + (b - a) * s };
+                }
+                inst.set_real(&input_vrs, &u).map_err(|e| fmi_err("setting inputs", e))?;
+                inst.do_step(t, t_next - t, true)
+                    .map_err(|e| fmi_err(&format!("fmi2DoStep at t = {t}"), e))?;
+            }
             inst.get_real(outputs, &mut y).map_err(|e| fmi_err("fmi2GetReal", e))?;
             out.push(y.clone());
         }
@@ -216,5 +248,22 @@ impl Fmu {
         inst.set_real(&input_vrs, values).map_err(|e| fmi_err("setting inputs", e))?;
         Common::exit_initialization_mode(&mut inst).map_err(|e| fmi_err("fmi2ExitInitializationMode", e))?;
         Ok((inst, input_vrs))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_longer_than_the_hold_are_cut_into_sub_steps_of_at_most_the_hold() {
+        // SPEC's 1 ms grid, a little over or under by rounding, is one step, as before.
+        assert_eq!(sub_steps(1e-3), 1);
+        assert_eq!(sub_steps(1e-3 * (1.0 + 1e-12)), 1);
+        assert_eq!(sub_steps(0.5e-3), 1);
+        // A recorder's 5 ms: five holds of 1 ms; 10 ms: ten; 2.5 ms: three of 0.83 ms.
+        assert_eq!(sub_steps(5e-3), 5);
+        assert_eq!(sub_steps(0.01), 10);
+        assert_eq!(sub_steps(2.5e-3), 3);
     }
 }

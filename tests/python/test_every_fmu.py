@@ -231,17 +231,6 @@ def air(x0, **kw):
 
 NULL = Case("null", {})
 
-VANE_LEAK_XFAIL = (
-    "KNOWN LIMITATION (2026-12-18): the verdict is right (pump.leak_laminar.K, 1.96e-12 against "
-    "the truth's 2e-12, cost 0.60), but fitting K leaves servo.torque at 7 sigma (0.05 N m) although "
-    "K is within 2 %: near 2.75 s the shaft reverses and the pump's Coulomb torque (smoothed over "
-    "w_c) breaks away, and the torque spikes there follow any perturbation, not K smoothly: the "
-    "truth itself run at rtol 3e-7 instead of synth's 1e-6 is 2.3 N m off the data there "
-    "(0.14 N m RMS). A needle like stick-slip (issue 12). Not the tolerance alone: with synth's "
-    "data at rtol 1e-8 and the fit at 1e-8 too, servo.torque is still 2.5 sigma and servo.speed "
-    "2.4 sigma off after fitting K (2026-12-18)"
-)
-
 
 @dataclass
 class Plant:
@@ -261,7 +250,7 @@ PLANTS = [
               # Jack friction: 400 N is 1 % of what the 50 mm piston takes at 200 bar.
               effect("jack.friction_coulomb", "F_c", 400.0),
               # The vane pump's laminar leak four times the preset's 5e-13 m3/(s Pa).
-              changed("pump.leak_laminar.K", 2e-12, xfail=VANE_LEAK_XFAIL),
+              changed("pump.leak_laminar.K", 2e-12),
               # 2 % free air (the library's value), undeclared in the preset.
               air(0.02),
               NULL,
@@ -489,3 +478,57 @@ def test_candidates_of_a_preset(workdir):
     assert {k: kinds.get(k) for k in expected} == expected
     for absent in ["pump_A.leak_regression", "fluid.entrained_air", "solver.rtol"]:
         assert absent not in kinds, absent
+
+
+def test_coarse_samples_are_replayed_in_holds_of_1_ms(workdir):
+    """A cycle sampled at 5 ms is replayed as 1 ms holds, each starting from the inputs interpolated
+    linearly between the two samples (src/tools/fmu.rs, MAX_HOLD): `eha simulate` gives exactly what
+    an FMI master stepping 1 ms that way gives (fmpy here). Held over the whole 5 ms instead, the
+    ramp of eha_vane's position set point is a staircase, and its stairs move the sampled servo
+    torque by far more than a torque shaft's noise (0.05 N m, the sigma of the cases above)."""
+    import fmpy
+
+    from helpers import Slave
+
+    fmu = fmu_of(next(p for p in PLANTS if p.name == "eha_vane"), workdir)
+    # 0.5 s of a 10 mm sine of the set point (the rod at up to 0.1 m/s) against a 3 kN load.
+    t = np.round(np.arange(0.0, 0.5 + STEP / 2, STEP), 9)
+    x_ref = 0.1 + 0.01 * np.sin(2 * np.pi * t / 0.5)
+    load = 3000.0 * np.cos(2 * np.pi * t / 0.5)
+    cyc = workdir / "holds-cycle.csv"
+    write_cycle(cyc, {"time": t, "servo.x_ref": x_ref, "jack.load_force": load})
+    out = workdir / "holds-out.csv"
+    p = run_eha("simulate", "--fmu", fmu, "--input", cyc, "--out", out)
+    assert p.returncode == 0, p.stderr
+    sim = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    # The cycle as written (9 digits), as simulate read it.
+    t, x_ref, load = sim["time"], sim["servo.x_ref"], sim["jack.load_force"]
+
+    d = workdir / "holds-fmu"
+    fmpy.extract(str(fmu), unzipdir=str(d))
+    md = fmpy.read_model_description(str(d))
+
+    def master(subs):
+        s = Slave(d, md, instance_name=f"holds-{subs}")
+        s.initialize(inputs={"servo.x_ref": x_ref[0], "jack.load_force": load[0]})
+        vin = [s.vr("servo.x_ref"), s.vr("jack.load_force")]
+        torque = [s.get(["servo.torque"])[0]]
+        for k in range(1, len(t)):
+            ta, tb = float(t[k - 1]), float(t[k])
+            for j in range(subs):
+                # The same doubles as fmu.rs: ta + (tb - ta) * (j / n), the inputs likewise.
+                f = j / subs
+                ts = ta if j == 0 else ta + (tb - ta) * f
+                te = tb if j + 1 == subs else ta + (tb - ta) * ((j + 1) / subs)
+                u = [x_ref[k - 1], load[k - 1]] if j == 0 else \
+                    [x_ref[k - 1] + (x_ref[k] - x_ref[k - 1]) * f, load[k - 1] + (load[k] - load[k - 1]) * f]
+                s.fmu.setReal(vin, [float(v) for v in u])
+                s.fmu.doStep(currentCommunicationPoint=ts, communicationStepSize=te - ts)
+            torque.append(s.get(["servo.torque"])[0])
+        s.free()
+        return np.array(torque)
+
+    held_1ms, held_5ms = master(5), master(1)
+    # The same doubles into the same FMU: the same run, to the bit.
+    assert np.array_equal(sim["servo.torque"], held_1ms), "simulate is not 1 ms holds of the interpolated cycle"
+    assert np.max(np.abs(held_5ms - held_1ms)) > 20 * 0.05, "the 5 ms staircase moved the torque by less than 20 sigma"
