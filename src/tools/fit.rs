@@ -638,6 +638,23 @@ pub fn fit_named(
         "fit: cost {} after {} iterations, {} trial points ({} FMU runs)",
         r.cost, r.iterations, r.trials, r.runs
     ));
+    // A magnitude started from its scale may start on the far side of a rugged cost (LuGre
+    // friction of 100 N on a position servo's jack makes it hunt: cost 1219, and 205 at 1 N)
+    // and end worse than the model as it stands, which is that magnitude at 0: then it is
+    // fitted again from its lower bound, from where every accepted step is an improvement.
+    let before_cost = p.cost(&before_prediction);
+    let scaled: Vec<usize> = (0..frees.len()).filter(|&i| start[i] != start_of(&frees[i], &s)).collect();
+    if r.cost > before_cost && !scaled.is_empty() {
+        let mut low = start.clone();
+        for &i in &scaled {
+            low[i] = frees[i].lo;
+        }
+        prog(&format!("fit: cost {:.3} above the model's {before_cost:.3}: again from the magnitudes at their lower bound", r.cost));
+        let g = p.fit(&s, instruments, &frees, &low, PRECISE, None)?;
+        if g.cost < r.cost {
+            r = g;
+        }
+    }
     let mut shooting = None;
     if r.cost > STALLED {
         let (refit, ms) = refit_by_shooting(p, &s, instruments, &frees, &start, &r, PRECISE, prog)?;
