@@ -277,3 +277,75 @@ fn lugre_switched_on_during_a_run_starts_its_brush_from_rest() {
     }
     assert!(most > 1e-6 && most <= 450.0 / 3e7 * (1.0 + 1e-6), "|z| reached {most} m");
 }
+
+/// The brush of `brush` over 1 s at 1 ms steps, the load as in `brush_run`: the state names, the
+/// state and the rod's position after every step, and the solver's counters. With `save_at`,
+/// the simulation goes through its FMU-state bytes (src/fmi/serialize.rs) after that step and
+/// the copy read back goes on.
+fn brush_trace(text: &str, save_at: Option<usize>) -> (Vec<String>, Vec<Vec<f64>>, eha::solver::Stats) {
+    use eha::fmi::serialize::{from_bytes, to_bytes};
+    let mut sim = Simulation::new(parse("brush.toml", text).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    let mut rows = Vec::new();
+    for i in 0..1000 {
+        let t = i as f64 * 1e-3;
+        sim.set_input("cylinder", "load_force", 4e3 + 9e3 * (2.0 * std::f64::consts::PI * 2.0 * t).sin())
+            .unwrap();
+        sim.step(1e-3).unwrap();
+        let mut row = sim.state.clone();
+        row.push(sim.output("cylinder", "x").unwrap());
+        rows.push(row);
+        if save_at == Some(i) {
+            sim = from_bytes("brush", &to_bytes("brush", &sim).unwrap()).unwrap();
+        }
+    }
+    (sim.state_names(), rows, sim.solver_stats())
+}
+
+/// Issue 11: an effect costs nothing while it is off, in Co-Simulation down to the solver. The
+/// cylinder with every effect present (LuGre off: its bristle state held) moves, state by state
+/// and step by step, to the last bit as the plant built with only its declared effects, with the
+/// same solver work: the integrator is given only the live states, so its linear algebra is that
+/// of the plant without the held one. Also through a saved and restored state.
+#[test]
+fn a_held_state_is_left_out_of_the_solver_to_the_last_bit() {
+    let all_text = brush("", false);
+    let declared_text = all_text.replace("name = \"brush\"", "name = \"brush\"\neffects = \"declared\"");
+    let (names_all, all, stats_all) = brush_trace(&all_text, None);
+    let (names_declared, declared, stats_declared) = brush_trace(&declared_text, None);
+    assert_eq!(names_all.len(), names_declared.len() + 1, "{names_all:?} against {names_declared:?}");
+    assert!(names_all.iter().any(|n| n == "cylinder.friction_lugre.z"), "{names_all:?}");
+    // Each state of the declared plant in the plant with every effect, by name; the position last.
+    let mut at: Vec<usize> =
+        names_declared.iter().map(|n| names_all.iter().position(|m| m == n).unwrap()).collect();
+    at.push(names_all.len());
+    let z = names_all.iter().position(|n| n == "cylinder.friction_lugre.z").unwrap();
+    for (k, (a, d)) in all.iter().zip(&declared).enumerate() {
+        assert_eq!(a[z], 0.0, "the bristle state moved at step {k}");
+        for (j, &i) in at.iter().enumerate() {
+            assert_eq!(a[i].to_bits(), d[j].to_bits(), "step {k}, state {i}: {} against {}", a[i], d[j]);
+        }
+    }
+    assert_eq!(stats_all, stats_declared, "the solver's work");
+    assert!(stats_all.steps >= 1000, "{stats_all:?}");
+
+    // Saved and restored mid-run (the integrator without the held state, and which one it is),
+    // the run goes on to the same bits.
+    let (_, restored, stats_restored) = brush_trace(&all_text, Some(400));
+    assert!(restored.iter().zip(&all).all(|(r, a)| r.iter().zip(a).all(|(x, y)| x.to_bits() == y.to_bits())));
+    assert_eq!(stats_restored, stats_all);
+}
+
+/// A saved simulation whose integrator does not fit its held states is refused with a message
+/// (the integrator would otherwise be handed vectors of the wrong length).
+#[test]
+fn a_saved_simulation_with_an_integrator_of_the_wrong_size_is_refused() {
+    let mut sim = Simulation::new(parse("brush.toml", &brush("", false)).unwrap().network);
+    sim.initialize(0.0).unwrap();
+    sim.step(1e-3).unwrap();
+    let mut json: serde_json::Value = serde_json::to_value(&sim).unwrap();
+    assert_eq!(json["held"].as_array().map(Vec::len), Some(1), "the bristle state is held");
+    json["held"] = serde_json::json!([]);
+    let err = serde_json::from_value::<Simulation>(json).unwrap_err().to_string();
+    assert!(err.contains("the integrator has") && err.contains("0 of them held"), "{err}");
+}

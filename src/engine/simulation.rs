@@ -23,17 +23,95 @@ pub struct Simulation {
     /// integrator, outside its Newton iteration and error test (zero unless `network.energy`).
     pub energy: [f64; 5],
     pub rtol: f64,
+    /// Integrates the live states only: those not in `held` (see `Live`).
     integrator: Integrator,
+    /// For every state (the integrator's are gathered from it).
     tolerance: Tolerance,
+    /// The states the integrator was built without, ascending: the own states of the effects
+    /// that were off (`Network::held_states`). Their rates are 0, so they keep their values.
+    held: Vec<usize>,
+    /// The work of the integrators replaced since `initialize` (a change of the held set takes a
+    /// new one), so that `solver_stats` counts the whole run.
+    stats_before: Stats,
     /// Follows from the network's structure; rebuilt when a saved simulation is read.
     #[serde(skip)]
     layout: Layout,
     /// The integrator's rhs calls evaluate into this, so they allocate nothing.
     #[serde(skip)]
     scratch: Scratch,
-    /// The states of the effects that are off, refreshed at every step.
+    /// Follows from `held`, the layout and the tolerance; rebuilt when stale.
     #[serde(skip)]
-    held: Vec<usize>,
+    live: Live,
+}
+
+/// The system the integrator sees in Co-Simulation: the states without the held ones (an
+/// effect's own state while it is off), in their order. Leaving them out, rather than giving the
+/// solver rows it must skip, makes the linear algebra that of the plant built without them: the
+/// same operations on the same numbers, so the same results to the last bit, at the cost of a
+/// few block copies per evaluation. (Model Exchange publishes every state: there the state
+/// vector is fixed.)
+#[derive(Clone, Debug)]
+struct Live {
+    /// Built for the current `held`, layout and tolerance.
+    valid: bool,
+    /// The live states as runs of consecutive ones: (first full index, first live index,
+    /// length). Copied run by run, they cost a few block copies per rhs call, not a lookup each.
+    runs: Vec<(usize, usize, usize)>,
+    /// The Jacobian's pattern among the live states, by columns, in live indices.
+    pattern: Vec<Vec<usize>>,
+    tolerance: Tolerance,
+    /// The live states, as the integrator advances them.
+    y: Vec<f64>,
+    /// The whole state vector for an evaluation: the held states at their values, the live
+    /// ones written at every rhs call.
+    full: Vec<f64>,
+    /// The held set found at a step, compared with the one the integrator was built for.
+    held_now: Vec<usize>,
+}
+
+impl Default for Live {
+    fn default() -> Self {
+        Live {
+            valid: false,
+            runs: Vec::new(),
+            pattern: Vec::new(),
+            tolerance: Tolerance { rtol: 0.0, atol: Vec::new() },
+            y: Vec::new(),
+            full: Vec::new(),
+            held_now: Vec::new(),
+        }
+    }
+}
+
+impl Live {
+    fn new(layout: &Layout, held: &[usize], tolerance: &Tolerance) -> Self {
+        let n = layout.n_states;
+        let mut at = vec![None; n];
+        let mut index = Vec::with_capacity(n - held.len());
+        for k in (0..n).filter(|k| held.binary_search(k).is_err()) {
+            at[k] = Some(index.len());
+            index.push(k);
+        }
+        let pattern =
+            index.iter().map(|&j| layout.pattern[j].iter().filter_map(|&i| at[i]).collect()).collect();
+        let atol = index.iter().map(|&k| tolerance.atol[k]).collect();
+        let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+        for (l, &k) in index.iter().enumerate() {
+            match runs.last_mut() {
+                Some((k0, _, len)) if *k0 + *len == k => *len += 1,
+                _ => runs.push((k, l, 1)),
+            }
+        }
+        Live {
+            valid: true,
+            y: vec![0.0; index.len()],
+            full: vec![0.0; n],
+            runs,
+            pattern,
+            tolerance: Tolerance { rtol: tolerance.rtol, atol },
+            held_now: Vec::new(),
+        }
+    }
 }
 
 /// A simulation as it is stored, checked before it becomes one again.
@@ -46,6 +124,8 @@ struct Saved {
     rtol: f64,
     integrator: Integrator,
     tolerance: Tolerance,
+    held: Vec<usize>,
+    stats_before: Stats,
 }
 
 impl TryFrom<Saved> for Simulation {
@@ -53,11 +133,22 @@ impl TryFrom<Saved> for Simulation {
 
     fn try_from(s: Saved) -> Result<Self, String> {
         let layout = s.network.layout();
-        if s.state.len() != layout.n_states || s.integrator.dim() != layout.n_states {
+        let n = layout.n_states;
+        if s.state.len() != n || s.tolerance.atol.len() != n {
             return Err(format!(
-                "the state has {} values; the plant has {} states",
+                "the state has {} values and {} tolerances; the plant has {n} states",
                 s.state.len(),
-                layout.n_states
+                s.tolerance.atol.len()
+            ));
+        }
+        if !s.held.windows(2).all(|w| w[0] < w[1]) || s.held.last().is_some_and(|&k| k >= n) {
+            return Err(format!("the held states {:?} are not ascending indices below {n}", s.held));
+        }
+        if s.integrator.dim() != n - s.held.len() {
+            return Err(format!(
+                "the integrator has {} states; the plant has {n}, {} of them held",
+                s.integrator.dim(),
+                s.held.len()
             ));
         }
         // Non-finite numbers are left to the caller's walk over every number, which names the
@@ -74,32 +165,65 @@ impl TryFrom<Saved> for Simulation {
             rtol: s.rtol,
             integrator: s.integrator,
             tolerance: s.tolerance,
+            held: s.held,
+            stats_before: s.stats_before,
             layout,
             scratch,
-            held: Vec::new(),
+            live: Live::default(),
         })
     }
 }
 
-/// The network's ODE with the inputs held, as the solver sees it.
+/// The network's ODE with the inputs held, on the live states (`Live`), as the solver sees it.
 struct HeldInputs<'a> {
     network: &'a Network,
     layout: &'a Layout,
-    held: &'a [usize],
-    /// The simulation's scratch, reused by every rhs call. `OdeSystem::rhs` takes `&self`, hence
-    /// the cell; the solver makes its calls one after another, so the borrow never overlaps.
-    scratch: RefCell<&'a mut Scratch>,
+    /// The runs of live states (`Live::runs`); None when every state is live (then the
+    /// solver's vectors are the network's, and nothing is copied).
+    runs: Option<&'a [(usize, usize, usize)]>,
+    pattern: &'a [Vec<usize>],
+    /// The simulation's scratch and full state vector, reused by every rhs call.
+    /// `OdeSystem::rhs` takes `&self`, hence the cell; the solver makes its calls one after
+    /// another, so the borrow never overlaps.
+    work: RefCell<(&'a mut Scratch, &'a mut Vec<f64>)>,
+}
+
+impl HeldInputs<'_> {
+    /// The network's evaluation at the live states `y` (the held ones at their values), its
+    /// derivatives of the live states into `dydt`; the evaluation's totals into `dq` if wanted.
+    fn eval(&self, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
+        let mut work = self.work.borrow_mut();
+        let (scratch, full) = &mut *work;
+        let e = match self.runs {
+            None => {
+                let e = self.network.evaluate(self.layout, y, scratch, !dq.is_empty());
+                dydt.copy_from_slice(&e.derivative);
+                e
+            }
+            Some(runs) => {
+                for &(k, l, len) in runs {
+                    full[k..k + len].copy_from_slice(&y[l..l + len]);
+                }
+                let e = self.network.evaluate(self.layout, full, scratch, !dq.is_empty());
+                for &(k, l, len) in runs {
+                    dydt[l..l + len].copy_from_slice(&e.derivative[k..k + len]);
+                }
+                e
+            }
+        };
+        if !dq.is_empty() {
+            dq.copy_from_slice(&energy::rates(e.totals()));
+        }
+    }
 }
 
 impl OdeSystem for HeldInputs<'_> {
     fn dim(&self) -> usize {
-        self.layout.n_states
+        self.pattern.len()
     }
 
     fn rhs(&self, _t: f64, y: &[f64], dydt: &mut [f64]) {
-        let mut scratch = self.scratch.borrow_mut();
-        let e = self.network.evaluate(self.layout, y, &mut scratch, false);
-        dydt.copy_from_slice(&e.derivative);
+        self.eval(y, dydt, &mut [])
     }
 
     fn autonomous(&self) -> bool {
@@ -107,11 +231,7 @@ impl OdeSystem for HeldInputs<'_> {
     }
 
     fn jacobian_pattern(&self) -> Option<&[Vec<usize>]> {
-        Some(&self.layout.pattern)
-    }
-
-    fn held(&self) -> &[usize] {
-        self.held
+        Some(self.pattern)
     }
 
     fn quadratures(&self) -> usize {
@@ -123,13 +243,18 @@ impl OdeSystem for HeldInputs<'_> {
     }
 
     fn rhs_with_quadratures(&self, _t: f64, y: &[f64], dydt: &mut [f64], dq: &mut [f64]) {
-        let mut scratch = self.scratch.borrow_mut();
-        let e = self.network.evaluate(self.layout, y, &mut scratch, !dq.is_empty());
-        dydt.copy_from_slice(&e.derivative);
-        if !dq.is_empty() {
-            dq.copy_from_slice(&energy::rates(e.totals()));
-        }
+        self.eval(y, dydt, dq)
     }
+}
+
+/// `b` added to `a`, counter by counter.
+fn add_stats(a: &mut Stats, b: &Stats) {
+    a.steps += b.steps;
+    a.rejected += b.rejected;
+    a.newton_failures += b.newton_failures;
+    a.rhs_evals += b.rhs_evals;
+    a.jacobians += b.jacobians;
+    a.factorizations += b.factorizations;
 }
 
 /// The specification a Real quantity is checked against, if it can be set.
@@ -158,17 +283,21 @@ impl Simulation {
         let n = layout.n_states;
         let rtol = network.experiment.tolerance;
         let scratch = network.scratch(&layout);
+        let mut held = Vec::new();
+        network.held_states(&layout, &mut held);
         Self {
             network,
             time: 0.0,
             state,
             energy: [0.0; 5],
             rtol,
-            integrator: Integrator::new(n),
+            integrator: Integrator::new(n - held.len()),
             tolerance: Tolerance::uniform(rtol, rtol, n),
+            held,
+            stats_before: Stats::default(),
             layout,
             scratch,
-            held: Vec::new(),
+            live: Live::default(),
         }
     }
 
@@ -194,8 +323,18 @@ impl Simulation {
             return Err(format!("the plant's equations are not finite at the initial state (state {bad})"));
         }
         self.tolerance = self.tolerance_for();
-        self.integrator = Integrator::new(self.layout.n_states);
+        self.new_integrator();
+        self.stats_before = Stats::default();
         Ok(())
+    }
+
+    /// A fresh integrator for the live states of the held set as it is now (the work of the one
+    /// it replaces kept in `stats_before`).
+    fn new_integrator(&mut self) {
+        add_stats(&mut self.stats_before, self.integrator.stats());
+        self.network.held_states(&self.layout, &mut self.held);
+        self.integrator = Integrator::new(self.layout.n_states - self.held.len());
+        self.live.valid = false;
     }
 
     fn tolerance_for(&self) -> Tolerance {
@@ -204,26 +343,47 @@ impl Simulation {
     }
 
     pub fn step(&mut self, h: f64) -> Result<(), SolverError> {
-        self.network.held_states(&self.layout, &mut self.held);
+        // An effect switched on or off since the last step changes the live states: the
+        // integrator starts afresh on them (a new step size and Jacobian).
+        self.network.held_states(&self.layout, &mut self.live.held_now);
+        if self.live.held_now != self.held {
+            self.new_integrator();
+        }
+        if !self.live.valid {
+            self.live = Live::new(&self.layout, &self.held, &self.tolerance);
+        }
+        let t1 = self.time + h;
+        let energy = if self.network.energy { &mut self.energy[..] } else { &mut [] };
+        let live = &mut self.live;
+        let all_live = self.held.is_empty();
+        if !all_live {
+            live.full.copy_from_slice(&self.state);
+            for &(k, l, len) in &live.runs {
+                live.y[l..l + len].copy_from_slice(&self.state[k..k + len]);
+            }
+        }
         let ode = HeldInputs {
             network: &self.network,
             layout: &self.layout,
-            held: &self.held,
-            scratch: RefCell::new(&mut self.scratch),
+            runs: (!all_live).then_some(&live.runs[..]),
+            pattern: if all_live { &self.layout.pattern } else { &live.pattern },
+            work: RefCell::new((&mut self.scratch, &mut live.full)),
         };
-        let t1 = self.time + h;
-        let energy = if self.network.energy { &mut self.energy[..] } else { &mut [] };
-        let result = self.integrator.advance_with_quadratures(
-            &ode,
-            self.time,
-            t1,
-            &mut self.state,
-            energy,
-            &self.tolerance,
-        );
-        match &result {
+        let (y, tolerance) =
+            if all_live { (&mut self.state, &self.tolerance) } else { (&mut live.y, &live.tolerance) };
+        let mut result = self.integrator.advance_with_quadratures(&ode, self.time, t1, y, energy, tolerance);
+        if !all_live {
+            // Also after a failure: the live states are then those of the last accepted step.
+            for &(k, l, len) in &live.runs {
+                self.state[k..k + len].copy_from_slice(&live.y[l..l + len]);
+            }
+        }
+        match &mut result {
             Ok(()) => self.time = t1,
-            Err(e) => self.time = e.t,
+            Err(e) => {
+                self.time = e.t;
+                e.y.clone_from(&self.state);
+            }
         }
         result
     }
@@ -239,8 +399,11 @@ impl Simulation {
         self.evaluate(&mut s).clone()
     }
 
-    pub fn solver_stats(&self) -> &Stats {
-        self.integrator.stats()
+    /// The integrators' work since `initialize`.
+    pub fn solver_stats(&self) -> Stats {
+        let mut s = self.stats_before.clone();
+        add_stats(&mut s, self.integrator.stats());
+        s
     }
 
     /// The value of `q` at the current state, `e` being the evaluation there. Switches give 0/1.
@@ -455,8 +618,8 @@ impl Simulation {
                     }
                     self.layout = self.network.layout();
                     self.scratch = self.network.scratch(&self.layout);
-                    self.integrator = Integrator::new(self.layout.n_states);
                     self.tolerance = self.tolerance_for();
+                    self.new_integrator();
                 }
             }
             _ => return Err("is not a switch".into()),
