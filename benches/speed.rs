@@ -51,7 +51,12 @@ impl Cycle {
 
 fn preset(name: &str) -> (Config, String) {
     let path = format!("{}/presets/{name}.toml", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap();
+    let mut text = std::fs::read_to_string(&path).unwrap();
+    // `EHA_BENCH_EFFECTS=declared`: built with only the effects it declares, for the effects-off
+    // ratios of scripts/bench_instructions.sh.
+    if std::env::var("EHA_BENCH_EFFECTS").is_ok_and(|v| v == "declared") {
+        text = text.replacen("[plant]\n", "[plant]\neffects = \"declared\"\n", 1);
+    }
     (Config::parse(&path, &text).unwrap_or_else(|e| panic!("{e}")), text)
 }
 

@@ -5,7 +5,8 @@
 #   and fmi2GetReal (the run, not the loading): instructions per simulated millisecond;
 # - issue 11's "an effect costs nothing while it is off": the hst cycle once on the preset as
 #   shipped (every applicable effect present, those it does not declare off) and once built with
-#   `effects = "declared"`, and the ratio of the two counts against the target (<= 1.03).
+#   `effects = "declared"`, and the ratio of the two counts against the target (<= 1.03); the
+#   same for the loader_lift cycle (a cylinder: LuGre friction present and off, a held state).
 # Wall-clock ratios on a shared 2-core machine scatter by a few per cent between runs; these
 # counts are the same every run.
 #
@@ -21,10 +22,10 @@ FILTER=${1:-}
 
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-# count VAR=VALUE: the instructions inside the FMI calls of one run of the bench with VAR=VALUE;
-# the bench's own line goes to $TMP/last.txt.
+# count VAR=VALUE...: the instructions inside the FMI calls of one run of the bench with these
+# variables; the bench's own line goes to $TMP/last.txt.
 count() {
-    env "$1" valgrind --tool=callgrind --callgrind-out-file="$TMP/cg.out" \
+    env "$@" valgrind --tool=callgrind --callgrind-out-file="$TMP/cg.out" \
         --toggle-collect=fmi2DoStep --toggle-collect=fmi2SetReal --toggle-collect=fmi2GetReal \
         "$BIN" >"$TMP/last.txt" 2>"$TMP/err.txt"
     sed -n 's/.*Collected : *\([0-9]*\).*/\1/p' "$TMP/err.txt"
@@ -47,6 +48,16 @@ if [[ -z $FILTER || $FILTER == effects ]]; then
     sed 's/^/  /' "$TMP/last.txt"
     DECLARED=$(count EHA_BENCH_EFFECTS_OFF_ONCE=declared)
     sed 's/^/  /' "$TMP/last.txt"
+    awk -v a="$ALL" -v d="$DECLARED" 'BEGIN {
+        r = a / d
+        printf "  every effect present and off: %.0f instructions; only the declared ones: %.0f; ratio %.4f (target <= 1.030, %s)\n",
+            a, d, r, (r <= 1.03 ? "met" : "NOT met")
+    }'
+    echo "effects off (loader_lift, 4.5 s at 1 ms steps; LuGre friction off: a held state):"
+    ALL=$(count "EHA_BENCH_ONCE=loader_lift")
+    awk -F'\t' '{ printf "  all: %s states, %s\n", $3, $4 }' "$TMP/last.txt"
+    DECLARED=$(count "EHA_BENCH_ONCE=loader_lift" EHA_BENCH_EFFECTS=declared)
+    awk -F'\t' '{ printf "  declared: %s states, %s\n", $3, $4 }' "$TMP/last.txt"
     awk -v a="$ALL" -v d="$DECLARED" 'BEGIN {
         r = a / d
         printf "  every effect present and off: %.0f instructions; only the declared ones: %.0f; ratio %.4f (target <= 1.030, %s)\n",
