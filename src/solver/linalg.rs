@@ -14,7 +14,11 @@ const INVERSE_UP_TO: usize = 12;
 #[derive(Clone, Debug)]
 pub(crate) struct Factored {
     n: usize,
-    /// The equilibrated matrix, column-major; for large systems it holds its LU factors.
+    /// The scratch of an LU solve (its scaled right-hand side, `n` values), then the equilibrated
+    /// matrix, column-major (for large systems its LU factors): in one allocation, so that the
+    /// solve's loops find the two in the same order in memory whatever the allocator did (their
+    /// run-time overlap checks cost more with the scratch above the factors: 1.2 % of the loader
+    /// lift's instructions).
     m: Vec<f64>,
     /// The row each pivot came from (LU with partial pivoting).
     piv: Vec<usize>,
@@ -22,8 +26,6 @@ pub(crate) struct Factored {
     minv: Vec<f64>,
     rs: Vec<f64>,
     cs: Vec<f64>,
-    /// Scratch for the scaled right-hand side of an LU solve.
-    tmp: Vec<f64>,
     lu: Option<LU<f64, Dyn, Dyn>>,
     inv: DMatrix<f64>,
     /// The factors are of the current matrix...
@@ -37,12 +39,11 @@ impl Factored {
         let small = n <= INVERSE_UP_TO;
         Factored {
             n,
-            m: vec![0.0; n * n],
+            m: vec![0.0; n * n + n],
             piv: vec![0; n],
             minv: vec![0.0; if small { n * n } else { 0 }],
             rs: vec![1.0; n],
             cs: vec![1.0; n],
-            tmp: vec![0.0; n],
             lu: None,
             inv: if small { DMatrix::zeros(n, n) } else { DMatrix::zeros(0, 0) },
             valid: false,
@@ -53,7 +54,7 @@ impl Factored {
     /// Factors `I - gh J` for the column-major `jac`.
     pub fn factor(&mut self, jac: &[f64], gh: f64) {
         let n = self.n;
-        let ms = &mut self.m;
+        let ms = &mut self.m[n..];
         for (idx, (mv, jv)) in ms.iter_mut().zip(jac).enumerate() {
             let diag = if idx % (n + 1) == 0 { 1.0 } else { 0.0 };
             *mv = diag - gh * jv;
@@ -86,7 +87,7 @@ impl Factored {
             Some(lu) => lu.l_unpack(),
             None => DMatrix::zeros(n, n),
         };
-        m.as_mut_slice().copy_from_slice(&self.m);
+        m.as_mut_slice().copy_from_slice(&self.m[n..]);
         let lu = LU::new(m);
         let mut ok = lu.try_inverse_to(&mut self.inv);
         if ok {
@@ -107,7 +108,7 @@ impl Factored {
     /// diagonal implied), U on and above it.
     fn decompose(&mut self) -> bool {
         let n = self.n;
-        let a = &mut self.m;
+        let a = &mut self.m[n..];
         for k in 0..n {
             let (mut p, mut mx) = (k, a[k * n + k].abs());
             for i in k + 1..n {
@@ -151,7 +152,7 @@ impl Factored {
             mat_vec(&self.minv, rhs, out);
             return;
         }
-        let (a, x) = (&self.m, &mut self.tmp);
+        let (x, a) = self.m.split_at_mut(n);
         for i in 0..n {
             x[i] = self.rs[i] * rhs[i];
         }
