@@ -285,6 +285,10 @@ fn lugre_switched_on_during_a_run_starts_its_brush_from_rest() {
 fn brush_trace(text: &str, save_at: Option<usize>) -> (Vec<String>, Vec<Vec<f64>>, eha::solver::Stats) {
     use eha::fmi::serialize::{from_bytes, to_bytes};
     let mut sim = Simulation::new(parse("brush.toml", text).unwrap().network);
+    // A valve, where there is one, is told to open fully (from its half-open start).
+    if sim.component("valve").is_ok() {
+        sim.set_input("valve", "command", 1.0).unwrap();
+    }
     sim.initialize(0.0).unwrap();
     let mut rows = Vec::new();
     for i in 0..1000 {
@@ -306,10 +310,18 @@ fn brush_trace(text: &str, save_at: Option<usize>) -> (Vec<String>, Vec<Vec<f64>
 /// cylinder with every effect present (LuGre off: its bristle state held) moves, state by state
 /// and step by step, to the last bit as the plant built with only its declared effects, with the
 /// same solver work: the integrator is given only the live states, so its linear algebra is that
-/// of the plant without the held one. Also through a saved and restored state.
+/// of the plant without the held one. Also through a saved and restored state. The A side is
+/// fed through an on-off valve, so that a live state (its opening) follows the held one: the
+/// live states are two runs, as on the loader lift.
 #[test]
 fn a_held_state_is_left_out_of_the_solver_to_the_last_bit() {
-    let all_text = brush("", false);
+    let valve = "[components.valve]\ntype = \"on_off_valve\"\ngain = 1e-9\ntau = 0.3\nopen0 = 0.5\n";
+    let all_text = brush("", false)
+        .replace("[[connect]]\nname = \"A\"", &format!("{valve}\n[[connect]]\nname = \"A\""))
+        .replace(
+            "ports = [\"tank_a.a\", \"cylinder.a\"]",
+            "ports = [\"valve.b\", \"cylinder.a\"]\np0 = 30e5\n[[connect]]\nname = \"S\"\nports = [\"tank_a.a\", \"valve.a\"]",
+        );
     let declared_text = all_text.replace("name = \"brush\"", "name = \"brush\"\neffects = \"declared\"");
     let (names_all, all, stats_all) = brush_trace(&all_text, None);
     let (names_declared, declared, stats_declared) = brush_trace(&declared_text, None);
@@ -320,12 +332,17 @@ fn a_held_state_is_left_out_of_the_solver_to_the_last_bit() {
         names_declared.iter().map(|n| names_all.iter().position(|m| m == n).unwrap()).collect();
     at.push(names_all.len());
     let z = names_all.iter().position(|n| n == "cylinder.friction_lugre.z").unwrap();
+    assert!(names_all[z + 1..].iter().any(|n| n == "valve.opening_state"), "{names_all:?}");
     for (k, (a, d)) in all.iter().zip(&declared).enumerate() {
         assert_eq!(a[z], 0.0, "the bristle state moved at step {k}");
         for (j, &i) in at.iter().enumerate() {
             assert_eq!(a[i].to_bits(), d[j].to_bits(), "step {k}, state {i}: {} against {}", a[i], d[j]);
         }
     }
+    let x: Vec<f64> = all.iter().map(|r| r[names_all.len()]).collect();
+    let span = x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min);
+    println!("rod travel {span} m; states {names_all:?}");
+    assert!(span > 0.01, "the rod must travel: {span} m");
     assert_eq!(stats_all, stats_declared, "the solver's work");
     assert!(stats_all.steps >= 1000, "{stats_all:?}");
 
