@@ -161,7 +161,8 @@ mod tests {
             assert_eq!(r.mass, b.effective_mass(theta));
             // The moment arm is dL/dtheta (the doc's claim), here by central differences.
             let h = 1e-6;
-            let d = (b.geometry.cylinder_length(theta + h) - b.geometry.cylinder_length(theta - h)) / (2.0 * h);
+            let d =
+                (b.geometry.cylinder_length(theta + h) - b.geometry.cylinder_length(theta - h)) / (2.0 * h);
             assert!((d - b.geometry.moment_arm(theta)).abs() < 1e-8, "{d}");
         }
     }
