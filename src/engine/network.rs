@@ -299,8 +299,8 @@ impl Evaluation {
     }
 }
 
-/// What an evaluation fills and reuses: the evaluation, the per-port and per-node arrays it
-/// gathers the components' contributions in, and the fluid's viscosity law. Each simulation owns
+/// What an evaluation fills and reuses: the evaluation, what each port sees and gives, and the
+/// fluid's viscosity law. Each simulation owns
 /// its own, so instances never share it.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {

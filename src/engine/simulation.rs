@@ -247,16 +247,6 @@ impl OdeSystem for HeldInputs<'_> {
     }
 }
 
-/// `b` added to `a`, counter by counter.
-fn add_stats(a: &mut Stats, b: &Stats) {
-    a.steps += b.steps;
-    a.rejected += b.rejected;
-    a.newton_failures += b.newton_failures;
-    a.rhs_evals += b.rhs_evals;
-    a.jacobians += b.jacobians;
-    a.factorizations += b.factorizations;
-}
-
 /// The specification a Real quantity is checked against, if it can be set.
 fn spec_of(net: &Network, q: Quantity) -> Option<ParamSpec> {
     use Quantity::*;
@@ -331,7 +321,7 @@ impl Simulation {
     /// A fresh integrator for the live states of the held set as it is now (the work of the one
     /// it replaces kept in `stats_before`).
     fn new_integrator(&mut self) {
-        add_stats(&mut self.stats_before, self.integrator.stats());
+        self.stats_before += self.integrator.stats();
         self.network.held_states(&self.layout, &mut self.held);
         self.integrator = Integrator::new(self.layout.n_states - self.held.len());
         self.live.valid = false;
@@ -402,7 +392,7 @@ impl Simulation {
     /// The integrators' work since `initialize`.
     pub fn solver_stats(&self) -> Stats {
         let mut s = self.stats_before.clone();
-        add_stats(&mut s, self.integrator.stats());
+        s += self.integrator.stats();
         s
     }
 

@@ -20,6 +20,18 @@ pub struct Stats {
     pub factorizations: u64,
 }
 
+impl std::ops::AddAssign<&Stats> for Stats {
+    /// Counter by counter: the work of several integrators over one run.
+    fn add_assign(&mut self, b: &Stats) {
+        self.steps += b.steps;
+        self.rejected += b.rejected;
+        self.newton_failures += b.newton_failures;
+        self.rhs_evals += b.rhs_evals;
+        self.jacobians += b.jacobians;
+        self.factorizations += b.factorizations;
+    }
+}
+
 impl Stats {
     /// One line of solver work at time `t`, for the FMU's solver log category.
     pub fn summary(&self, t: f64) -> String {
