@@ -34,11 +34,6 @@ impl Integrator {
         for i in 0..n {
             wt[i] = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs());
         }
-        let held = sys.held();
-        for &i in held {
-            wt[i] = 0.0;
-        }
-        let live = n - held.len();
         // Contraction estimate from earlier steps, relaxed towards 1 so that fast convergence
         // has to be re-confirmed by a second iteration every few steps.
         // eta^0.8, by exp2/log2 (cheaper than powf, once per step).
@@ -80,7 +75,7 @@ impl Integrator {
                     break 'stages;
                 }
                 lin.solve(r, dz);
-                let nrm = wrms(dz, wt, live);
+                let nrm = wrms(dz, wt, n);
                 if !nrm.is_finite() {
                     result = Err(StepFail::Newton);
                     break 'stages;
@@ -143,14 +138,11 @@ impl Integrator {
         lin.solve(r, dz);
         let mut sum = 0.0;
         for c in 0..n {
-            if wt[c] == 0.0 {
-                continue;
-            }
             let sc = tol.atol[c] + tol.rtol * y[c].abs().max(z[c].abs());
             let q = dz[c] / sc;
             sum += q * q;
         }
-        let err = (sum / live.max(1) as f64).sqrt();
+        let err = (sum / n.max(1) as f64).sqrt();
         Ok(StepOutcome { err: if err.is_finite() { err } else { f64::INFINITY }, theta: theta_max })
     }
 

@@ -219,7 +219,7 @@ pub(crate) fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// RMS of `v[i] * w[i]` over `n` components (the others have weight 0: held states).
+/// RMS of `v[i] * w[i]` over `n` components.
 pub(crate) fn wrms(v: &[f64], w: &[f64], n: usize) -> f64 {
     let s: f64 = v.iter().zip(w).map(|(a, b)| (a * b) * (a * b)).sum();
     (s / n.max(1) as f64).sqrt()

@@ -170,9 +170,6 @@ pub struct Integrator {
     jac_fresh: bool,
     /// Evaluate a new Jacobian before the next step attempt.
     jac_refresh: bool,
-    /// The states the system held when `jac` was taken (`OdeSystem::held`).
-    #[serde(default)]
-    jac_held: Vec<usize>,
     /// `gamma * h` of the current factorization; 0 = none.
     lu_gh: f64,
     /// `jac` changed since the factorization (refactor even if `gamma h` did not change).
@@ -296,7 +293,6 @@ impl Integrator {
             jac_q: Vec::new(),
             jac_fresh: false,
             jac_refresh: true,
-            jac_held: Vec::new(),
             lu_gh: 0.0,
             lu_stale: true,
             eta: 1.0,
@@ -475,9 +471,6 @@ impl Integrator {
         let mut k1_exact = true;
         // The system may differ from the one the stored Jacobian was taken on.
         self.jac_fresh = false;
-        if self.jac_held != sys.held() {
-            self.jac_refresh = true;
-        }
 
         let mut t = t0;
         let mut h = if self.h_next > 0.0 && self.h_next.is_finite() {
@@ -666,12 +659,8 @@ impl Integrator {
         for i in 0..n {
             w.wt[i] = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs());
         }
-        for &i in sys.held() {
-            w.wt[i] = 0.0;
-        }
-        let live = n - sys.held().len();
-        let d0 = wrms(y, &w.wt, live);
-        let d1 = wrms(&w.k[..n], &w.wt, live);
+        let d0 = wrms(y, &w.wt, n);
+        let d1 = wrms(&w.k[..n], &w.wt, n);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
         for i in 0..n {
             w.ytmp[i] = y[i] + h0 * w.k[i];
@@ -681,7 +670,7 @@ impl Integrator {
         for i in 0..n {
             w.dz[i] = w.ftmp[i] - w.k[i];
         }
-        let d2 = wrms(&w.dz, &w.wt, live) / h0;
+        let d2 = wrms(&w.dz, &w.wt, n) / h0;
         if !d2.is_finite() {
             return h0;
         }
@@ -716,8 +705,6 @@ impl Integrator {
             return false;
         }
         self.stats.jacobians += 1;
-        self.jac_held.clear();
-        self.jac_held.extend_from_slice(sys.held());
         self.jac_fresh = true;
         self.jac_refresh = false;
         self.lu_stale = true;
@@ -744,12 +731,7 @@ impl Integrator {
         let sqrt_eps = f64::EPSILON.sqrt();
         let mut del = vec![0.0; n];
         w.ytmp.copy_from_slice(y);
-        let held = sys.held();
         for group in groups {
-            // A held state moves nothing (its column is 0, as `new_jacobian` left it).
-            if !held.is_empty() && group.iter().all(|j| held.contains(j)) {
-                continue;
-            }
             let mut ok = false;
             for sign in [1.0, -1.0] {
                 for &j in group {

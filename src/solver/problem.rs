@@ -22,12 +22,6 @@ pub trait OdeSystem {
     fn jacobian_pattern(&self) -> Option<&[Vec<usize>]> {
         None
     }
-    /// The states the system holds for now: their rates are exactly 0 whatever the state (an
-    /// effect's own state while the effect is off). The error and Newton norms leave them out
-    /// and average over the others, so that such a state changes no step.
-    fn held(&self) -> &[usize] {
-        &[]
-    }
     /// Number of quadratures: integrals `dq/dt = g(t, y)` that ride along with the states (energy
     /// counters, say) without entering the Newton iteration or the error test.
     fn quadratures(&self) -> usize {

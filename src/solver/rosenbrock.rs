@@ -214,11 +214,7 @@ impl Integrator {
         }
         lin.solve(r, dz);
         let mut sum = 0.0;
-        let held = sys.held();
         for c in 0..n {
-            if held.contains(&c) {
-                continue;
-            }
             let sc = tol.atol[c] + tol.rtol * y[c].abs().max(z[c].abs());
             sum += (dz[c] / sc) * (dz[c] / sc);
         }
@@ -228,7 +224,7 @@ impl Integrator {
         for c in 0..nq {
             gz[c] = (0..STAGES).map(|i| tab.m[i] * uq[i * nq + c]).sum();
         }
-        let err = (sum / (n - held.len()).max(1) as f64).sqrt();
+        let err = (sum / n.max(1) as f64).sqrt();
         Ok(StepOutcome { err: if err.is_finite() { err } else { f64::INFINITY }, theta: 0.0 })
     }
 }
