@@ -58,6 +58,11 @@ impl EnergyOutput {
         DERIVED.iter().map(|d| d.0).chain((0..ENERGIES.len()).map(EnergyOutput::Integral))
     }
 
+    /// Whether it comes from the integrals (0 unless the counters are on), not the powers alone.
+    pub fn integrated(self) -> bool {
+        matches!(self, EnergyOutput::Integral(_) | EnergyOutput::Stored | EnergyOutput::CycleEfficiency)
+    }
+
     /// (variable name, unit, description).
     pub fn describe(self) -> (String, &'static str, &'static str) {
         match self {

@@ -345,12 +345,8 @@ pub fn describe(net: &Network, q: Quantity) -> Info {
         ),
         Energy(o) => {
             let (name, unit, description) = o.describe();
-            let description = match o {
-                EnergyOutput::Integral(_) | EnergyOutput::Stored | EnergyOutput::CycleEfficiency => {
-                    format!("{description} (0 unless energy.enabled)")
-                }
-                _ => description.into(),
-            };
+            let description =
+                if o.integrated() { format!("{description} (0 unless energy.enabled)") } else { description.into() };
             output(name, unit, description)
         }
         EnergyEnabled => switch(

@@ -544,6 +544,28 @@ impl FmuModel for Model {
         for p in &i.plant_parameters {
             out.push(Annotation { tag: "PlantParameter".into(), attributes: vec![attr("name", p.clone())] });
         }
+        // The energy counters' switch and the outputs it feeds: a tool that reads none of them
+        // runs with the counters off (every other output is the same to the bit).
+        let has =
+            |v: &published::Published, f: &dyn Fn(Quantity) -> bool| v.targets.iter().any(|(_, q)| f(*q));
+        if let Some(switch) = i.variables.iter().find(|v| has(v, &|q| q == Quantity::EnergyEnabled)) {
+            let counters: Vec<String> = i
+                .variables
+                .iter()
+                .filter(|v| {
+                    v.info.access == Access::Output
+                        && has(v, &|q| matches!(q, Quantity::Energy(o) if o.integrated()))
+                })
+                .map(|v| v.info.name.clone())
+                .collect();
+            out.push(Annotation {
+                tag: "EnergyCounters".into(),
+                attributes: vec![
+                    attr("switch", switch.info.name.clone()),
+                    attr("outputs", counters.join(" ")),
+                ],
+            });
+        }
         ("eha", out)
     }
 

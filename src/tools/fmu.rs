@@ -40,6 +40,18 @@ pub fn sub_steps(h: f64) -> usize {
     ((h / MAX_HOLD) * (1.0 - 1e-9)).ceil().max(1.0) as usize
 }
 
+/// The energy counters' switch (its value reference) when a run that reads `outputs` should
+/// turn them off: the FMU's annotation names them, none of them is read, and `settings` do not
+/// set the switch. They integrate at every evaluation (12 % of a run of ddh) and change no other
+/// output.
+fn counters_off(info: &FmuInfo, settings: &Settings, outputs: &[u32]) -> Option<u32> {
+    let e = info.energy_counters.as_ref()?;
+    let switch = info.var(&e.switch)?;
+    let read = |name: &String| info.var(name).is_some_and(|v| outputs.contains(&v.vr));
+    let set = settings.iter().any(|(n, _)| *n == e.switch);
+    (switch.kind == VarKind::Boolean && !set && !e.outputs.iter().any(read)).then_some(switch.vr)
+}
+
 /// A loaded (extracted) FMU. Not shared across threads: each worker loads its own.
 pub struct Fmu {
     import: Fmi2Import,
@@ -134,7 +146,7 @@ impl Fmu {
         tolerance: Option<f64>,
     ) -> Result<Vec<Vec<f64>>, String> {
         let (mut inst, input_vrs) =
-            self.start(settings, &inputs.names, &inputs.values[0], inputs.times[0], tolerance)?;
+            self.start(settings, &inputs.names, &inputs.values[0], inputs.times[0], tolerance, outputs)?;
         let mut out = Vec::with_capacity(inputs.times.len());
         let mut y = vec![0.0; outputs.len()];
         inst.get_real(outputs, &mut y).map_err(|e| fmi_err("fmi2GetReal", e))?;
@@ -173,7 +185,7 @@ impl Fmu {
         tolerance: Option<f64>,
         settle: &Settle,
     ) -> Result<Vec<f64>, String> {
-        let (mut inst, _) = self.start(settings, names, values, 0.0, tolerance)?;
+        let (mut inst, _) = self.start(settings, names, values, 0.0, tolerance, outputs)?;
         let mut y = vec![0.0; outputs.len()];
         let mut settler = Settler::new(&settle.tol);
         let h = settle.step;
@@ -208,7 +220,8 @@ impl Fmu {
     }
 
     /// An instance initialized with `settings` (before initialization) and the inputs `names` at
-    /// `values` (during it), at time `t0`; and the value references of those inputs.
+    /// `values` (during it), at time `t0`, to read `outputs`; and the value references of those
+    /// inputs.
     fn start(
         &self,
         settings: &Settings,
@@ -216,6 +229,7 @@ impl Fmu {
         values: &[f64],
         t0: f64,
         tolerance: Option<f64>,
+        outputs: &[u32],
     ) -> Result<(InstanceCS, Vec<u32>), String> {
         let mut inst = self
             .import
@@ -236,6 +250,10 @@ impl Fmu {
                 }
             }
         }
+        if let Some(vr) = counters_off(&self.info, settings, outputs) {
+            bools.0.push(vr);
+            bools.1.push(0);
+        }
         let input_vrs: Vec<u32> = names
             .iter()
             .map(|n| self.info.var(n).map(|v| v.vr).ok_or_else(|| format!("no input {n} in the FMU")))
@@ -254,6 +272,31 @@ impl Fmu {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_counters_are_off_unless_one_is_read_or_the_switch_is_set() {
+        let xml = r#"<fmiModelDescription guid="g"><CoSimulation modelIdentifier="m"/><ModelVariables>
+            <ScalarVariable name="energy.enabled" valueReference="7" causality="parameter"><Boolean start="true"/></ScalarVariable>
+            <ScalarVariable name="p" valueReference="1" causality="output"><Real unit="Pa"/></ScalarVariable>
+            <ScalarVariable name="energy.E_loss" valueReference="2" causality="output"><Real unit="J"/></ScalarVariable>
+            <ScalarVariable name="E_stored" valueReference="3" causality="output"><Real unit="J"/></ScalarVariable>
+            </ModelVariables><VendorAnnotations><Tool name="eha"><Annotations>
+            <EnergyCounters switch="energy.enabled" outputs="energy.E_loss E_stored"/>
+            </Annotations></Tool></VendorAnnotations></fmiModelDescription>"#;
+        let info = FmuInfo::parse(Path::new("m.fmu"), xml).unwrap();
+        let none: Settings = Vec::new();
+        assert_eq!(counters_off(&info, &none, &[1]), Some(7));
+        assert_eq!(counters_off(&info, &none, &[]), Some(7));
+        // A counter read, under either name, keeps them on.
+        assert_eq!(counters_off(&info, &none, &[1, 2]), None);
+        assert_eq!(counters_off(&info, &none, &[3]), None);
+        // The user's own setting of the switch, either way, is kept.
+        assert_eq!(counters_off(&info, &vec![("energy.enabled".to_string(), 1.0)], &[1]), None);
+        assert_eq!(counters_off(&info, &vec![("energy.enabled".to_string(), 0.0)], &[1]), None);
+        // An FMU without the annotation runs as it is.
+        let bare = FmuInfo { energy_counters: None, ..info };
+        assert_eq!(counters_off(&bare, &none, &[1]), None);
+    }
 
     #[test]
     fn steps_longer_than_the_hold_are_cut_into_sub_steps_of_at_most_the_hold() {

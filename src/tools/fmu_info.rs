@@ -43,6 +43,14 @@ pub struct EffectInfo {
     pub fit: Vec<String>,
 }
 
+/// The energy counters as the vendor annotation names them: their switch and the outputs that
+/// integrate (0 while it is off).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnergyCounters {
+    pub switch: String,
+    pub outputs: Vec<String>,
+}
+
 #[derive(Clone, Debug)]
 pub struct FmuInfo {
     pub path: PathBuf,
@@ -51,6 +59,7 @@ pub struct FmuInfo {
     pub variables: Vec<VarInfo>,
     pub effects: Vec<EffectInfo>,
     pub plant_parameters: Vec<String>,
+    pub energy_counters: Option<EnergyCounters>,
     /// The DefaultExperiment's stepSize, when declared.
     pub default_step: Option<f64>,
 }
@@ -78,6 +87,7 @@ impl FmuInfo {
             variables: Vec::new(),
             effects: Vec::new(),
             plant_parameters: Vec::new(),
+            energy_counters: None,
             default_step: None,
         };
         let mut current: Option<VarInfo> = None;
@@ -152,6 +162,16 @@ impl FmuInfo {
                     fit: get("fit").unwrap_or_default().split_whitespace().map(str::to_owned).collect(),
                 }),
                 "PlantParameter" => info.plant_parameters.extend(get("name")),
+                "EnergyCounters" => {
+                    info.energy_counters = get("switch").map(|switch| EnergyCounters {
+                        switch,
+                        outputs: get("outputs")
+                            .unwrap_or_default()
+                            .split_whitespace()
+                            .map(str::to_owned)
+                            .collect(),
+                    })
+                }
                 _ => {}
             }
         }

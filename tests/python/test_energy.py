@@ -5,6 +5,9 @@ parameters: kinetic energy, accumulator gas, oil compression)."""
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
+import zipfile
+
 import numpy as np
 import pytest
 
@@ -158,3 +161,56 @@ def test_counters_survive_a_serialized_fmu_state(new_slave, speed_md):
     again = run_trace_steps(fresh, tr, 2000, 3000, names)
     assert np.array_equal(first, again)
     assert first[-1, names.index("energy.E_supplied")] > 0
+
+
+def test_every_fmu_names_its_counters_and_their_switch():
+    """The vendor annotation's EnergyCounters: the switch, and exactly the outputs whose
+    description says they are 0 unless it is on (the tools switch the counters off in runs that
+    read none of them)."""
+    for path in sorted(helpers.FMU_DIR.glob("*.fmu")):
+        with zipfile.ZipFile(path) as z:
+            root = ET.fromstring(z.read("modelDescription.xml"))
+        counters = root.findall(".//EnergyCounters")
+        assert len(counters) == 1, path.name
+        switch = counters[0].get("switch")
+        outputs = set(counters[0].get("outputs").split())
+        variables = {v.get("name"): v for v in root.iter("ScalarVariable")}
+        assert variables[switch].find("Boolean") is not None, path.name
+        dependent = {
+            n
+            for n, v in variables.items()
+            if v.get("causality") == "output" and v.get("description", "").endswith("(0 unless energy.enabled)")
+        }
+        assert outputs == dependent and len(outputs) == 7, (path.name, outputs ^ dependent)
+
+
+def test_tools_run_without_the_counters_unless_a_counter_is_measured(tmp_path):
+    """ddh's counters are on by default. A compare that measures no counter runs with them off:
+    its figures are those of the same compare with the switch set on, to the bit. One that
+    measures a counter keeps them on: the noise-free E_loss is reproduced (off, the model's
+    would be 0)."""
+    ddh = helpers.FMU_DIR / "ddh.fmu"
+    inputs = tmp_path / "cycle.csv"
+    p = helpers.run_eha("synth", "--fmu", ddh, "--seed", 11, "--duration", 3, "--out", inputs)
+    assert p.returncode == 0, p.stderr
+    clean = tmp_path / "clean.csv"
+    p = helpers.run_eha("simulate", "--fmu", ddh, "--input", inputs, "--out", clean)
+    assert p.returncode == 0, p.stderr
+    signals = helpers.read_csv_columns(clean)
+    cycle = ["time", "drive.speed", "cylinder.load_force", "acc_valve.command"]
+    assert signals["energy.E_loss"][-1] > 0
+    # A bias of the noise's size on the pressure, so that the figures are not all zero.
+    signals["A.p"] = signals["A.p"] + 5000.0
+    plain = helpers.write_measurement(
+        tmp_path / "plain.csv", signals, cycle + ["A.p", "cylinder.x"], ["sigma: A.p=5000, cylinder.x=2e-5"]
+    )
+    off = helpers.run_eha_json("compare", "--fmu", ddh, "--data", plain)
+    on = helpers.run_eha_json("compare", "--fmu", ddh, "--data", plain, "--set", "energy.enabled=true")
+    assert off["channels"] == on["channels"] and off["cost"] == on["cost"]
+    assert off["channels"]["A.p"]["bias"] == pytest.approx(-5000.0, rel=1e-6)
+    counted = helpers.write_measurement(
+        tmp_path / "counted.csv", signals, cycle + ["A.p", "energy.E_loss"], ["sigma: A.p=5000, energy.E_loss=0.01"]
+    )
+    c = helpers.run_eha_json("compare", "--fmu", ddh, "--data", counted)
+    # The same runs as the measurement's (same steps, same inputs): E_loss to its 9 digits.
+    assert c["channels"]["energy.E_loss"]["max_error"] <= 1e-8 * signals["energy.E_loss"][-1]
