@@ -15,8 +15,8 @@ use serde::ser::{self, Serialize};
 const MAGIC: &[u8; 8] = b"EHAFMUST";
 /// Raised whenever the payload's fields change, so an older state is refused by name, not by a
 /// decoding error (2: the simulation's held effect states and its statistics before a rebuilt
-/// integrator; 3: the integrator's last stage derivatives, for its predictor).
-pub const FORMAT_VERSION: u32 = 3;
+/// integrator).
+pub const FORMAT_VERSION: u32 = 2;
 
 pub fn to_bytes<T: Serialize>(guid: &str, value: &T) -> Result<Vec<u8>, String> {
     let payload = postcard::to_stdvec(value).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;

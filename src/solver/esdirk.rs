@@ -7,10 +7,6 @@ use super::tableau::Tableau;
 use super::{Integrator, OdeSystem, StepFail, StepOutcome, Tolerance, Work, NEWTON_MAX_ITER};
 use crate::meta::math::Portable;
 
-/// The first implicit stage's predictor extrapolates a derivative only where the last attempt's
-/// three last stage derivatives deviate from their chord by at most this share of its rise.
-const SMOOTH: f64 = 0.5;
-
 impl Integrator {
     /// One ESDIRK step of size h from (t, y) with `w.k[..n] = f(t, y)`; on success `w.z` holds
     /// y_{n+1} and `w.k` the stage derivatives. Requires `w.lu` for `gamma h`.
@@ -42,17 +38,6 @@ impl Integrator {
         // has to be re-confirmed by a second iteration every few steps.
         // eta^0.8, by exp2/log2 (cheaper than powf, once per step).
         let mut eta = (0.8 * self.eta.max(f64::EPSILON).log2_()).exp2_();
-        // The first implicit stage's predictor: k_1 carried to c_2 by the slope of the last
-        // attempt's last two stage derivatives, where its last three lie on a smooth curve (k_1
-        // alone elsewhere and before one). With 1 ms communication steps: 5 % fewer evaluations
-        // on ddh, 3.5 % on the crane, 7 % on the loader lift, the same on hst; a linearly implicit
-        // predictor (one solve with the factored matrix) and a quadratic through the last three
-        // stages did worse.
-        let prev = &self.prev_k;
-        let (a, b, e) = (s - 3, s - 2, s - 1);
-        let extrapolate = self.prev_h > 0.0 && prev.len() == s * n;
-        let slope = tab.c[1] * h / ((tab.c[e] - tab.c[b]) * self.prev_h);
-        let chord = (tab.c[a] - tab.c[b]) / (tab.c[e] - tab.c[b]);
         let mut theta_max: f64 = 0.0;
         let mut result = Ok(());
 
@@ -70,19 +55,7 @@ impl Integrator {
                 }
                 psi[c] = y[c] + h * acc;
                 let kb = k[(i - 1) * n + c];
-                let k_pred = if i >= 2 {
-                    kb + (kb - k[(i - 2) * n + c]) * ext
-                } else if extrapolate {
-                    let (k_a, k_b, k_e) = (prev[a * n + c], prev[b * n + c], prev[e * n + c]);
-                    let rise = k_e - k_b;
-                    if (k_a - k_b - rise * chord).abs() <= SMOOTH * rise.abs() {
-                        kb + rise * slope
-                    } else {
-                        kb
-                    }
-                } else {
-                    kb
-                };
+                let k_pred = if i >= 2 { kb + (kb - k[(i - 2) * n + c]) * ext } else { kb };
                 z[c] = psi[c] + gh * k_pred;
             }
             let ti = t + tab.c[i] * h;
@@ -150,15 +123,7 @@ impl Integrator {
             }
         }
         self.eta = eta;
-        if result.is_err() {
-            // The retry predicts from k_1 alone: the slope may have led Newton astray (past a
-            // boundary of f's domain, or across a jump of f).
-            self.prev_h = 0.0;
-        }
         result?;
-        self.prev_k.clear();
-        self.prev_k.extend_from_slice(&k[..s * n]);
-        self.prev_h = h;
 
         // Embedded estimate h sum e_j k_j, filtered by (I - gamma h J)^-1 (Shampine; Hairer &
         // Wanner IV.8) so that it stays bounded for stiff components instead of rejecting

@@ -180,11 +180,6 @@ pub struct Integrator {
     /// Last accepted step and its (floored) error, for the predictive (Gustafsson) controller.
     h_acc: f64,
     err_acc: f64,
-    /// The stage derivatives `k_2..k_s` of the last ESDIRK step attempt whose stages all
-    /// converged, and its step size (0: none): the first implicit stage's predictor carries
-    /// `k_1` forward by their slope.
-    prev_k: Vec<f64>,
-    prev_h: f64,
     stats: Stats,
     #[serde(skip)]
     work: Option<Box<Work>>,
@@ -303,8 +298,6 @@ impl Integrator {
             eta: 1.0,
             h_acc: 0.0,
             err_acc: 0.0,
-            prev_k: Vec::new(),
-            prev_h: 0.0,
             stats: Stats::default(),
             work: Some(Box::new(Work::new(dim, 0))),
         }
@@ -323,7 +316,6 @@ impl Integrator {
         self.eta = 1.0;
         self.h_acc = 0.0;
         self.err_acc = 0.0;
-        self.prev_h = 0.0;
         if let Some(w) = self.work.as_mut() {
             w.lin.valid = false;
         }

@@ -622,9 +622,7 @@ fn sqrt_domain_boundary_never_yields_nan() {
     let mut it = Integrator::new(1);
     let mut y = [1.0];
     let r = it.advance(&SqrtDecay, 0.0, 3.0, &mut y, &tol);
-    // The solution reaches the boundary y = 0 at t = 2: an accepted state is accurate to the
-    // absolute tolerance there, not to its sign (the last Newton correction is not evaluated).
-    assert!(y[0].is_finite() && y[0] >= -tol.atol[0], "{r:?} {y:?}");
+    assert!(y[0].is_finite() && y[0] >= 0.0, "{r:?} {y:?}");
     if let Err(e) = r {
         assert!(e.t > 1.9, "{e}");
     }
