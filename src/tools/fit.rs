@@ -52,6 +52,9 @@ pub struct Stop {
     pub rel: f64,
 }
 
+/// The forward-difference step of the fit's Jacobian, relative to a parameter's value or scale.
+pub const FD_STEP: f64 = 1e-2;
+
 /// The fits that print their results: to 1e-6 of the cost.
 pub const PRECISE: Stop = Stop { max_iter: 25, rel: 1e-6 };
 
@@ -319,12 +322,15 @@ impl Problem<'_> {
         };
         let mut x: Vec<f64> = start.to_vec();
         clamp(&mut x);
-        // Forward differences in scaled units, stepping inwards at an upper bound.
+        // Forward differences of 1 % in scaled units, stepping inwards at an upper bound. Not
+        // smaller: the outputs move with a parameter's last digits by the integration error (on
+        // hst, 5 % of a 5 kPa sensor's sigma for any change of a parameter), and a 0.1 % step of
+        // a small loss drowns in it: its Jacobian is noise, and the fit stalls where it started.
         let steps_at = |x: &[f64]| -> Vec<f64> {
             free.iter()
                 .zip(x)
                 .map(|(f, v)| {
-                    let h = 1e-3 * f.scale.max(v.abs());
+                    let h = FD_STEP * f.scale.max(v.abs());
                     if v + h > f.hi {
                         -h
                     } else {
