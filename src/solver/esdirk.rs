@@ -75,7 +75,7 @@ impl Integrator {
                     break 'stages;
                 }
                 lin.solve(r, dz);
-                let nrm = wrms(dz, wt, n);
+                let nrm = wrms(dz, wt);
                 if !nrm.is_finite() {
                     result = Err(StepFail::Newton);
                     break 'stages;

@@ -219,10 +219,11 @@ pub(crate) fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// RMS of `v[i] * w[i]` over `n` components.
-pub(crate) fn wrms(v: &[f64], w: &[f64], n: usize) -> f64 {
+/// RMS of `v[i] * w[i]`.
+pub(crate) fn wrms(v: &[f64], w: &[f64]) -> f64 {
+    debug_assert_eq!(v.len(), w.len());
     let s: f64 = v.iter().zip(w).map(|(a, b)| (a * b) * (a * b)).sum();
-    (s / n.max(1) as f64).sqrt()
+    (s / v.len().max(1) as f64).sqrt()
 }
 
 #[cfg(test)]

@@ -659,8 +659,8 @@ impl Integrator {
         for i in 0..n {
             w.wt[i] = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs());
         }
-        let d0 = wrms(y, &w.wt, n);
-        let d1 = wrms(&w.k[..n], &w.wt, n);
+        let d0 = wrms(y, &w.wt);
+        let d1 = wrms(&w.k[..n], &w.wt);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
         for i in 0..n {
             w.ytmp[i] = y[i] + h0 * w.k[i];
@@ -670,7 +670,7 @@ impl Integrator {
         for i in 0..n {
             w.dz[i] = w.ftmp[i] - w.k[i];
         }
-        let d2 = wrms(&w.dz, &w.wt, n) / h0;
+        let d2 = wrms(&w.dz, &w.wt) / h0;
         if !d2.is_finite() {
             return h0;
         }
